@@ -1,0 +1,87 @@
+// `lambert render [SCENE] -o out.png --size WxH`: one frame, headless, to a PNG.
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "app/commands.hpp"
+#include "app/exit_codes.hpp"
+#include "app/size_option.hpp"
+#include "image/png_io.hpp"
+#include "render/offscreen_target.hpp"
+#include "render/renderer.hpp"
+#include "scene/default_scene.hpp"
+#include "vk/context.hpp"
+
+namespace lambert {
+namespace {
+
+struct RenderArgs {
+    std::string scene = "default";
+    std::string output = "lambert.png";
+    std::string size = "1920x1080";
+    std::string variant;  // empty: chosen from the scene
+    std::string device;
+    bool explain = false;
+    bool validation = false;
+};
+
+int run_render(const RenderArgs& args) {
+    const auto extent = parse_size(args.size);
+    if (!extent) {
+        std::fprintf(stderr, "lambert: --size: '%s' is not WIDTHxHEIGHT with both at least 1\n", args.size.c_str());
+        return kExitUsage;
+    }
+    std::optional<Variant> forced;
+    if (!args.variant.empty()) {
+        forced = parse_variant(args.variant);
+        if (!forced) {
+            std::fprintf(stderr, "lambert: --variant: '%s' is not ambient, rigid or full\n", args.variant.c_str());
+            return kExitUsage;
+        }
+    }
+    if (args.scene != "default") {
+        std::fprintf(stderr, "lambert: %s: unknown scene (this build knows only the built-in 'default')\n",
+                     args.scene.c_str());
+        return kExitInput;
+    }
+    const Scene scene = make_default_scene();
+
+    vk::ContextOptions options;
+    options.validation = args.validation;
+    options.device_name = args.device;
+    vk::Context ctx(options);
+    Renderer renderer(ctx, OffscreenTarget::kFormat);
+    renderer.set_scene(scene, forced);
+    if (args.explain)
+        std::printf("device: %s\nvariant: %s (%s)\n", ctx.properties().deviceName, info(renderer.variant().variant).name,
+                    renderer.variant().reason.c_str());
+    OffscreenTarget target(ctx, *extent);
+    const ImageView8 pixels = target.render(renderer, scene.camera);
+    write_png(args.output, pixels);
+    if (ctx.message_count() != 0) {
+        std::fprintf(stderr, "lambert: %u validation message(s)\n", ctx.message_count());
+        return kExitVulkan;
+    }
+    return kExitOk;
+}
+
+}  // namespace
+
+Action add_render_command(CLI::App& app) {
+    auto args = std::make_shared<RenderArgs>();
+    CLI::App* cmd = app.add_subcommand("render", "Render one frame headless and write it as a PNG");
+    cmd->add_option("scene", args->scene, "Scene to render: 'default' (built in)")->capture_default_str();
+    cmd->add_option("-o,--output", args->output, "Output PNG path (written atomically)")->capture_default_str();
+    cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+    cmd->add_option("--variant", args->variant, "Force a pipeline variant: ambient, rigid or full");
+    cmd->add_flag("--explain", args->explain, "Print the device and the pipeline variant chosen, and why");
+    cmd->add_flag("--validation", args->validation, "Enable the Khronos validation layer; any message fails the run");
+    cmd->add_option("--device", args->device, "Use the first device whose name contains this text");
+    return [args] { return run_render(*args); };
+}
+
+}  // namespace lambert

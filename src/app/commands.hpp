@@ -1,0 +1,15 @@
+// One function per subcommand; each registers its options on the CLI11 app and returns the
+// action to run after parsing.
+#pragma once
+
+#include <functional>
+
+namespace CLI { class App; }
+
+namespace lambert {
+
+using Action = std::function<int()>;  // returns an ExitCode
+
+Action add_render_command(CLI::App& app);
+
+}  // namespace lambert

@@ -1,0 +1,16 @@
+// Process exit codes (documented in the README).
+#pragma once
+
+namespace lambert {
+
+enum ExitCode : int {
+    kExitOk = 0,
+    kExitInternal = 1,   // a bug: an unexpected exception
+    kExitUsage = 2,      // bad command line
+    kExitInput = 3,      // a scene or model that cannot be used
+    kExitOutput = 4,     // the output file cannot be written
+    kExitNoDevice = 5,   // no Vulkan driver, no suitable device, missing validation layer
+    kExitVulkan = 6,     // a Vulkan call failed while rendering
+};
+
+}  // namespace lambert

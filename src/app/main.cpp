@@ -1,0 +1,50 @@
+// lambert's command line: subcommands, and the one place where errors become messages and exit
+// codes.
+#include <cstdio>
+#include <exception>
+#include <new>
+
+#include <CLI/CLI.hpp>
+
+#include "app/commands.hpp"
+#include "app/exit_codes.hpp"
+#include "image/png_io.hpp"
+#include "vk/check.hpp"
+
+int main(int argc, char** argv) {
+    using namespace lambert;
+    CLI::App app{"lambert: the classic ambient + diffuse lighting model on Vulkan (headless on lavapipe)"};
+    app.require_subcommand(1);
+    const Action render = add_render_command(app);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return kExitUsage;
+    }
+
+    try {
+        if (app.got_subcommand("render")) return render();
+        return kExitUsage;
+    } catch (const vk::NoDeviceError& e) {
+        std::fprintf(stderr, "lambert: %s\n", e.what());
+        return kExitNoDevice;
+    } catch (const vk::VulkanError& e) {
+        std::fprintf(stderr, "lambert: Vulkan error: %s\n", e.what());
+        return kExitVulkan;
+    } catch (const ImageFileError& e) {
+        std::fprintf(stderr, "lambert: %s\n", e.what());
+        return kExitOutput;
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "lambert: out of memory\n");
+        return kExitInternal;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "lambert: internal error: %s\n", e.what());
+        return kExitInternal;
+    }
+}

@@ -1,0 +1,29 @@
+// 8-bit RGBA images: an owning buffer and a non-owning view with an explicit row pitch.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace lambert {
+
+struct ImageView8 {
+    const uint8_t* data = nullptr;  // RGBA, row y starts at data + y * row_pitch
+    uint32_t width = 0;
+    uint32_t height = 0;
+    std::size_t row_pitch = 0;  // bytes, >= 4 * width
+
+    const uint8_t* pixel(uint32_t x, uint32_t y) const { return data + y * row_pitch + 4 * std::size_t(x); }
+};
+
+struct RgbaImage {
+    uint32_t width = 0;
+    uint32_t height = 0;
+    std::vector<uint8_t> pixels;  // tightly packed RGBA
+
+    static RgbaImage copy_of(const ImageView8& v);
+    ImageView8 view() const { return {pixels.data(), width, height, 4 * std::size_t(width)}; }
+    const uint8_t* pixel(uint32_t x, uint32_t y) const { return pixels.data() + 4 * (std::size_t(y) * width + x); }
+};
+
+}  // namespace lambert

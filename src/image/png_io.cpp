@@ -1,0 +1,120 @@
+#include "image/png_io.hpp"
+
+#include <cerrno>
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <png.h>
+#include <unistd.h>
+
+namespace lambert {
+
+RgbaImage RgbaImage::copy_of(const ImageView8& v) {
+    RgbaImage img;
+    img.width = v.width;
+    img.height = v.height;
+    img.pixels.resize(4 * std::size_t(v.width) * v.height);
+    for (uint32_t y = 0; y < v.height; ++y)
+        std::memcpy(img.pixels.data() + 4 * std::size_t(y) * v.width, v.data + y * v.row_pitch, 4 * std::size_t(v.width));
+    return img;
+}
+
+namespace {
+
+struct FileCloser {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+};
+using File = std::unique_ptr<std::FILE, FileCloser>;
+
+// libpng reports errors through longjmp; keep its message for the exception.
+struct PngErrorState {
+    std::string message;
+};
+
+void on_png_error(png_structp png, png_const_charp msg) {
+    static_cast<PngErrorState*>(png_get_error_ptr(png))->message = msg ? msg : "unknown libpng error";
+    png_longjmp(png, 1);
+}
+void on_png_warning(png_structp, png_const_charp) {}
+
+std::filesystem::path temporary_sibling(const std::filesystem::path& path) {
+    std::random_device rd;
+    std::string name = path.filename().string();
+    name.insert(0, 1, '.');  // hidden while incomplete
+    name.append(".tmp-").append(std::to_string(::getpid())).append("-").append(std::to_string(rd()));
+    return path.parent_path() / name;
+}
+
+// Returns an empty string on success, the libpng error otherwise. No C++ objects with
+// destructors live in this frame across setjmp.
+std::string encode(std::FILE* f, const ImageView8& image) {
+    PngErrorState state;
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &state, on_png_error, on_png_warning);
+    if (!png) return "out of memory";
+    png_infop info = png_create_info_struct(png);
+    if (!info || setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
+        return state.message.empty() ? "out of memory" : state.message;
+    }
+    png_init_io(png, f);
+    png_set_compression_level(png, 1);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+    png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(png, info);
+    png_set_filler(png, 0, PNG_FILLER_AFTER);  // rows are RGBA in memory: libpng drops the A byte
+    for (uint32_t y = 0; y < image.height; ++y)
+        png_write_row(png, image.data + y * image.row_pitch);
+    png_write_end(png, nullptr);
+    png_destroy_write_struct(&png, &info);
+    return {};
+}
+
+}  // namespace
+
+void write_png(const std::filesystem::path& path, const ImageView8& image) {
+    if (image.width == 0 || image.height == 0) throw ImageFileError(path.string() + ": cannot write an empty image");
+    const std::filesystem::path tmp = temporary_sibling(path);
+    std::FILE* raw = std::fopen(tmp.c_str(), "wb");
+    if (!raw)
+        throw ImageFileError("cannot write " + path.string() + ": " + std::strerror(errno));
+    File f(raw);
+    std::string error = encode(f.get(), image);
+    if (error.empty() && std::fflush(f.get()) != 0) error = std::strerror(errno);
+    if (error.empty() && ::fsync(::fileno(f.get())) != 0 && errno != EINVAL) error = std::strerror(errno);
+    if (std::fclose(f.release()) != 0 && error.empty()) error = std::strerror(errno);
+    if (error.empty()) {
+        std::error_code ec;
+        std::filesystem::rename(tmp, path, ec);
+        if (!ec) return;
+        error = ec.message();
+    }
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw ImageFileError("cannot write " + path.string() + ": " + error);
+}
+
+RgbaImage read_png(const std::filesystem::path& path) {
+    png_image image{};
+    image.version = PNG_IMAGE_VERSION;
+    if (!png_image_begin_read_from_file(&image, path.c_str()))
+        throw ImageFileError("cannot read " + path.string() + ": " + image.message);
+    image.format = PNG_FORMAT_RGBA;
+    RgbaImage out;
+    out.width = image.width;
+    out.height = image.height;
+    out.pixels.resize(PNG_IMAGE_SIZE(image));
+    if (!png_image_finish_read(&image, nullptr, out.pixels.data(), 0, nullptr)) {
+        const std::string message = image.message;
+        png_image_free(&image);
+        throw ImageFileError(path.string() + ": not a readable PNG: " + message);
+    }
+    return out;
+}
+
+}  // namespace lambert

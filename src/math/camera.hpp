@@ -1,0 +1,46 @@
+// Camera maths in double, shared by the renderer (which converts to float last) and the CPU
+// reference (which ray-casts through the very same pixels).
+//
+// Conventions: right-handed world, +Y up by default; Vulkan clip space (y down, depth 0..1).
+// Rendering is camera-relative: the GPU gets view_rotation-projection and model matrices that
+// have the eye position already subtracted in double, so large world coordinates cancel before
+// anything becomes float.
+#pragma once
+
+#include <cstdint>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace lambert {
+
+struct Camera {
+    glm::dvec3 eye{0.0, 0.0, 5.0};
+    glm::dvec3 target{0.0, 0.0, 0.0};
+    glm::dvec3 up{0.0, 1.0, 0.0};
+    double fov_y_degrees = 45.0;  // vertical field of view
+    double z_near = 0.1;
+    double z_far = 100.0;
+};
+
+struct Extent {
+    uint32_t width = 0;
+    uint32_t height = 0;
+    double aspect() const { return double(width) / double(height); }
+};
+
+// Rotation-only view (world directions -> eye space); the eye translation lives in camera_relative().
+glm::dmat4 view_rotation(const Camera& cam);
+// Perspective projection into Vulkan clip space (y flipped, depth 0..1).
+glm::dmat4 projection(const Camera& cam, double aspect);
+// T(-eye) * model: the model matrix the GPU receives.
+glm::dmat4 camera_relative(const Camera& cam, const glm::dmat4& model);
+
+struct Ray {
+    glm::dvec3 origin;     // world space
+    glm::dvec3 direction;  // world space, unit length
+};
+// The ray through the point (px, py) of the framebuffer, in pixels (pixel centres at +0.5).
+Ray pixel_ray(const Camera& cam, Extent extent, double px, double py);
+
+}  // namespace lambert

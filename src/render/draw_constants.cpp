@@ -1,0 +1,18 @@
+#include "render/draw_constants.hpp"
+
+namespace lambert {
+
+DrawConstants make_draw_constants(const PreparedDraw& draw, const Camera& camera) {
+    DrawConstants c{};
+    c.model = glm::mat4(camera_relative(camera, draw.draw.model));
+    c.color = glm::vec4(glm::vec3(draw.draw.color), 1.0f);
+    for (int i = 0; i < 3; ++i) c.normal_matrix[i] = glm::vec4(glm::vec3(draw.normal.matrix[i]), 0.0f);
+    return c;
+}
+
+void to_shader(VkCommandBuffer cmd, VkPipelineLayout layout, Variant variant, const DrawConstants& constants) {
+    vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                       info(variant).push_constant_bytes, &constants);
+}
+
+}  // namespace lambert

@@ -1,0 +1,169 @@
+#include "render/renderer.hpp"
+
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+#include <lambert/embedded_shaders.hpp>
+#include "render/draw_constants.hpp"
+#include "render/gpu_interface.hpp"
+#include "vk/check.hpp"
+#include "vk/context.hpp"
+#include "vk/pipeline.hpp"
+
+namespace lambert {
+
+Renderer::Renderer(const vk::Context& ctx, TargetFormat format, uint32_t frame_slots) : ctx_(ctx), format_(format) {
+    const VkDevice dev = ctx.device();
+    VkDescriptorSetLayoutBinding binding{LAMBERT_FRAME_BINDING, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
+                                         VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    VkDescriptorSetLayoutCreateInfo li{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    li.bindingCount = 1;
+    li.pBindings = &binding;
+    VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorSetLayout(dev, &li, nullptr, &set_layout));
+    set_layout_ = vk::UniqueDescriptorSetLayout(dev, set_layout);
+
+    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frame_slots};
+    VkDescriptorPoolCreateInfo pi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    pi.maxSets = frame_slots;
+    pi.poolSizeCount = 1;
+    pi.pPoolSizes = &size;
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorPool(dev, &pi, nullptr, &pool));
+    pool_ = vk::UniqueDescriptorPool(dev, pool);
+
+    for (uint32_t i = 0; i < frame_slots; ++i) {
+        uniforms_.emplace_back(ctx, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::HostAccess::Write);
+        VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+        ai.descriptorPool = pool;
+        ai.descriptorSetCount = 1;
+        ai.pSetLayouts = &set_layout;
+        VkDescriptorSet set = VK_NULL_HANDLE;
+        VK_CHECK(vkAllocateDescriptorSets(dev, &ai, &set));
+        VkDescriptorBufferInfo bi{uniforms_.back().handle(), 0, sizeof(FrameUniforms)};
+        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        w.dstSet = set;
+        w.dstBinding = LAMBERT_FRAME_BINDING;
+        w.descriptorCount = 1;
+        w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+        w.pBufferInfo = &bi;
+        vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
+        sets_.push_back(set);
+    }
+}
+
+Renderer::~Renderer() = default;
+
+void Renderer::set_scene(const Scene& scene, std::optional<Variant> force) {
+    if (scene.lighting.lights.size() > LAMBERT_MAX_LIGHTS)
+        throw std::invalid_argument("scene '" + scene.name + "' has " + std::to_string(scene.lighting.lights.size()) +
+                                    " lights; lambert supports at most " + std::to_string(LAMBERT_MAX_LIGHTS));
+    for (const Draw& d : scene.draws)
+        if (d.mesh >= scene.meshes.size())
+            throw std::invalid_argument("scene '" + scene.name + "': a draw refers to mesh " + std::to_string(d.mesh) +
+                                        " of " + std::to_string(scene.meshes.size()));
+    DrawList draws = prepare_draws(scene);
+    VariantChoice choice = choose_variant(draws);
+    if (force && *force != choice.variant)
+        choice = {*force, std::string("forced by the caller (would be ") + info(choice.variant).name + ")"};
+
+    std::vector<std::unique_ptr<GpuMesh>> meshes;
+    for (const Mesh& m : scene.meshes) meshes.push_back(std::make_unique<GpuMesh>(ctx_, m, info(choice.variant).normals));
+
+    const bool variant_changed = !pipeline_ || choice.variant != choice_.variant;
+    meshes_ = std::move(meshes);
+    draws_ = std::move(draws);
+    choice_ = std::move(choice);
+    lighting_ = scene.lighting;
+    background_ = scene.background;
+    if (variant_changed) create_pipeline();
+}
+
+void Renderer::create_pipeline() {
+    const VariantInfo& v = info(choice_.variant);
+    const VkDevice dev = ctx_.device();
+    VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, v.push_constant_bytes};
+    VkDescriptorSetLayout set_layout = set_layout_.get();
+    VkPipelineLayoutCreateInfo li{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    li.setLayoutCount = 1;
+    li.pSetLayouts = &set_layout;
+    li.pushConstantRangeCount = 1;
+    li.pPushConstantRanges = &range;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VK_CHECK(vkCreatePipelineLayout(dev, &li, nullptr, &layout));
+    pipeline_.reset();
+    layout_ = vk::UniquePipelineLayout(dev, layout);
+
+    vk::GraphicsPipelineDesc desc;
+    desc.vertex_spirv = embedded_spirv(v.vertex_shader);
+    desc.fragment_spirv = embedded_spirv(v.fragment_shader);
+    desc.streams.push_back({LAMBERT_ATTR_POSITION, VK_FORMAT_R32G32B32_SFLOAT, sizeof(glm::vec3)});
+    if (v.normals) desc.streams.push_back({LAMBERT_ATTR_NORMAL, VK_FORMAT_R32G32B32_SFLOAT, sizeof(glm::vec3)});
+    desc.layout = layout;
+    desc.color_format = format_.color;
+    desc.depth_format = format_.depth;
+    desc.samples = format_.samples;
+    pipeline_ = vk::create_graphics_pipeline(dev, desc);
+}
+
+void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, const Attachments& target) {
+    if (!pipeline_) throw std::logic_error("Renderer::record before set_scene");
+    FrameUniforms u{};
+    u.view_proj = glm::mat4(projection(camera, double(target.extent.width) / target.extent.height) * view_rotation(camera));
+    u.ambient = glm::vec4(glm::vec3(lighting_.ambient), 0.0f);
+    u.light_count = static_cast<uint32_t>(lighting_.lights.size());
+    for (uint32_t i = 0; i < u.light_count; ++i) {
+        u.light_dir[i] = glm::vec4(glm::vec3(glm::normalize(lighting_.lights[i].direction)), 0.0f);
+        u.light_diffuse[i] = glm::vec4(glm::vec3(lighting_.lights[i].diffuse), 0.0f);
+    }
+    std::memcpy(uniforms_.at(slot).mapped(), &u, sizeof u);
+    uniforms_[slot].flush();
+
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = target.color;
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    color.clearValue.color = {{float(background_.r), float(background_.g), float(background_.b), 1.0f}};
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = target.depth;
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    ri.renderArea = {{0, 0}, target.extent};
+    ri.layerCount = 1;
+    ri.colorAttachmentCount = 1;
+    ri.pColorAttachments = &color;
+    ri.pDepthAttachment = &depth;
+    vkCmdBeginRendering(cmd, &ri);
+
+    const VkViewport viewport{0.0f, 0.0f, float(target.extent.width), float(target.extent.height), 0.0f, 1.0f};
+    const VkRect2D scissor{{0, 0}, target.extent};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &sets_[slot], 0, nullptr);
+
+    const bool normals = info(choice_.variant).normals;
+    for (const PreparedDraw& d : draws_.draws) {
+        const GpuMesh& mesh = *meshes_[d.draw.mesh];
+        const VkBuffer buffers[2] = {mesh.positions(), mesh.normals()};
+        const VkDeviceSize offsets[2] = {0, 0};
+        vkCmdBindVertexBuffers(cmd, 0, normals ? 2 : 1, buffers, offsets);
+        vkCmdBindIndexBuffer(cmd, mesh.indices(), 0, VK_INDEX_TYPE_UINT32);
+        vkCmdSetCullMode(cmd, d.draw.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
+        // Meshes wind front faces counter-clockwise; the y-flipped projection and Vulkan's
+        // y-down framebuffer cancel out, so CCW stays front. A mirrored transform reverses it.
+        vkCmdSetFrontFace(cmd, d.normal.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
+        to_shader(cmd, layout_.get(), choice_.variant, make_draw_constants(d, camera));
+        vkCmdDrawIndexed(cmd, mesh.index_count(), 1, 0, 0, 0);
+    }
+    vkCmdEndRendering(cmd);
+}
+
+}  // namespace lambert

@@ -1,0 +1,76 @@
+// Renderer: turns a Scene into recorded draw commands for any target (offscreen image or, later,
+// a swapchain image). It owns the scene's GPU meshes, the pipeline of the chosen variant and the
+// per-frame uniform buffers; targets own their images and layout transitions.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "render/gpu_mesh.hpp"
+#include "render/variant.hpp"
+#include "scene/draw_list.hpp"
+#include "scene/scene.hpp"
+#include "vk/handle.hpp"
+#include "vk/memory.hpp"
+
+namespace lambert {
+
+namespace vk { class Context; }
+
+struct TargetFormat {
+    VkFormat color = VK_FORMAT_R8G8B8A8_UNORM;
+    VkFormat depth = VK_FORMAT_D32_SFLOAT;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+};
+
+// Attachments of one frame, already in COLOR_ATTACHMENT_OPTIMAL / DEPTH_ATTACHMENT_OPTIMAL.
+struct Attachments {
+    VkImageView color = VK_NULL_HANDLE;
+    VkImageView depth = VK_NULL_HANDLE;
+    VkExtent2D extent{};
+};
+
+class Renderer {
+public:
+    // `frame_slots`: how many frames may be in flight at once (one uniform buffer each).
+    Renderer(const vk::Context& ctx, TargetFormat format, uint32_t frame_slots = 1);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // Prepares `scene` for drawing: derives the variant (or takes `force`), uploads the mesh
+    // streams it needs and builds its pipeline. The Scene is not referenced afterwards.
+    // Throws std::invalid_argument for a scene the renderer cannot draw (e.g. > 8 lights).
+    void set_scene(const Scene& scene, std::optional<Variant> force = std::nullopt);
+    const VariantChoice& variant() const { return choice_; }
+    const glm::dvec3& background() const { return background_; }
+
+    // Records clear + all draws into `cmd` (between vkCmdBeginRendering/EndRendering it makes
+    // itself). Writes the uniform buffer of `slot` from the host now: the caller guarantees the
+    // GPU has finished the previous frame that used `slot`.
+    void record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, const Attachments& target);
+
+private:
+    void create_pipeline();
+
+    const vk::Context& ctx_;
+    TargetFormat format_;
+    vk::UniqueDescriptorSetLayout set_layout_;
+    vk::UniqueDescriptorPool pool_;
+    std::vector<vk::Buffer> uniforms_;
+    std::vector<VkDescriptorSet> sets_;
+
+    VariantChoice choice_{Variant::Full, ""};
+    vk::UniquePipelineLayout layout_;
+    vk::UniquePipeline pipeline_;
+    std::vector<std::unique_ptr<GpuMesh>> meshes_;
+    DrawList draws_;
+    Lighting lighting_;
+    glm::dvec3 background_{0.0};
+};
+
+}  // namespace lambert

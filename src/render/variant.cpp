@@ -1,0 +1,30 @@
+#include "render/variant.hpp"
+
+#include "render/gpu_interface.hpp"
+
+namespace lambert {
+
+const VariantInfo& info(Variant v) {
+    static const VariantInfo table[] = {
+        {"ambient", "ambient_vert", "ambient_frag", false, LAMBERT_PC_SIZE_NO_NORMAL},
+        {"rigid", "rigid_vert", "diffuse_frag", true, LAMBERT_PC_SIZE_NO_NORMAL},
+        {"full", "full_vert", "diffuse_frag", true, LAMBERT_PC_SIZE_FULL},
+    };
+    return table[static_cast<int>(v)];
+}
+
+std::optional<Variant> parse_variant(std::string_view name) {
+    for (Variant v : {Variant::Ambient, Variant::Rigid, Variant::Full})
+        if (name == info(v).name) return v;
+    return std::nullopt;
+}
+
+VariantChoice choose_variant(const DrawList& list) {
+    if (!list.features.diffuse)
+        return {Variant::Ambient, "no light with non-zero diffuse: ambient only, no normals needed"};
+    if (!list.features.general_transform)
+        return {Variant::Rigid, "every transform is rigid or uniformly scaled: mat3(model) + renormalize is exact"};
+    return {Variant::Full, "a transform has non-uniform scale, shear or is singular: normal matrix needed"};
+}
+
+}  // namespace lambert

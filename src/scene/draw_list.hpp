@@ -1,0 +1,31 @@
+// DrawList: the scene's draws with what the GPU needs derived once, in double: the normal
+// matrix and transform class of every model matrix, and the Features of the whole scene (which
+// decide the pipeline variant, see render/variant.hpp).
+#pragma once
+
+#include <vector>
+
+#include "math/normal_matrix.hpp"
+#include "scene/scene.hpp"
+
+namespace lambert {
+
+struct PreparedDraw {
+    Draw draw;
+    NormalMatrix normal;  // of draw.model's upper-left 3x3
+};
+
+struct Features {
+    bool diffuse = false;         // at least one light with non-zero diffuse intensity
+    bool general_transform = false;  // some draw is General or Singular: needs the normal matrix
+    bool mirrored = false;        // some draw has det < 0 (front face flipped for it)
+};
+
+struct DrawList {
+    std::vector<PreparedDraw> draws;
+    Features features;
+};
+
+DrawList prepare_draws(const Scene& scene);
+
+}  // namespace lambert

@@ -1,0 +1,84 @@
+// Move-only owners of buffers and images with their memory. One allocation per resource: lambert
+// makes a handful of long-lived resources per scene, so a sub-allocator would buy nothing yet.
+#pragma once
+
+#include <cstddef>
+#include <utility>
+
+#include <vulkan/vulkan.h>
+
+namespace lambert::vk {
+
+class Context;
+
+enum class HostAccess {
+    Write,  // host writes, device reads (vertex/index/uniform data): host-visible, coherent,
+            // device-local when the device offers such memory (lavapipe: all of it)
+    Read    // device writes, host reads (readback): host-visible, cached when available
+};
+
+class Buffer {
+public:
+    Buffer() = default;
+    Buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, HostAccess access);
+    ~Buffer() { reset(); }
+    Buffer(Buffer&& o) noexcept { swap(o); }
+    Buffer& operator=(Buffer&& o) noexcept { if (this != &o) { reset(); swap(o); } return *this; }
+    Buffer(const Buffer&) = delete;
+    Buffer& operator=(const Buffer&) = delete;
+
+    VkBuffer handle() const { return buffer_; }
+    VkDeviceSize size() const { return size_; }
+    void* mapped() const { return mapped_; }  // persistently mapped
+    // Make device writes visible to the host before reading mapped() (no-op on coherent memory).
+    void invalidate() const;
+    // Make host writes visible to the device (no-op on coherent memory).
+    void flush() const;
+
+private:
+    void reset();
+    void swap(Buffer& o) noexcept;
+
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkBuffer buffer_ = VK_NULL_HANDLE;
+    VkDeviceMemory memory_ = VK_NULL_HANDLE;
+    VkDeviceSize size_ = 0;
+    void* mapped_ = nullptr;
+    bool coherent_ = true;
+};
+
+struct ImageDesc {
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    VkExtent2D extent{};
+    VkImageUsageFlags usage = 0;
+    VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+};
+
+// A 2D device-local image with one mip level, one layer, and a view of it.
+class Image {
+public:
+    Image() = default;
+    Image(const Context& ctx, const ImageDesc& desc);
+    ~Image() { reset(); }
+    Image(Image&& o) noexcept { swap(o); }
+    Image& operator=(Image&& o) noexcept { if (this != &o) { reset(); swap(o); } return *this; }
+    Image(const Image&) = delete;
+    Image& operator=(const Image&) = delete;
+
+    VkImage handle() const { return image_; }
+    VkImageView view() const { return view_; }
+    const ImageDesc& desc() const { return desc_; }
+
+private:
+    void reset();
+    void swap(Image& o) noexcept;
+
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkImage image_ = VK_NULL_HANDLE;
+    VkImageView view_ = VK_NULL_HANDLE;
+    VkDeviceMemory memory_ = VK_NULL_HANDLE;
+    ImageDesc desc_{};
+};
+
+}  // namespace lambert::vk
