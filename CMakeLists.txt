@@ -41,6 +41,7 @@ add_library(lambert_core STATIC
   src/math/normal_matrix.cpp
   src/math/camera.cpp
   src/math/reference.cpp
+  src/math/raycast.cpp
   src/vk/check.cpp
   src/vk/context.cpp
   src/vk/memory.cpp

@@ -9,6 +9,7 @@
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
 #include "image/png_io.hpp"
+#include "scene/input_error.hpp"
 #include "vk/check.hpp"
 
 int main(int argc, char** argv) {
@@ -31,6 +32,9 @@ int main(int argc, char** argv) {
     try {
         if (app.got_subcommand("render")) return render();
         return kExitUsage;
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "lambert: %s\n", e.what());
+        return kExitInput;
     } catch (const vk::NoDeviceError& e) {
         std::fprintf(stderr, "lambert: %s\n", e.what());
         return kExitNoDevice;

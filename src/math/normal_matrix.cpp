@@ -35,7 +35,8 @@ glm::dmat3 scale_pow2(const glm::dmat3& m, int e) {
     return r;
 }
 
-TransformClass classify(const glm::dmat3& a, double det) {
+// `a` is the input scaled by 2^-e (see normal_matrix); `det` is det(a).
+TransformClass classify(const glm::dmat3& a, double det, int e) {
     const double n0 = glm::length(a[0]), n1 = glm::length(a[1]), n2 = glm::length(a[2]);
     // det / (|a0||a1||a2|) is 1 for orthogonal columns and 0 for dependent ones, at any scale.
     const double volume_ratio = (n0 > 0 && n1 > 0 && n2 > 0) ? std::abs(det) / (n0 * n1 * n2) : 0.0;
@@ -47,7 +48,8 @@ TransformClass classify(const glm::dmat3& a, double det) {
     for (int c = 0; c < 3; ++c)
         for (int i = 0; i < 3; ++i) dev = std::max(dev, std::abs(g[c][i] - (c == i ? s2 : 0.0)));
     if (dev > kSimilarityTolerance * s2) return TransformClass::General;
-    return std::abs(s2 - 1.0) <= kSimilarityTolerance ? TransformClass::Rigid : TransformClass::Uniform;
+    const double scale2 = std::ldexp(s2, 2 * e);  // squared scale factor of the input itself
+    return std::abs(scale2 - 1.0) <= kSimilarityTolerance ? TransformClass::Rigid : TransformClass::Uniform;
 }
 
 }  // namespace
@@ -73,7 +75,7 @@ NormalMatrix normal_matrix(const glm::dmat3& a_in) {
     const glm::dmat3 cof = cofactor(a);
     const double det_scaled = glm::dot(a[0], cof[0]);  // a0 . (a1 x a2)
     out.det = std::ldexp(det_scaled, 3 * e);
-    out.cls = classify(a, det_scaled);
+    out.cls = classify(a, det_scaled, e);
     out.mirrored = det_scaled < 0.0;
 
     const double cmax = max_abs_entry(cof);

@@ -57,7 +57,7 @@ int type_rank(VkPhysicalDeviceType t) {
 
 }  // namespace
 
-Context::Context(const ContextOptions& options) : counter_(std::make_unique<MessageCounter>()) {
+Context::Context(const ContextOptions& options) : counter_(std::make_shared<MessageCounter>()) {
     counter_->print = options.print_messages;
     try {
         create_instance(options);

@@ -52,7 +52,9 @@ public:
     bool validation_enabled() const { return messenger_ != VK_NULL_HANDLE; }
     // Validation messages so far (0 when validation is off).
     uint32_t message_count() const { return counter_->total(); }
-    const MessageCounter& messages() const { return *counter_; }
+    // Shared so that messages the layer emits while the device and instance are destroyed
+    // (leaked objects) can still be read after the Context is gone.
+    std::shared_ptr<const MessageCounter> message_counter() const { return counter_; }
     std::string validation_layer_version() const { return layer_version_; }
 
 private:
@@ -61,7 +63,7 @@ private:
     void create_device(const ContextOptions& options);
     void release();
 
-    std::unique_ptr<MessageCounter> counter_;
+    std::shared_ptr<MessageCounter> counter_;
     VkInstance instance_ = VK_NULL_HANDLE;
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
     VkPhysicalDevice physical_ = VK_NULL_HANDLE;
