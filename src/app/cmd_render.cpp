@@ -43,12 +43,16 @@ int run_render(const RenderArgs& args) {
             return kExitUsage;
         }
     }
-    if (args.scene != "default") {
-        std::fprintf(stderr, "lambert: %s: unknown scene (this build knows only the built-in 'default')\n",
-                     args.scene.c_str());
+    Scene scene;
+    if (args.scene == "default") {
+        scene = make_default_scene();
+    } else if (args.scene == "clear") {  // background only: the clear + readback + PNG floor
+        scene = make_default_scene();
+        scene.draws.clear();
+    } else {
+        std::fprintf(stderr, "lambert: %s: unknown scene (built in: 'default', 'clear')\n", args.scene.c_str());
         return kExitInput;
     }
-    const Scene scene = make_default_scene();
 
     vk::ContextOptions options;
     options.validation = args.validation;
@@ -74,7 +78,7 @@ int run_render(const RenderArgs& args) {
 Action add_render_command(CLI::App& app) {
     auto args = std::make_shared<RenderArgs>();
     CLI::App* cmd = app.add_subcommand("render", "Render one frame headless and write it as a PNG");
-    cmd->add_option("scene", args->scene, "Scene to render: 'default' (built in)")->capture_default_str();
+    cmd->add_option("scene", args->scene, "Scene to render: 'default' (built in) or 'clear' (background only, a benchmark floor)")->capture_default_str();
     cmd->add_option("-o,--output", args->output, "Output PNG path (written atomically)")->capture_default_str();
     cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     cmd->add_option("--variant", args->variant, "Force a pipeline variant: ambient, rigid or full");
