@@ -18,7 +18,10 @@ find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
 find_package(glm CONFIG REQUIRED)
 find_package(PNG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(TinyGLTF CONFIG REQUIRED)        # libtinygltf (compiled, Debian)
+find_package(tinyobjloader CONFIG REQUIRED)
 
 include(cmake/Warnings.cmake)
 include(cmake/Shaders.cmake)
@@ -39,6 +42,7 @@ lambert_add_shader_library(lambert_shaders
 add_library(lambert_core STATIC
   src/math/model_stack.cpp
   src/math/normal_matrix.cpp
+  src/analysis/normal_methods.cpp
   src/math/camera.cpp
   src/math/reference.cpp
   src/math/raycast.cpp
@@ -49,27 +53,53 @@ add_library(lambert_core STATIC
   src/scene/procedural.cpp
   src/scene/default_scene.cpp
   src/scene/draw_list.cpp
+  src/scene/mesh_tools.cpp
+  src/scene/gltf_import.cpp
+  src/scene/obj_import.cpp
+  src/scene/model_import.cpp
+  src/scene/json_reader.cpp
+  src/scene/bounds.cpp
+  src/scene/scene_file.cpp
+  src/scene/scene_source.cpp
   src/render/variant.cpp
   src/render/gpu_mesh.cpp
   src/render/draw_constants.cpp
   src/render/renderer.cpp
+  src/render/frame_images.cpp
   src/render/offscreen_target.cpp
   src/image/png_io.cpp
 )
 target_include_directories(lambert_core PUBLIC src)
 target_link_libraries(lambert_core
   PUBLIC Vulkan::Vulkan glm::glm lambert_shaders
-  PRIVATE PNG::PNG)
+  PRIVATE PNG::PNG nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader)
 target_compile_definitions(lambert_core PUBLIC
   GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
 lambert_set_warnings(lambert_core)
 
+# ---- shaderc: GLSL -> SPIR-V at run time (glslang), SPIR-V validation (SPIRV-Tools) and layout
+# checks against the C++ structs; for `lambert check-shaders` and shader reload. A library of its
+# own so that lambert_core stays free of glslang. glslang::SPIRV links SPIRV-Tools-opt by name.
+find_package(glslang CONFIG REQUIRED)
+find_package(SPIRV-Tools CONFIG REQUIRED)
+find_package(SPIRV-Tools-opt CONFIG REQUIRED)
+add_library(lambert_shaderc STATIC
+  src/shaderc/glsl_compiler.cpp
+  src/shaderc/spirv_check.cpp
+  src/shaderc/layout_check.cpp
+)
+target_link_libraries(lambert_shaderc
+  PUBLIC lambert_core
+  PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits SPIRV-Tools-static)
+lambert_set_warnings(lambert_shaderc)
+
 add_executable(lambert
   src/app/main.cpp
   src/app/cmd_render.cpp
+  src/app/cmd_check_shaders.cpp
   src/app/size_option.cpp
 )
-target_link_libraries(lambert PRIVATE lambert_core CLI11::CLI11)
+target_link_libraries(lambert PRIVATE lambert_core lambert_shaderc CLI11::CLI11)
 lambert_set_warnings(lambert)
 
 if(LAMBERT_TESTS)

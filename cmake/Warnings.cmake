@@ -3,6 +3,7 @@ function(lambert_set_warnings target)
   target_compile_options(${target} PRIVATE
     -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
     -Wno-missing-field-initializers  # Vk structs: `T info{sType}` zero-fills the rest
+    -Wno-restrict  # GCC 12 false positive on std::string concatenation (GCC bug 105651)
     -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Wnull-dereference)
   if(LAMBERT_WERROR)
     target_compile_options(${target} PRIVATE -Werror)

@@ -24,9 +24,17 @@ lambert_set_warnings(lambert_test_support)
 # ---- CPU tests ----
 lambert_add_gtest(test_model_stack cpu test_model_stack.cpp)
 lambert_add_gtest(test_normal_matrix cpu test_normal_matrix.cpp)
+lambert_add_gtest(test_stability cpu test_stability.cpp)
 lambert_add_gtest(test_cli cpu test_cli.cpp)
+lambert_add_gtest(test_check_shaders cpu test_check_shaders.cpp)
+target_link_libraries(test_check_shaders PRIVATE lambert_shaderc)
+lambert_add_gtest(test_import cpu test_import.cpp)
+lambert_add_gtest(test_scene_file cpu test_scene_file.cpp)
+lambert_add_gtest(test_variant_choice cpu test_variant_choice.cpp)
+lambert_add_gtest(test_procedural cpu test_procedural.cpp)
 
 # ---- GPU tests (lavapipe, validation layer on, zero messages required) ----
 lambert_add_gtest(test_lighting gpu test_lighting.cpp)
 lambert_add_gtest(test_ellipsoid gpu test_ellipsoid.cpp)
 lambert_add_gtest(test_default_scene gpu test_default_scene.cpp)
+lambert_add_gtest(test_variants gpu test_variants.cpp)

@@ -13,7 +13,7 @@
 #include "image/png_io.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
-#include "scene/default_scene.hpp"
+#include "scene/scene_source.hpp"
 #include "vk/context.hpp"
 
 namespace lambert {
@@ -27,6 +27,7 @@ struct RenderArgs {
     std::string device;
     bool explain = false;
     bool validation = false;
+    bool flat_normals = false;
 };
 
 int run_render(const RenderArgs& args) {
@@ -43,16 +44,10 @@ int run_render(const RenderArgs& args) {
             return kExitUsage;
         }
     }
-    Scene scene;
-    if (args.scene == "default") {
-        scene = make_default_scene();
-    } else if (args.scene == "clear") {  // background only: the clear + readback + PNG floor
-        scene = make_default_scene();
-        scene.draws.clear();
-    } else {
-        std::fprintf(stderr, "lambert: %s: unknown scene (built in: 'default', 'clear')\n", args.scene.c_str());
-        return kExitInput;
-    }
+    SceneFileOptions scene_options;
+    scene_options.aspect = extent->aspect();
+    scene_options.import.obj_flat_normals = args.flat_normals;
+    const Scene scene = load_scene(args.scene, scene_options);
 
     vk::ContextOptions options;
     options.validation = args.validation;
@@ -78,10 +73,11 @@ int run_render(const RenderArgs& args) {
 Action add_render_command(CLI::App& app) {
     auto args = std::make_shared<RenderArgs>();
     CLI::App* cmd = app.add_subcommand("render", "Render one frame headless and write it as a PNG");
-    cmd->add_option("scene", args->scene, "Scene to render: 'default' (built in) or 'clear' (background only, a benchmark floor)")->capture_default_str();
+    cmd->add_option("scene", args->scene, "Scene: 'default' or 'clear' (built in), a scene file (.json) or a model (.gltf, .glb, .obj)")->capture_default_str();
     cmd->add_option("-o,--output", args->output, "Output PNG path (written atomically)")->capture_default_str();
     cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     cmd->add_option("--variant", args->variant, "Force a pipeline variant: ambient, rigid or full");
+    cmd->add_flag("--flat-normals", args->flat_normals, "OBJ files without normals get flat normals (default: smooth)");
     cmd->add_flag("--explain", args->explain, "Print the device and the pipeline variant chosen, and why");
     cmd->add_flag("--validation", args->validation, "Enable the Khronos validation layer; any message fails the run");
     cmd->add_option("--device", args->device, "Use the first device whose name contains this text");

@@ -11,5 +11,6 @@ namespace lambert {
 using Action = std::function<int()>;  // returns an ExitCode
 
 Action add_render_command(CLI::App& app);
+Action add_check_shaders_command(CLI::App& app);
 
 }  // namespace lambert

@@ -11,6 +11,7 @@ enum ExitCode : int {
     kExitOutput = 4,     // the output file cannot be written
     kExitNoDevice = 5,   // no Vulkan driver, no suitable device, missing validation layer
     kExitVulkan = 6,     // a Vulkan call failed while rendering
+    kExitShader = 7,     // check-shaders: a shader failed to compile, validate or match the C++ layout
 };
 
 }  // namespace lambert

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     CLI::App app{"lambert: the classic ambient + diffuse lighting model on Vulkan (headless on lavapipe)"};
     app.require_subcommand(1);
     const Action render = add_render_command(app);
+    const Action check_shaders = add_check_shaders_command(app);
 
     try {
         app.parse(argc, argv);
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
 
     try {
         if (app.got_subcommand("render")) return render();
+        if (app.got_subcommand("check-shaders")) return check_shaders();
         return kExitUsage;
     } catch (const InputError& e) {
         std::fprintf(stderr, "lambert: %s\n", e.what());

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -76,11 +77,17 @@ NormalMatrix normal_matrix(const glm::dmat3& a_in) {
     const double det_scaled = glm::dot(a[0], cof[0]);  // a0 . (a1 x a2)
     out.det = std::ldexp(det_scaled, 3 * e);
     out.cls = classify(a, det_scaled, e);
-    out.mirrored = det_scaled < 0.0;
+    // For a singular A the sign of det is rounding noise: keep the cofactor's own orientation
+    // (the limit from positive scales) and do not flip the front face.
+    out.mirrored = out.cls != TransformClass::Singular && det_scaled < 0.0;
 
+    // With A's largest entry in [0.5, 1), a rank <= 1 matrix leaves only rounding noise in
+    // cof(A) (products of two entries, ~1e-16); rescaling that noise to 1 would invent a normal.
     const double cmax = max_abs_entry(cof);
-    if (!(cmax > 0.0)) {  // rank <= 1: no plane is left, so no normal
+    if (!(cmax > 64.0 * std::numeric_limits<double>::epsilon())) {  // rank <= 1: no plane is left
         out.matrix = glm::dmat3(0.0);
+        out.cls = TransformClass::Singular;
+        out.mirrored = false;
         return out;
     }
     out.matrix = cof * ((out.mirrored ? -1.0 : 1.0) / cmax);

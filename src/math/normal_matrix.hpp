@@ -27,7 +27,7 @@ struct NormalMatrix {
     glm::dmat3 matrix{1.0};  // sign(det) * cof(A), largest |entry| = 1; zero when rank(A) <= 1
     double det = 1.0;        // det(A), computed from the prescaled A and scaled back
     TransformClass cls = TransformClass::Rigid;
-    bool mirrored = false;   // det(A) < 0: the caller must flip the front face
+    bool mirrored = false;   // det(A) < 0 (never for Singular): the caller must flip the front face
 };
 
 // Relative tolerance used to call a transform Rigid/Uniform (A^T A vs s^2 I, per entry).

@@ -57,10 +57,38 @@ Renderer::Renderer(const vk::Context& ctx, TargetFormat format, uint32_t frame_s
 
 Renderer::~Renderer() = default;
 
-void Renderer::set_scene(const Scene& scene, std::optional<Variant> force) {
-    if (scene.lighting.lights.size() > LAMBERT_MAX_LIGHTS)
-        throw std::invalid_argument("scene '" + scene.name + "' has " + std::to_string(scene.lighting.lights.size()) +
+namespace {
+
+void check_light_count(const Lighting& lighting, const std::string& scene_name) {
+    if (lighting.lights.size() > LAMBERT_MAX_LIGHTS)
+        throw std::invalid_argument("scene '" + scene_name + "' has " + std::to_string(lighting.lights.size()) +
                                     " lights; lambert supports at most " + std::to_string(LAMBERT_MAX_LIGHTS));
+}
+
+}  // namespace
+
+void Renderer::set_lighting(const Lighting& lighting) {
+    check_light_count(lighting, "(lighting)");
+    lighting_ = lighting;
+}
+
+void Renderer::set_spirv_overrides(std::map<std::string, std::vector<uint32_t>> overrides) {
+    std::swap(overrides_, overrides);
+    try {
+        create_pipeline();
+    } catch (...) {
+        std::swap(overrides_, overrides);
+        throw;
+    }
+}
+
+std::span<const uint32_t> Renderer::spirv(const char* name) const {
+    const auto it = overrides_.find(name);
+    return it != overrides_.end() ? std::span<const uint32_t>(it->second) : embedded_spirv(name);
+}
+
+void Renderer::set_scene(const Scene& scene, std::optional<Variant> force) {
+    check_light_count(scene.lighting, scene.name);
     for (const Draw& d : scene.draws)
         if (d.mesh >= scene.meshes.size())
             throw std::invalid_argument("scene '" + scene.name + "': a draw refers to mesh " + std::to_string(d.mesh) +
@@ -92,21 +120,23 @@ void Renderer::create_pipeline() {
     li.pSetLayouts = &set_layout;
     li.pushConstantRangeCount = 1;
     li.pPushConstantRanges = &range;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    VK_CHECK(vkCreatePipelineLayout(dev, &li, nullptr, &layout));
-    pipeline_.reset();
-    layout_ = vk::UniquePipelineLayout(dev, layout);
+    VkPipelineLayout raw_layout = VK_NULL_HANDLE;
+    VK_CHECK(vkCreatePipelineLayout(dev, &li, nullptr, &raw_layout));
+    vk::UniquePipelineLayout layout(dev, raw_layout);
 
     vk::GraphicsPipelineDesc desc;
-    desc.vertex_spirv = embedded_spirv(v.vertex_shader);
-    desc.fragment_spirv = embedded_spirv(v.fragment_shader);
+    desc.vertex_spirv = spirv(v.vertex_shader);
+    desc.fragment_spirv = spirv(v.fragment_shader);
     desc.streams.push_back({LAMBERT_ATTR_POSITION, VK_FORMAT_R32G32B32_SFLOAT, sizeof(glm::vec3)});
     if (v.normals) desc.streams.push_back({LAMBERT_ATTR_NORMAL, VK_FORMAT_R32G32B32_SFLOAT, sizeof(glm::vec3)});
-    desc.layout = layout;
+    desc.layout = layout.get();
     desc.color_format = format_.color;
     desc.depth_format = format_.depth;
     desc.samples = format_.samples;
-    pipeline_ = vk::create_graphics_pipeline(dev, desc);
+    vk::UniquePipeline pipeline = vk::create_graphics_pipeline(dev, desc);
+    // Replace only once both exist: a failure above leaves the previous pipeline working.
+    pipeline_ = std::move(pipeline);
+    layout_ = std::move(layout);
 }
 
 void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, const Attachments& target) {

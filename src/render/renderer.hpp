@@ -4,8 +4,11 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
+#include <string>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -42,11 +45,22 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
+    // set_scene and set_spirv_overrides replace GPU objects: no frame may be in flight.
     // Prepares `scene` for drawing: derives the variant (or takes `force`), uploads the mesh
     // streams it needs and builds its pipeline. The Scene is not referenced afterwards.
     // Throws std::invalid_argument for a scene the renderer cannot draw (e.g. > 8 lights).
     void set_scene(const Scene& scene, std::optional<Variant> force = std::nullopt);
     const VariantChoice& variant() const { return choice_; }
+
+    // Replaces the lighting of the current scene (the viewer's toggles and light moves).
+    // Throws std::invalid_argument for more than LAMBERT_MAX_LIGHTS lights.
+    void set_lighting(const Lighting& lighting);
+    const Lighting& lighting() const { return lighting_; }
+
+    // SPIR-V to use instead of the embedded shaders, by variant shader name (e.g. "full_vert"),
+    // for run-time reload. Rebuilds the pipeline; on failure the previous pipeline and
+    // overrides stay in place and the error propagates.
+    void set_spirv_overrides(std::map<std::string, std::vector<uint32_t>> overrides);
     const glm::dvec3& background() const { return background_; }
 
     // Records clear + all draws into `cmd` (between vkCmdBeginRendering/EndRendering it makes
@@ -56,6 +70,7 @@ public:
 
 private:
     void create_pipeline();
+    std::span<const uint32_t> spirv(const char* name) const;
 
     const vk::Context& ctx_;
     TargetFormat format_;
@@ -67,6 +82,7 @@ private:
     VariantChoice choice_{Variant::Full, ""};
     vk::UniquePipelineLayout layout_;
     vk::UniquePipeline pipeline_;
+    std::map<std::string, std::vector<uint32_t>> overrides_;
     std::vector<std::unique_ptr<GpuMesh>> meshes_;
     DrawList draws_;
     Lighting lighting_;

@@ -62,4 +62,75 @@ Mesh make_quad() {
     return m;
 }
 
+Mesh make_plane() {
+    Mesh m;
+    m.name = "plane";
+    m.positions = {{-1, 0, 1}, {1, 0, 1}, {1, 0, -1}, {-1, 0, -1}};
+    m.normals.assign(4, glm::vec3(0, 1, 0));
+    m.indices = {0, 1, 2, 0, 2, 3};
+    return m;
+}
+
+Mesh make_cylinder(uint32_t segments) {
+    if (segments < 3) throw std::invalid_argument("cylinder needs segments >= 3");
+    Mesh m;
+    m.name = "cylinder";
+    const double pi = std::numbers::pi;
+    // Side: two rings of vertices with radial normals.
+    for (uint32_t s = 0; s <= segments; ++s) {
+        const double phi = 2.0 * pi * s / segments;
+        const glm::vec3 n(float(std::sin(phi)), 0.0f, float(std::cos(phi)));
+        m.positions.push_back(n + glm::vec3(0, 1, 0));
+        m.normals.push_back(n);
+        m.positions.push_back(n - glm::vec3(0, 1, 0));
+        m.normals.push_back(n);
+    }
+    for (uint32_t s = 0; s < segments; ++s) {
+        const uint32_t top = 2 * s, bottom = top + 1, next_top = top + 2, next_bottom = top + 3;
+        m.indices.insert(m.indices.end(), {top, bottom, next_bottom, top, next_bottom, next_top});
+    }
+    // Caps: a centre vertex and a ring each, flat normals.
+    for (const float y : {1.0f, -1.0f}) {
+        const auto centre = static_cast<uint32_t>(m.positions.size());
+        m.positions.emplace_back(0.0f, y, 0.0f);
+        m.normals.emplace_back(0.0f, y, 0.0f);
+        for (uint32_t s = 0; s <= segments; ++s) {
+            const double phi = 2.0 * pi * s / segments;
+            m.positions.emplace_back(float(std::sin(phi)), y, float(std::cos(phi)));
+            m.normals.emplace_back(0.0f, y, 0.0f);
+        }
+        for (uint32_t s = 0; s < segments; ++s) {
+            const uint32_t a = centre + 1 + s, b = a + 1;
+            if (y > 0) m.indices.insert(m.indices.end(), {centre, a, b});  // CCW seen from +Y
+            else m.indices.insert(m.indices.end(), {centre, b, a});
+        }
+    }
+    return m;
+}
+
+Mesh make_torus(double major, double minor, uint32_t segments, uint32_t rings) {
+    if (segments < 3 || rings < 3) throw std::invalid_argument("torus needs segments >= 3 and rings >= 3");
+    if (!(minor > 0.0) || !(major > minor)) throw std::invalid_argument("torus needs 0 < minor < major");
+    Mesh m;
+    m.name = "torus";
+    const double pi = std::numbers::pi;
+    for (uint32_t s = 0; s <= segments; ++s) {
+        const double phi = 2.0 * pi * s / segments;  // around the Y axis
+        const glm::dvec3 radial(std::sin(phi), 0.0, std::cos(phi));
+        for (uint32_t r = 0; r <= rings; ++r) {
+            const double theta = 2.0 * pi * r / rings;  // around the tube, 0 = outermost
+            const glm::dvec3 n = std::cos(theta) * radial + std::sin(theta) * glm::dvec3(0.0, 1.0, 0.0);
+            m.positions.emplace_back(major * radial + minor * n);
+            m.normals.emplace_back(n);
+        }
+    }
+    const uint32_t row = rings + 1;
+    for (uint32_t s = 0; s < segments; ++s)
+        for (uint32_t r = 0; r < rings; ++r) {
+            const uint32_t a = s * row + r, b = a + row, c = b + 1, d = a + 1;
+            m.indices.insert(m.indices.end(), {a, b, c, a, c, d});
+        }
+    return m;
+}
+
 }  // namespace lambert

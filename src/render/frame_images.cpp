@@ -1,0 +1,115 @@
+#include "render/frame_images.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "vk/check.hpp"
+#include "vk/context.hpp"
+
+namespace lambert {
+namespace {
+
+void check_extent(const vk::Context& ctx, Extent e) {
+    const VkPhysicalDeviceLimits& lim = ctx.properties().limits;
+    const uint32_t max_w = std::min(lim.maxImageDimension2D, lim.maxFramebufferWidth);
+    const uint32_t max_h = std::min(lim.maxImageDimension2D, lim.maxFramebufferHeight);
+    if (e.width == 0 || e.height == 0 || e.width > max_w || e.height > max_h)
+        throw std::invalid_argument("image size " + std::to_string(e.width) + "x" + std::to_string(e.height) +
+                                    " is outside 1x1.." + std::to_string(max_w) + "x" + std::to_string(max_h) +
+                                    " (limit of " + ctx.properties().deviceName + ")");
+}
+
+void check_format(const vk::Context& ctx, VkFormat format, VkFormatFeatureFlags need, const char* what) {
+    VkFormatProperties p;
+    vkGetPhysicalDeviceFormatProperties(ctx.physical_device(), format, &p);
+    if ((p.optimalTilingFeatures & need) != need)
+        throw vk::NoDeviceError(std::string("the device cannot use the ") + what + " format lambert needs");
+}
+
+}  // namespace
+
+void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkPipelineStageFlags2 src_stage,
+                   VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access,
+                   VkImageLayout from, VkImageLayout to) {
+    VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+    b.srcStageMask = src_stage;
+    b.srcAccessMask = src_access;
+    b.dstStageMask = dst_stage;
+    b.dstAccessMask = dst_access;
+    b.oldLayout = from;
+    b.newLayout = to;
+    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.image = image;
+    b.subresourceRange = {aspect, 0, 1, 0, 1};
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.imageMemoryBarrierCount = 1;
+    dep.pImageMemoryBarriers = &b;
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+FrameImages::FrameImages(const vk::Context& ctx, Extent extent) : ctx_(ctx), extent_(extent) {
+    check_extent(ctx, extent);
+    check_format(ctx, kFormat.color,
+                 VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT | VK_FORMAT_FEATURE_BLIT_SRC_BIT,
+                 "colour");
+    check_format(ctx, kFormat.depth, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT, "depth");
+    const VkExtent2D e{extent.width, extent.height};
+    color_ = vk::Image(ctx, {kFormat.color, e, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                             VK_IMAGE_ASPECT_COLOR_BIT, kFormat.samples});
+    depth_ = vk::Image(ctx, {kFormat.depth, e, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT,
+                             kFormat.samples});
+}
+
+void FrameImages::record_render(VkCommandBuffer cmd, Renderer& renderer, uint32_t slot, const Camera& camera) {
+    // Old contents are discarded (cleared on load). The source scopes cover the previous frame's
+    // use of the same images (copy/blit out of colour, depth tests), which fences already
+    // ordered; stating them keeps the layout transitions hazard-free for synchronization
+    // validation too.
+    image_barrier(cmd, color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT,
+                  0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                  VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+    image_barrier(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, 0,
+                  VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                  VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+
+    renderer.record(cmd, slot, camera, {color_.view(), depth_.view(), {extent_.width, extent_.height}});
+
+    image_barrier(cmd, color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT,
+                  VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+}
+
+void FrameImages::record_readback(VkCommandBuffer cmd) {
+    if (!readback_.handle())
+        readback_ = vk::Buffer(ctx_, VkDeviceSize(4) * extent_.width * extent_.height, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                               vk::HostAccess::Read);
+    VkBufferImageCopy region{};
+    region.bufferRowLength = 0;  // tightly packed: row pitch = 4 * width
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {extent_.width, extent_.height, 1};
+    vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.handle(), 1, &region);
+
+    VkBufferMemoryBarrier2 host{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
+    host.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+    host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+    host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+    host.srcQueueFamilyIndex = host.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    host.buffer = readback_.handle();
+    host.size = VK_WHOLE_SIZE;
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.bufferMemoryBarrierCount = 1;
+    dep.pBufferMemoryBarriers = &host;
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+ImageView8 FrameImages::pixels() const {
+    if (!readback_.handle()) throw std::logic_error("FrameImages::pixels before any readback");
+    readback_.invalidate();
+    return {static_cast<const uint8_t*>(readback_.mapped()), extent_.width, extent_.height, 4 * std::size_t(extent_.width)};
+}
+
+}  // namespace lambert

@@ -1,0 +1,51 @@
+// FrameImages: the images one frame renders into — colour R8G8B8A8_UNORM and depth D32 — and a
+// host-visible buffer to read the colour back. Shared by every target: the headless
+// OffscreenTarget reads them back, the viewer blits them to the swapchain (and reads them back
+// for screenshots), so both show the same pixels from the same recording code.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include "image/image.hpp"
+#include "math/camera.hpp"
+#include "render/renderer.hpp"
+#include "vk/memory.hpp"
+
+namespace lambert {
+
+namespace vk { class Context; }
+
+class FrameImages {
+public:
+    static constexpr TargetFormat kFormat{VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_D32_SFLOAT, VK_SAMPLE_COUNT_1_BIT};
+
+    // Throws std::invalid_argument for a zero size or one above the device's limits.
+    FrameImages(const vk::Context& ctx, Extent extent);
+
+    // Records the frame: attachments to their layouts (old contents discarded), the renderer's
+    // draws, then the colour image to TRANSFER_SRC_OPTIMAL for record_readback / blits.
+    void record_render(VkCommandBuffer cmd, Renderer& renderer, uint32_t slot, const Camera& camera);
+    // After record_render in the same command buffer: copy the colour image to the host buffer
+    // and make it visible to host reads.
+    void record_readback(VkCommandBuffer cmd);
+    // After the fence of a submission that included record_readback: the pixels, valid until
+    // the next readback is submitted.
+    ImageView8 pixels() const;
+
+    VkImage color_image() const { return color_.handle(); }
+    Extent extent() const { return extent_; }
+
+private:
+    const vk::Context& ctx_;
+    Extent extent_;
+    vk::Image color_;
+    vk::Image depth_;
+    vk::Buffer readback_;  // created on the first record_readback
+};
+
+// Image layout transition with a synchronization2 barrier on the whole colour or depth image.
+void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkPipelineStageFlags2 src_stage,
+                   VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access,
+                   VkImageLayout from, VkImageLayout to);
+
+}  // namespace lambert

@@ -1,0 +1,510 @@
+// glTF import. tinygltf parses the JSON and loads the buffers; everything it does not check
+// (accessor and buffer view bounds, index ranges, finite values, the node graph) is checked here
+// before any byte is read, so a malformed file ends in an InputError, never in a bad read.
+//
+// Debian ships tinygltf as a compiled library (libtinygltf, built with stb_image), so this file
+// only includes the declarations, with the same configuration macros as that build; textures
+// are ignored by installing an image loader that accepts every image without decoding it.
+#include "scene/gltf_import.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wconversion"
+#pragma GCC diagnostic ignored "-Wshadow"
+#pragma GCC diagnostic ignored "-Wold-style-cast"
+#pragma GCC diagnostic ignored "-Wpedantic"
+#include <tiny_gltf.h>
+#pragma GCC diagnostic pop
+
+#include "scene/input_error.hpp"
+#include "scene/mesh_tools.hpp"
+#include "scene/model_import.hpp"
+
+namespace lambert {
+
+namespace {
+
+constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{1} << 31;  // tinygltf takes 32-bit sizes
+constexpr int kMaxNodeDepth = 1000;                // deeper hierarchies are refused (no recursion blow-up)
+constexpr std::size_t kMaxUnbackedElements = std::size_t{1} << 24;  // accessor without bufferView
+
+// ---- tinygltf callbacks ----
+
+bool ignore_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+    return true;  // textures play no part in the lighting model
+}
+bool fs_exists(const std::string& path, void*) {
+    std::error_code ec;
+    return std::filesystem::is_regular_file(path, ec);
+}
+std::string fs_expand(const std::string& path, void*) { return path; }  // no shell-style expansion
+bool fs_read(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+    try {
+        const std::string bytes = read_model_file(path, kMaxFileBytes);
+        out->assign(bytes.begin(), bytes.end());
+        return true;
+    } catch (const InputError& e) {
+        if (err) *err += std::string(e.what()) + "\n";
+        return false;
+    }
+}
+bool fs_write(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+    if (err) *err += "writing is disabled\n";
+    return false;
+}
+
+// tinygltf's messages end in newlines and may hold several lines: make them one line.
+std::string one_line(std::string s) {
+    while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
+    for (std::size_t at; (at = s.find('\n')) != std::string::npos;) s.replace(at, 1, "; ");
+    return s.empty() ? "tinygltf reported an unspecified error" : s;
+}
+
+uint32_t read_u32(const std::string& b, std::size_t at) {
+    uint32_t v;
+    std::memcpy(&v, b.data() + at, 4);  // GLB is little-endian, like every target of this project
+    return v;
+}
+
+// The GLB container, checked more strictly than tinygltf does (it ignores the 8-byte BIN chunk
+// header in its bounds check): header, JSON chunk first, every chunk inside the file.
+void check_glb(const std::string& b, const std::string& file) {
+    if (b.size() < 20) throw InputError(file + ": GLB file is truncated (" + std::to_string(b.size()) + " bytes)");
+    const uint32_t version = read_u32(b, 4), length = read_u32(b, 8);
+    if (version != 2) throw InputError(file + ": GLB version " + std::to_string(version) + " is not supported (glTF 2.0 only)");
+    if (length != b.size())
+        throw InputError(file + ": GLB header length is " + std::to_string(length) + " bytes but the file has " +
+                         std::to_string(b.size()));
+    std::size_t at = 12;
+    for (int chunk = 0; at < length; ++chunk) {
+        if (length - at < 8) throw InputError(file + ": GLB chunk " + std::to_string(chunk) + " header is truncated");
+        const uint32_t size = read_u32(b, at), type = read_u32(b, at + 4);
+        if (size > length - at - 8)
+            throw InputError(file + ": GLB chunk " + std::to_string(chunk) + " length " + std::to_string(size) +
+                             " runs past the end of the file");
+        if (chunk == 0 && (type != 0x4E4F534Au || size == 0))
+            throw InputError(file + ": GLB first chunk is not a non-empty JSON chunk");
+        at += 8 + std::size_t{size};
+    }
+}
+
+// ---- the reader ----
+
+class GltfReader {
+public:
+    GltfReader(const std::string& file, const tinygltf::Model& model, ModelStack& stack, Scene& out,
+               std::optional<glm::dvec3> color)
+        : file_(file), m_(model), stack_(stack), out_(out), color_(color) {}
+
+    void run();
+
+private:
+    [[noreturn]] void fail(const std::string& what) const { throw InputError(file_ + ": " + what); }
+
+    std::vector<double> read_accessor(int index, const std::string& role, int type);
+    const unsigned char* view_bytes(int view, std::size_t offset, std::size_t count, std::size_t elem,
+                                    std::size_t& stride, const std::string& ctx) const;
+    // Index into out_.meshes of the converted primitive (built once, shared by every node that
+    // uses the mesh); nullopt when the primitive has no non-degenerate triangle.
+    std::optional<uint32_t> primitive_mesh(int mesh, std::size_t prim);
+    Draw primitive_draw(const tinygltf::Primitive& prim) const;
+    void check_graph(std::vector<int>& roots);
+    void apply_transform(const tinygltf::Node& node, int index);
+    void add_light(const tinygltf::Node& node, int index);
+    void visit(int node, int depth);
+
+    const std::string& file_;
+    const tinygltf::Model& m_;
+    ModelStack& stack_;
+    Scene& out_;
+    std::optional<glm::dvec3> color_;
+    // (POSITION, NORMAL, indices accessors, mode) -> out_.meshes index, or -1 (no triangles).
+    // Primitives that differ only in material, in one glTF mesh or several, share one Mesh.
+    std::map<std::array<int, 4>, int64_t> geometry_;
+};
+
+// Push on construction, pop on destruction: keeps the ModelStack balanced through throws.
+class StackFrame {
+public:
+    explicit StackFrame(ModelStack& s) : s_(s) { s_.push(); }
+    ~StackFrame() { s_.pop(); }
+    StackFrame(const StackFrame&) = delete;
+    StackFrame& operator=(const StackFrame&) = delete;
+
+private:
+    ModelStack& s_;
+};
+
+bool fits(std::size_t offset, std::size_t length, std::size_t size) { return offset <= size && length <= size - offset; }
+
+// Start of `count` elements of `elem` bytes at `offset` in buffer view `view`, all inside the
+// view and the view inside its buffer. `stride` in: 0 = use the view's byteStride (or packed).
+const unsigned char* GltfReader::view_bytes(int view, std::size_t offset, std::size_t count, std::size_t elem,
+                                            std::size_t& stride, const std::string& ctx) const {
+    if (view < 0 || static_cast<std::size_t>(view) >= m_.bufferViews.size())
+        fail(ctx + ": bufferView " + std::to_string(view) + " does not exist");
+    const tinygltf::BufferView& bv = m_.bufferViews[static_cast<std::size_t>(view)];
+    const std::string vctx = ctx + ": bufferView " + std::to_string(view);
+    if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= m_.buffers.size())
+        fail(vctx + ": buffer " + std::to_string(bv.buffer) + " does not exist");
+    const std::vector<unsigned char>& data = m_.buffers[static_cast<std::size_t>(bv.buffer)].data;
+    if (!fits(bv.byteOffset, bv.byteLength, data.size()))
+        fail(vctx + ": byteOffset " + std::to_string(bv.byteOffset) + " + byteLength " + std::to_string(bv.byteLength) +
+             " exceeds the " + std::to_string(data.size()) + " bytes of buffer " + std::to_string(bv.buffer));
+    if (stride == 0) stride = bv.byteStride == 0 ? elem : bv.byteStride;
+    if (stride < elem) fail(vctx + ": byteStride " + std::to_string(stride) + " is smaller than an element (" + std::to_string(elem) + " bytes)");
+    if (count > 0) {
+        // count was capped by the caller, so (count - 1) * stride cannot overflow.
+        const std::size_t span = (count - 1) * stride + elem;
+        if (!fits(offset, span, bv.byteLength))
+            fail(ctx + ": byteOffset " + std::to_string(offset) + " + " + std::to_string(count) + " elements (" +
+                 std::to_string(span) + " bytes) exceeds the byteLength " + std::to_string(bv.byteLength) +
+                 " of bufferView " + std::to_string(view));
+    }
+    return data.data() + bv.byteOffset + offset;
+}
+
+// One component of type `ct` at p, as a double (normalized integers mapped to [0, 1]/[-1, 1]).
+double component(const unsigned char* p, int ct, bool normalized) {
+    switch (ct) {
+        case TINYGLTF_COMPONENT_TYPE_BYTE: { int8_t v; std::memcpy(&v, p, 1); return normalized ? std::max(v / 127.0, -1.0) : v; }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: { uint8_t v; std::memcpy(&v, p, 1); return normalized ? v / 255.0 : v; }
+        case TINYGLTF_COMPONENT_TYPE_SHORT: { int16_t v; std::memcpy(&v, p, 2); return normalized ? std::max(v / 32767.0, -1.0) : v; }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t v; std::memcpy(&v, p, 2); return normalized ? v / 65535.0 : v; }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { uint32_t v; std::memcpy(&v, p, 4); return v; }
+        default: { float v; std::memcpy(&v, p, 4); return v; }  // FLOAT (the only other type let through)
+    }
+}
+
+std::size_t component_size(int ct) {
+    switch (ct) {
+        case TINYGLTF_COMPONENT_TYPE_BYTE: case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+        case TINYGLTF_COMPONENT_TYPE_SHORT: case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
+        default: return 0;  // INT and DOUBLE are not glTF 2.0 accessor types
+    }
+}
+
+// Accessor `index` read for `role` (e.g. "POSITION"), which needs element type `type` (VEC3 or
+// SCALAR): count * components values with the sparse substitution applied, all finite.
+std::vector<double> GltfReader::read_accessor(int index, const std::string& role, int type) {
+    const std::string ctx = "accessor " + std::to_string(index) + " (" + role + ")";
+    if (index < 0 || static_cast<std::size_t>(index) >= m_.accessors.size()) fail(ctx + " does not exist");
+    const tinygltf::Accessor& a = m_.accessors[static_cast<std::size_t>(index)];
+    const std::size_t csize = component_size(a.componentType);
+    if (csize == 0) fail(ctx + ": componentType " + std::to_string(a.componentType) + " is not valid");
+    if (a.type != type)
+        fail(ctx + ": type must be " + (type == TINYGLTF_TYPE_SCALAR ? "SCALAR" : "VEC3") + ", got code " + std::to_string(a.type));
+    if (a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT || a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
+        fail(ctx + ": normalized is not allowed for this componentType");
+    const std::size_t ncomp = static_cast<std::size_t>(tinygltf::GetNumComponentsInType(static_cast<uint32_t>(type)));
+    const std::size_t elem = csize * ncomp;
+    // A buffer-backed count is bounded by the buffer below; an unbacked one (zeros + sparse) by this cap.
+    if (a.count > (a.bufferView < 0 ? kMaxUnbackedElements : std::size_t{std::numeric_limits<uint32_t>::max()}))
+        fail(ctx + ": count " + std::to_string(a.count) + " is too large");
+
+    std::vector<double> values(a.count * ncomp, 0.0);  // spec: no bufferView means zeros
+    if (a.bufferView >= 0) {
+        std::size_t stride = 0;
+        const unsigned char* p = view_bytes(a.bufferView, a.byteOffset, a.count, elem, stride, ctx);
+        for (std::size_t i = 0; i < a.count; ++i)
+            for (std::size_t c = 0; c < ncomp; ++c) values[i * ncomp + c] = component(p + i * stride + c * csize, a.componentType, a.normalized);
+    }
+    if (a.sparse.isSparse) {  // tinygltf parses sparse accessors but does not apply them
+        const auto& s = a.sparse;
+        const std::string sctx = ctx + ": sparse";
+        if (s.count < 1 || static_cast<std::size_t>(s.count) > a.count)
+            fail(sctx + " count " + std::to_string(s.count) + " is not in 1.." + std::to_string(a.count));
+        const int ict = s.indices.componentType;
+        if (ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT && ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+            fail(sctx + " indices componentType " + std::to_string(ict) + " is not an unsigned integer type");
+        if (s.indices.byteOffset < 0 || s.values.byteOffset < 0) fail(sctx + " byteOffset is negative");
+        const std::size_t n = static_cast<std::size_t>(s.count), isize = component_size(ict);
+        std::size_t istride = isize, vstride = elem;  // sparse data is tightly packed
+        const unsigned char* ip = view_bytes(s.indices.bufferView, static_cast<std::size_t>(s.indices.byteOffset), n, isize, istride, sctx + " indices");
+        const unsigned char* vp = view_bytes(s.values.bufferView, static_cast<std::size_t>(s.values.byteOffset), n, elem, vstride, sctx + " values");
+        for (std::size_t k = 0; k < n; ++k) {
+            const double target = component(ip + k * isize, ict, false);
+            if (!(target < static_cast<double>(a.count)))
+                fail(sctx + " index " + std::to_string(k) + " is " + std::to_string(static_cast<uint64_t>(target)) +
+                     ", out of range for count " + std::to_string(a.count));
+            const std::size_t t = static_cast<std::size_t>(target);
+            for (std::size_t c = 0; c < ncomp; ++c) values[t * ncomp + c] = component(vp + k * elem + c * csize, a.componentType, a.normalized);
+        }
+    }
+    for (std::size_t i = 0; i < values.size(); ++i)
+        if (!std::isfinite(values[i]) || std::abs(values[i]) > std::numeric_limits<float>::max())
+            fail(ctx + ": element " + std::to_string(i / ncomp) + " component " + std::to_string(i % ncomp) + " is not finite");
+    return values;
+}
+
+const char* mode_name(int mode) {
+    switch (mode) {
+        case TINYGLTF_MODE_POINTS: return "POINTS";
+        case TINYGLTF_MODE_LINE: return "LINES";
+        case TINYGLTF_MODE_LINE_LOOP: return "LINE_LOOP";
+        case TINYGLTF_MODE_LINE_STRIP: return "LINE_STRIP";
+        default: return nullptr;
+    }
+}
+
+std::optional<uint32_t> GltfReader::primitive_mesh(int mesh_index, std::size_t p) {
+    const tinygltf::Mesh& gm = m_.meshes[static_cast<std::size_t>(mesh_index)];
+    const tinygltf::Primitive& prim = gm.primitives[p];
+    const std::string ctx = "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(p);
+    if (const char* name = mode_name(prim.mode))
+        fail(ctx + ": primitive mode " + name + " is not supported: lambert draws triangles only");
+    if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != TINYGLTF_MODE_TRIANGLE_STRIP && prim.mode != TINYGLTF_MODE_TRIANGLE_FAN)
+        fail(ctx + ": primitive mode " + std::to_string(prim.mode) + " is not a glTF mode");
+    const auto pos = prim.attributes.find("POSITION");
+    if (pos == prim.attributes.end()) fail(ctx + ": has no POSITION attribute");
+    const auto nrm = prim.attributes.find("NORMAL");
+    const std::array<int, 4> key = {pos->second, nrm == prim.attributes.end() ? -1 : nrm->second, prim.indices, prim.mode};
+    if (const auto hit = geometry_.find(key); hit != geometry_.end())
+        return hit->second < 0 ? std::nullopt : std::optional<uint32_t>(static_cast<uint32_t>(hit->second));
+
+    Mesh mesh;
+    mesh.name = gm.name.empty() ? "mesh " + std::to_string(mesh_index) : gm.name;
+    if (gm.primitives.size() > 1) mesh.name += " #" + std::to_string(p);
+    const std::vector<double> xyz = read_accessor(pos->second, "POSITION of " + ctx, TINYGLTF_TYPE_VEC3);
+    for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) mesh.positions.emplace_back(xyz[i], xyz[i + 1], xyz[i + 2]);
+
+    std::vector<uint32_t> order;  // vertex order before mode conversion
+    if (prim.indices >= 0) {
+        const int ct = prim.indices < static_cast<int>(m_.accessors.size()) ? m_.accessors[static_cast<std::size_t>(prim.indices)].componentType : 0;
+        if (ct != 0 && ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT && ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+            fail(ctx + ": indices accessor " + std::to_string(prim.indices) + " componentType " + std::to_string(ct) + " is not UNSIGNED_BYTE/SHORT/INT");
+        for (const double v : read_accessor(prim.indices, "indices of " + ctx, TINYGLTF_TYPE_SCALAR)) order.push_back(static_cast<uint32_t>(v));
+    } else {
+        order.reserve(mesh.positions.size());
+        for (std::size_t i = 0; i < mesh.positions.size(); ++i) order.push_back(static_cast<uint32_t>(i));
+    }
+    if (prim.mode == TINYGLTF_MODE_TRIANGLES) {
+        if (order.size() % 3 != 0) fail(ctx + ": TRIANGLES with " + std::to_string(order.size()) + " vertices, not a multiple of 3");
+        mesh.indices = std::move(order);
+    } else {
+        mesh.indices = prim.mode == TINYGLTF_MODE_TRIANGLE_STRIP ? strip_to_list(order) : fan_to_list(order);
+    }
+    if (nrm != prim.attributes.end()) {
+        const std::vector<double> n = read_accessor(nrm->second, "NORMAL of " + ctx, TINYGLTF_TYPE_VEC3);
+        if (n.size() != xyz.size())
+            fail(ctx + ": NORMAL has " + std::to_string(n.size() / 3) + " elements, POSITION " + std::to_string(xyz.size() / 3));
+        for (std::size_t i = 0; i + 2 < n.size(); i += 3) mesh.normals.emplace_back(n[i], n[i + 1], n[i + 2]);
+    }
+    validate_mesh(mesh, file_ + ": " + ctx);  // index range, normals non-zero (before any indexing)
+    drop_degenerate(mesh.indices);
+    if (mesh.normals.empty()) make_flat(mesh);  // the spec's rule for missing normals
+    if (mesh.indices.empty()) {
+        geometry_[key] = -1;
+        return std::nullopt;
+    }
+    const auto id = static_cast<uint32_t>(out_.meshes.size());
+    geometry_[key] = id;
+    out_.meshes.push_back(std::move(mesh));
+    return id;
+}
+
+Draw GltfReader::primitive_draw(const tinygltf::Primitive& prim) const {
+    Draw d;
+    if (prim.material >= 0) {
+        if (static_cast<std::size_t>(prim.material) >= m_.materials.size()) fail("material " + std::to_string(prim.material) + " does not exist");
+        const tinygltf::Material& mat = m_.materials[static_cast<std::size_t>(prim.material)];
+        const std::vector<double>& f = mat.pbrMetallicRoughness.baseColorFactor;
+        if (f.size() != 4) fail("material " + std::to_string(prim.material) + ": baseColorFactor must have 4 numbers");
+        for (int c = 0; c < 3; ++c) {
+            if (!std::isfinite(f[static_cast<std::size_t>(c)])) fail("material " + std::to_string(prim.material) + ": baseColorFactor is not finite");
+            d.color[c] = std::clamp(f[static_cast<std::size_t>(c)], 0.0, 1.0);
+        }
+        d.double_sided = mat.doubleSided;
+    }
+    if (color_) d.color = *color_;
+    return d;
+}
+
+// Every node has at most one parent and the parent links have no cycle; fills `roots` with the
+// default scene's nodes (or, without scenes, every node that has no parent).
+void GltfReader::check_graph(std::vector<int>& roots) {
+    const std::size_t n = m_.nodes.size();
+    std::vector<int> parent(n, -1);
+    for (std::size_t i = 0; i < n; ++i)
+        for (const int c : m_.nodes[i].children) {
+            if (c < 0 || static_cast<std::size_t>(c) >= n) fail("node " + std::to_string(i) + ": child " + std::to_string(c) + " does not exist");
+            if (parent[static_cast<std::size_t>(c)] != -1)
+                fail("node " + std::to_string(c) + " has more than one parent (nodes " + std::to_string(parent[static_cast<std::size_t>(c)]) +
+                     " and " + std::to_string(i) + "); the node hierarchy must be a tree");
+            parent[static_cast<std::size_t>(c)] = static_cast<int>(i);
+        }
+    // Follow each parent chain; meeting a node of the chain being walked means a cycle. O(n).
+    std::vector<uint8_t> state(n, 0);  // 0 unseen, 1 on the current chain, 2 known acyclic
+    for (std::size_t start = 0; start < n; ++start) {
+        int v = static_cast<int>(start);
+        while (v != -1 && state[static_cast<std::size_t>(v)] == 0) {
+            state[static_cast<std::size_t>(v)] = 1;
+            v = parent[static_cast<std::size_t>(v)];
+        }
+        if (v != -1 && state[static_cast<std::size_t>(v)] == 1) fail("node " + std::to_string(v) + " is its own ancestor (a cycle in the node hierarchy)");
+        for (v = static_cast<int>(start); v != -1 && state[static_cast<std::size_t>(v)] == 1; v = parent[static_cast<std::size_t>(v)])
+            state[static_cast<std::size_t>(v)] = 2;
+    }
+    roots.clear();
+    if (m_.scenes.empty()) {
+        for (std::size_t i = 0; i < n; ++i)
+            if (parent[i] == -1) roots.push_back(static_cast<int>(i));
+        return;
+    }
+    const int s = m_.defaultScene < 0 ? 0 : m_.defaultScene;
+    if (static_cast<std::size_t>(s) >= m_.scenes.size()) fail("default scene " + std::to_string(s) + " does not exist");
+    std::vector<bool> listed(n, false);
+    for (const int r : m_.scenes[static_cast<std::size_t>(s)].nodes) {
+        const std::string ctx = "scene " + std::to_string(s) + ": node " + std::to_string(r);
+        if (r < 0 || static_cast<std::size_t>(r) >= n) fail(ctx + " does not exist");
+        if (parent[static_cast<std::size_t>(r)] != -1) fail(ctx + " is not a root (its parent is node " + std::to_string(parent[static_cast<std::size_t>(r)]) + ")");
+        if (listed[static_cast<std::size_t>(r)]) fail(ctx + " is listed twice");
+        listed[static_cast<std::size_t>(r)] = true;
+        roots.push_back(r);
+    }
+}
+
+bool all_finite(const std::vector<double>& v) {
+    for (const double x : v)
+        if (!std::isfinite(x)) return false;
+    return true;
+}
+
+// The node's local transform, post-multiplied onto the stack: matrix, or T * R * S.
+void GltfReader::apply_transform(const tinygltf::Node& node, int index) {
+    const std::string ctx = "node " + std::to_string(index);
+    if (!all_finite(node.matrix) || !all_finite(node.translation) || !all_finite(node.rotation) || !all_finite(node.scale))
+        fail(ctx + ": transform is not finite");
+    if (!node.matrix.empty()) {
+        if (node.matrix.size() != 16) fail(ctx + ": matrix must have 16 numbers");
+        stack_.multiply(glm::make_mat4(node.matrix.data()));  // column-major, like glm
+        return;
+    }
+    if (!node.translation.empty()) {
+        if (node.translation.size() != 3) fail(ctx + ": translation must have 3 numbers");
+        stack_.translate(glm::make_vec3(node.translation.data()));
+    }
+    if (!node.rotation.empty()) {
+        if (node.rotation.size() != 4) fail(ctx + ": rotation must have 4 numbers");
+        const auto& r = node.rotation;  // glTF order x, y, z, w
+        glm::dquat q(r[3], r[0], r[1], r[2]);
+        const double len = glm::length(q);
+        if (!(len > 1e-12)) fail(ctx + ": rotation quaternion is zero");
+        stack_.multiply(glm::mat4_cast(q / len));
+    }
+    if (!node.scale.empty()) {
+        if (node.scale.size() != 3) fail(ctx + ": scale must have 3 numbers");
+        stack_.scale(glm::make_vec3(node.scale.data()));
+    }
+}
+
+// KHR_lights_punctual: a directional light shines along the node's -Z, so the direction towards
+// it is the node's +Z axis in world space.
+void GltfReader::add_light(const tinygltf::Node& node, int index) {
+    const auto ext = node.extensions.find("KHR_lights_punctual");
+    if (ext == node.extensions.end() || !ext->second.IsObject() || !ext->second.Has("light")) return;
+    const std::string ctx = "node " + std::to_string(index) + ": KHR_lights_punctual light";
+    const tinygltf::Value& v = ext->second.Get("light");
+    if (!v.IsInt() || v.GetNumberAsInt() < 0 || static_cast<std::size_t>(v.GetNumberAsInt()) >= m_.lights.size())
+        fail(ctx + " does not refer to an existing light");
+    const tinygltf::Light& l = m_.lights[static_cast<std::size_t>(v.GetNumberAsInt())];
+    if (l.type != "directional") return;  // point and spot lights have no place in the model
+    glm::dvec3 rgb(1.0);
+    if (!l.color.empty()) {
+        if (l.color.size() != 3) fail(ctx + ": color must have 3 numbers");
+        rgb = glm::make_vec3(l.color.data());
+    }
+    const glm::dvec3 dir(stack_.top() * glm::dvec4(0.0, 0.0, 1.0, 0.0));
+    const double len = glm::length(dir);
+    if (!(len > 1e-300) || !std::isfinite(len)) fail(ctx + ": the node transform gives it no direction");
+    DirectionalLight light;
+    light.direction = dir / len;
+    light.diffuse = rgb * l.intensity;
+    if (!std::isfinite(light.diffuse.x + light.diffuse.y + light.diffuse.z)) fail(ctx + ": color * intensity is not finite");
+    out_.lighting.lights.push_back(light);
+}
+
+void GltfReader::visit(int index, int depth) {
+    if (depth > kMaxNodeDepth) fail("node hierarchy is deeper than " + std::to_string(kMaxNodeDepth) + " levels");
+    const tinygltf::Node& node = m_.nodes[static_cast<std::size_t>(index)];
+    StackFrame frame(stack_);
+    apply_transform(node, index);
+    add_light(node, index);
+    if (node.mesh >= 0) {
+        if (static_cast<std::size_t>(node.mesh) >= m_.meshes.size())
+            fail("node " + std::to_string(index) + ": mesh " + std::to_string(node.mesh) + " does not exist");
+        const tinygltf::Mesh& mesh = m_.meshes[static_cast<std::size_t>(node.mesh)];
+        if (mesh.primitives.empty()) fail("mesh " + std::to_string(node.mesh) + " has no primitives (or they are not an array)");
+        for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+            const std::optional<uint32_t> id = primitive_mesh(node.mesh, p);
+            if (!id) continue;  // no triangles to draw
+            Draw d = primitive_draw(mesh.primitives[p]);
+            d.mesh = *id;
+            d.model = stack_.top();
+            out_.draws.push_back(d);
+        }
+    }
+    for (const int c : node.children) visit(c, depth + 1);
+}
+
+// Required extensions that the import handles or that only concern what it ignores (textures,
+// material models beyond the base colour). Any other required extension changes the geometry
+// (e.g. Draco or meshopt compression) and is refused.
+bool extension_ok(const std::string& name) {
+    static const char* const known[] = {"KHR_lights_punctual", "KHR_mesh_quantization", "KHR_texture_transform",
+                                        "KHR_texture_basisu", "EXT_texture_webp"};
+    for (const char* k : known)
+        if (name == k) return true;
+    return name.rfind("KHR_materials_", 0) == 0;
+}
+
+void GltfReader::run() {
+    for (const std::string& ext : m_.extensionsRequired)
+        if (!extension_ok(ext)) fail("requires the glTF extension " + ext + ", which lambert does not support");
+    // Refuse point and line primitives anywhere in the file (one policy for the whole file).
+    for (std::size_t i = 0; i < m_.meshes.size(); ++i)
+        for (std::size_t p = 0; p < m_.meshes[i].primitives.size(); ++p)
+            if (const char* name = mode_name(m_.meshes[i].primitives[p].mode))
+                fail("mesh " + std::to_string(i) + " primitive " + std::to_string(p) + ": primitive mode " + name +
+                     " is not supported: lambert draws triangles only");
+    std::vector<int> roots;
+    check_graph(roots);
+    for (const int r : roots) visit(r, 0);
+    if (out_.draws.empty()) fail("nothing to draw: the scene has no node with a triangle mesh");
+}
+
+}  // namespace
+
+void import_gltf(const std::filesystem::path& path, ModelStack& stack, Scene& out, std::optional<glm::dvec3> color) {
+    const std::string file = path.string();
+    const std::string bytes = read_model_file(path, kMaxFileBytes);
+    const bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
+    if (binary) check_glb(bytes, file);
+
+    tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(&ignore_image, nullptr);
+    loader.SetFsCallbacks(tinygltf::FsCallbacks{&fs_exists, &fs_expand, &fs_read, &fs_write, nullptr});
+    tinygltf::Model model;
+    std::string err, warn;  // warnings (e.g. a missing texture image) do not stop the import
+    const std::string base = path.parent_path().string();
+    const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+    const auto size = static_cast<unsigned int>(bytes.size());
+    const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, size, base)
+                           : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), size, base);
+    if (!ok) throw InputError(file + ": " + one_line(err));
+    GltfReader(file, model, stack, out, color).run();
+}
+
+}  // namespace lambert

@@ -1,0 +1,51 @@
+// Model importers: glTF 2.0 (.gltf, .glb) and Wavefront OBJ (.obj), appending to a Scene.
+//
+// Policies (see the implementation files for details):
+//  - Only triangles are drawn. A glTF primitive in POINTS/LINES/LINE_LOOP/LINE_STRIP mode makes
+//    the whole file an InputError (lambert draws triangles only); OBJ `l` and `p` elements are
+//    skipped, and a file with no faces at all is an InputError ("no faces").
+//  - A file that yields nothing to draw is an InputError.
+//  - Textures, UVs, vertex colours, skins (bind pose is drawn), morph targets, cameras and
+//    point/spot lights are ignored without error. A glTF extensionsRequired entry that would
+//    change the geometry (Draco, meshopt, ...) is an InputError.
+//  - Colour: glTF baseColorFactor (rgb, clamped to [0, 1]) or OBJ Kd; a primitive or face
+//    without a material gets the default Draw{}.color. doubleSided only comes from glTF.
+//  - OBJ: a missing or unreadable .mtl is not an error; the affected faces get the default
+//    colour. There is no warning channel, so this is silent.
+//  - glTF node graphs must be trees: cycles, nodes with two parents and hierarchies deeper than
+//    1000 levels are InputErrors.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <glm/vec3.hpp>
+
+#include "math/model_stack.hpp"
+#include "scene/scene.hpp"
+
+namespace lambert {
+
+struct ImportOptions {
+    bool obj_flat_normals = false;  // OBJ without normals: smooth (default) or flat
+};
+
+// Loads a .gltf/.glb (tinygltf) or .obj (tinyobjloader) file, chosen by extension
+// (case-insensitive). Appends the file's meshes to scene.meshes and one Draw per mesh primitive
+// instance to scene.draws, with model = stack.top() * (the file's node transforms), walking the
+// file's node hierarchy with the given ModelStack push/pop (the stack is left as it was).
+// `color` (if set) overrides the file's colours. glTF KHR_lights_punctual directional lights are
+// appended to scene.lighting.lights (direction = unit vector towards the light in world space,
+// the node's +Z axis; diffuse = color * intensity).
+// Throws InputError naming the file and the reason (and field/line where known) for anything
+// unusable; on a throw, `scene` and `stack` are unchanged (strong guarantee).
+void import_model(const std::filesystem::path& path, ModelStack& stack, Scene& scene,
+                  std::optional<glm::dvec3> color, const ImportOptions& options);
+
+// The whole content of a model file. Throws InputError("<path>: ...") when it is not a readable
+// regular file or is larger than max_bytes. Shared by the importers.
+std::string read_model_file(const std::filesystem::path& path, std::uintmax_t max_bytes);
+
+}  // namespace lambert

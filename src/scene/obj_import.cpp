@@ -1,0 +1,308 @@
+// OBJ import. tinyobjloader parses the text (with triangulation off, so every polygon arrives
+// whole); this file checks every index, triangulates by ear clipping and computes normals.
+#include "scene/obj_import.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wconversion"
+#pragma GCC diagnostic ignored "-Wshadow"
+#pragma GCC diagnostic ignored "-Wold-style-cast"
+#include <tiny_obj_loader.h>
+#pragma GCC diagnostic pop
+
+#include "scene/input_error.hpp"
+#include "scene/mesh_tools.hpp"
+#include "scene/model_import.hpp"
+
+namespace lambert {
+
+namespace {
+
+constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{1} << 30;
+
+// Reads `mtllib` files next to the OBJ file. A missing or unreadable one is not an error: the
+// faces that use its materials get the default colour.
+class MtlReader : public tinyobj::MaterialReader {
+public:
+    explicit MtlReader(std::filesystem::path dir) : dir_(std::move(dir)) {}
+    bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
+                    std::map<std::string, int>* names, std::string* warn, std::string* err) override {
+        const std::filesystem::path file = dir_ / name;
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(file, ec)) return false;
+        std::ifstream in(file);
+        if (!in) return false;
+        tinyobj::LoadMtl(names, materials, &in, warn, err);
+        return true;
+    }
+
+private:
+    std::filesystem::path dir_;
+};
+
+// What the importer needs to know about the text besides what tinyobjloader reports.
+struct TextFacts {
+    bool smoothing_groups = false;  // any `s` statement
+    bool lines_or_points = false;   // any `l` or `p` statement
+};
+
+// Rewrites the text for tinyobjloader and checks what it would get silently wrong, with the
+// line number: line ends become \n (tinyobjloader also ends lines at a lone \r); empty trailing
+// face slots ("1//", "1/2/") are dropped, since it reads them as the invalid index 0; `v`/`vn`
+// numbers must be finite (it turns "nan" into 0); a face may have at most 255 vertices (it
+// counts them in a byte).
+TextFacts prepare_text(const std::string& in, std::string& out, const std::string& file) {
+    TextFacts facts;
+    out.clear();
+    out.reserve(in.size() + 1);
+    std::vector<std::string> words;
+    uint32_t line = 0;
+    for (std::size_t at = 0; at < in.size();) {
+        ++line;
+        std::size_t end = in.find_first_of("\r\n", at);
+        if (end == std::string::npos) end = in.size();
+        const std::size_t next = in.compare(end, 2, "\r\n") == 0 ? end + 2 : end + 1;
+        words.clear();
+        for (std::size_t k = at; k < end;) {
+            while (k < end && (in[k] == ' ' || in[k] == '\t')) ++k;
+            const std::size_t w = k;
+            while (k < end && in[k] != ' ' && in[k] != '\t') ++k;
+            if (k > w && in[w] == '#') break;  // a comment runs to the end of the line
+            if (k > w) words.emplace_back(in, w, k - w);
+        }
+        const std::string head = words.empty() ? std::string() : words[0];
+        const auto where = [&] { return file + ": line " + std::to_string(line) + ": "; };
+        if (head == "v" || head == "vn") {
+            for (std::size_t i = 1; i < words.size() && i <= 3; ++i) {
+                char* stop = nullptr;
+                const double x = std::strtod(words[i].c_str(), &stop);
+                if (stop == words[i].c_str()) throw InputError(where() + "'" + words[i] + "' is not a number");
+                if (!std::isfinite(x) || std::abs(x) > std::numeric_limits<float>::max())
+                    throw InputError(where() + "'" + words[i] + "' is not a finite number");
+            }
+        } else if (head == "s") {
+            facts.smoothing_groups = true;
+        } else if (head == "l" || head == "p") {
+            facts.lines_or_points = true;
+        } else if (head == "f") {
+            if (words.size() - 1 > 255)
+                throw InputError(where() + "a face with " + std::to_string(words.size() - 1) +
+                                 " vertices; at most 255 are supported");
+            out += 'f';
+            for (std::size_t i = 1; i < words.size(); ++i) {
+                std::string& w = words[i];
+                while (!w.empty() && w.back() == '/') w.pop_back();
+                out += ' ';
+                out += w;
+            }
+            out += '\n';
+            at = next;
+            continue;
+        }
+        out.append(in, at, end - at);
+        out += '\n';
+        at = next;
+    }
+    return facts;
+}
+
+std::string one_line(std::string s) {
+    while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
+    for (std::size_t at; (at = s.find('\n')) != std::string::npos;) s.replace(at, 1, "; ");
+    return s.empty() ? "tinyobjloader reported an unspecified error" : s;
+}
+
+// One output mesh being filled: one (shape, material) pair.
+struct Bucket {
+    Mesh mesh;
+    int material = -1;
+    std::unordered_map<uint64_t, uint32_t> vertex_of;  // dedup key -> vertex in mesh
+    std::vector<int64_t> smooth_key;                   // per vertex: welded smooth vertex, or -1
+};
+
+class ObjBuilder {
+public:
+    ObjBuilder(const std::string& file, const tinyobj::attrib_t& attrib, const TextFacts& facts, bool flat)
+        : file_(file), a_(attrib), facts_(facts), flat_(flat) {}
+
+    void add_shape(const tinyobj::shape_t& shape, std::vector<Bucket>& out);
+    std::vector<glm::vec3> welded_normals() const { return smooth_normals(weld_pos_, weld_tris_); }
+
+private:
+    [[noreturn]] void fail(const std::string& what) const { throw InputError(file_ + ": " + what); }
+    glm::vec3 position(int v) const {
+        const auto i = static_cast<std::size_t>(v) * 3;
+        return {a_.vertices[i], a_.vertices[i + 1], a_.vertices[i + 2]};
+    }
+    uint32_t emit(Bucket& b, const tinyobj::index_t& idx, uint64_t key, int64_t smooth, const glm::vec3& normal);
+
+    const std::string& file_;
+    const tinyobj::attrib_t& a_;
+    const TextFacts& facts_;
+    bool flat_;
+    std::unordered_map<uint64_t, uint32_t> weld_of_;  // (vertex, smoothing group) -> welded vertex
+    std::vector<glm::vec3> weld_pos_;
+    std::vector<uint32_t> weld_tris_;  // triangles of the smooth faces, in welded vertices
+};
+
+// The bucket's vertex for `key` (new if unseen, or always new with key == 0).
+uint32_t ObjBuilder::emit(Bucket& b, const tinyobj::index_t& idx, uint64_t key, int64_t smooth, const glm::vec3& normal) {
+    if (key != 0)
+        if (const auto it = b.vertex_of.find(key); it != b.vertex_of.end()) return it->second;
+    const auto v = static_cast<uint32_t>(b.mesh.positions.size());
+    b.mesh.positions.push_back(position(idx.vertex_index));
+    b.mesh.normals.push_back(normal);
+    b.smooth_key.push_back(smooth);
+    if (key != 0) b.vertex_of.emplace(key, v);
+    return v;
+}
+
+void ObjBuilder::add_shape(const tinyobj::shape_t& shape, std::vector<Bucket>& out) {
+    const tinyobj::mesh_t& m = shape.mesh;
+    const std::string ctx = "object '" + shape.name + "'";
+    std::size_t total = 0;
+    for (const unsigned char n : m.num_face_vertices) total += n;
+    if (total != m.indices.size() || m.material_ids.size() != m.num_face_vertices.size() ||
+        m.smoothing_group_ids.size() != m.num_face_vertices.size())
+        fail(ctx + ": a face has more than 255 vertices (tinyobjloader's limit)");
+    const auto nv = static_cast<int64_t>(a_.vertices.size() / 3), nn = static_cast<int64_t>(a_.normals.size() / 3);
+    std::map<int, std::size_t> bucket_of;  // material -> index into out (this shape only)
+
+    std::size_t first = 0;
+    for (std::size_t f = 0; f < m.num_face_vertices.size(); first += m.num_face_vertices[f], ++f) {
+        const std::size_t count = m.num_face_vertices[f];
+        if (count < 3) continue;  // tinyobjloader already drops these with a warning
+        const tinyobj::index_t* face = m.indices.data() + first;
+        bool has_normals = true;
+        std::vector<glm::dvec3> polygon;
+        for (std::size_t k = 0; k < count; ++k) {
+            if (face[k].vertex_index < 0 || face[k].vertex_index >= nv)
+                fail(ctx + " face " + std::to_string(f + 1) + ": vertex index " + std::to_string(face[k].vertex_index + 1) + " is out of range (the file has " +
+                     std::to_string(nv) + " vertices)");
+            // A face whose normal references are missing or dangling gets computed normals.
+            has_normals = has_normals && face[k].normal_index >= 0 && face[k].normal_index < nn;
+            polygon.emplace_back(position(face[k].vertex_index));
+        }
+        const int material = m.material_ids[f];
+        auto [slot, added] = bucket_of.try_emplace(material, out.size());
+        if (added) {
+            Bucket b;
+            b.material = material;
+            b.mesh.name = shape.name;
+            out.push_back(std::move(b));
+        }
+        Bucket& b = out[slot->second];
+        // Computed normals: smooth within the face's smoothing group; `s off`/`s 0` faces are flat
+        // when the file uses smoothing groups at all; flat everywhere with the flat option.
+        const unsigned group = facts_.smoothing_groups ? m.smoothing_group_ids[f] : 1u;
+        const bool flat = !has_normals && (flat_ || group == 0);
+        const std::vector<uint32_t> tris = triangulate_polygon(polygon);
+        for (std::size_t t = 0; t < tris.size(); t += 3) {
+            const tinyobj::index_t* c[3] = {&face[tris[t]], &face[tris[t + 1]], &face[tris[t + 2]]};
+            glm::vec3 face_normal(0, 0, 1);
+            if (flat) {
+                const glm::dvec3 n = area_normal(polygon[tris[t]], polygon[tris[t + 1]], polygon[tris[t + 2]]);
+                if (glm::length(n) > 0.0) face_normal = glm::vec3(glm::normalize(n));
+            }
+            uint32_t welded[3] = {0, 0, 0};
+            for (int k = 0; k < 3; ++k) {
+                const tinyobj::index_t& idx = *c[k];
+                const auto v = static_cast<uint64_t>(idx.vertex_index);
+                if (has_normals) {
+                    const auto ni = static_cast<std::size_t>(idx.normal_index) * 3;
+                    const glm::vec3 n(a_.normals[ni], a_.normals[ni + 1], a_.normals[ni + 2]);
+                    // Key: vertex and normal index (+1 so that no key is 0), top bit clear.
+                    b.mesh.indices.push_back(emit(b, idx, ((v << 31) | static_cast<uint64_t>(idx.normal_index)) + 1, -1, n));
+                } else if (flat) {
+                    b.mesh.indices.push_back(emit(b, idx, 0, -1, face_normal));
+                } else {
+                    const uint64_t wkey = (v << 32) | group;
+                    auto [w, fresh] = weld_of_.try_emplace(wkey, static_cast<uint32_t>(weld_pos_.size()));
+                    if (fresh) weld_pos_.push_back(position(idx.vertex_index));
+                    welded[k] = w->second;
+                    b.mesh.indices.push_back(emit(b, idx, (uint64_t{1} << 63) | w->second, w->second, glm::vec3(0, 0, 1)));
+                }
+            }
+            if (!has_normals && !flat) weld_tris_.insert(weld_tris_.end(), welded, welded + 3);
+        }
+    }
+}
+
+}  // namespace
+
+void import_obj(const std::filesystem::path& path, Scene& out, const glm::dmat4& model,
+                std::optional<glm::dvec3> color, bool flat_normals) {
+    const std::string file = path.string();
+    std::string text = read_model_file(path, kMaxFileBytes);
+    if (text.size() >= 2 && ((text[0] == '\xFE' && text[1] == '\xFF') || (text[0] == '\xFF' && text[1] == '\xFE')))
+        throw InputError(file + ": the file is UTF-16 encoded; OBJ files must be ASCII or UTF-8");
+    if (text.find('\0') != std::string::npos)
+        throw InputError(file + ": the file contains NUL bytes; it is not an OBJ text file");
+    if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);  // UTF-8 byte order mark
+    std::string prepared;
+    const TextFacts facts = prepare_text(text, prepared, file);
+    text.clear();
+
+    tinyobj::attrib_t attrib;
+    std::vector<tinyobj::shape_t> shapes;
+    std::vector<tinyobj::material_t> materials;
+    std::string warn, err;
+    std::istringstream in(prepared);
+    MtlReader mtl(path.parent_path());
+    if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, &mtl, /*triangulate=*/false,
+                          /*default_vcols_fallback=*/false))
+        throw InputError(file + ": " + one_line(err));
+
+    // prepare_text checked the numbers already; this guards against parser surprises.
+    for (std::size_t i = 0; i < attrib.vertices.size(); ++i)
+        if (!std::isfinite(attrib.vertices[i]))
+            throw InputError(file + ": vertex " + std::to_string(i / 3 + 1) + " is not finite (NaN or infinity)");
+    for (std::size_t i = 0; i < attrib.normals.size(); ++i)
+        if (!std::isfinite(attrib.normals[i]))
+            throw InputError(file + ": normal " + std::to_string(i / 3 + 1) + " is not finite (NaN or infinity)");
+
+    std::vector<Bucket> buckets;
+    ObjBuilder builder(file, attrib, facts, flat_normals);
+    for (const tinyobj::shape_t& shape : shapes) builder.add_shape(shape, buckets);
+    if (buckets.empty())
+        throw InputError(file + (facts.lines_or_points ? ": no faces (only points or lines; lambert draws triangles only)"
+                                                       : ": no faces"));
+
+    const std::vector<glm::vec3> smooth = builder.welded_normals();
+    for (Bucket& b : buckets) {
+        for (std::size_t v = 0; v < b.mesh.positions.size(); ++v)
+            if (b.smooth_key[v] >= 0) b.mesh.normals[v] = smooth[static_cast<std::size_t>(b.smooth_key[v])];
+        validate_mesh(b.mesh, file + ": object '" + b.mesh.name + "'");
+        drop_degenerate(b.mesh.indices);
+        if (b.mesh.indices.empty()) continue;
+        Draw d;
+        d.model = model;
+        if (b.material >= 0 && static_cast<std::size_t>(b.material) < materials.size()) {
+            const tinyobj::material_t& mat = materials[static_cast<std::size_t>(b.material)];
+            b.mesh.name += (b.mesh.name.empty() ? "" : "/") + mat.name;
+            for (int c = 0; c < 3; ++c) {
+                if (!std::isfinite(mat.diffuse[c])) throw InputError(file + ": material '" + mat.name + "': Kd is not finite");
+                d.color[c] = std::clamp(static_cast<double>(mat.diffuse[c]), 0.0, 1.0);
+            }
+        }
+        if (color) d.color = *color;
+        if (b.mesh.name.empty()) b.mesh.name = path.stem().string();
+        d.mesh = static_cast<uint32_t>(out.meshes.size());
+        out.meshes.push_back(std::move(b.mesh));
+        out.draws.push_back(d);
+    }
+}
+
+}  // namespace lambert

@@ -1,0 +1,29 @@
+// Wavefront OBJ importer, built on tinyobjloader (parsing only: triangulation, index checks and
+// normals are done here).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "scene/scene.hpp"
+
+namespace lambert {
+
+// Appends the OBJ file's faces to `out`: one Mesh and one Draw (with `model`) per (object/group,
+// material) pair, in file order. Polygons of any shape (n-gons, concave) are ear-clipped.
+// Missing normals are computed: smooth (area-weighted, within each smoothing group when the file
+// has `s` statements; `s off`/`s 0` faces flat) or, with flat_normals, flat everywhere. Given
+// `vn` normals are used as they are (normalized); a face with a missing or dangling normal
+// reference gets computed normals instead. Colour: the material's Kd, the default Draw colour
+// without one (a missing .mtl or unknown usemtl is not an error), or `color` when set.
+// Faces with fewer than 3 vertices are dropped; `l` and `p` elements are ignored.
+// Throws InputError("<path>: ...") for anything unusable: parse errors (with the line), UTF-16
+// or binary text, out-of-range vertex indices, NaN/infinite coordinates, faces of more than 255
+// vertices (tinyobjloader's limit), a file with no faces.
+void import_obj(const std::filesystem::path& path, Scene& out, const glm::dmat4& model,
+                std::optional<glm::dvec3> color, bool flat_normals);
+
+}  // namespace lambert

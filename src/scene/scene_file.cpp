@@ -1,0 +1,329 @@
+#include "scene/scene_file.hpp"
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "math/model_stack.hpp"
+#include "render/gpu_interface.hpp"
+#include "scene/bounds.hpp"
+#include "scene/json_reader.hpp"
+#include "scene/procedural.hpp"
+
+namespace lambert {
+namespace {
+
+constexpr std::uintmax_t kMaxSceneBytes = 64u << 20;
+constexpr std::size_t kMaxDepth = 256;          // nesting of nodes and groups
+constexpr uint32_t kMaxSegments = 4096;
+constexpr double kDefaultGrey = 0.8;
+
+struct CachedModel {
+    Scene fragment;                  // the file imported under an identity stack
+    std::optional<uint32_t> base;    // index of its first mesh in the scene, once appended
+};
+
+class Loader {
+public:
+    Loader(const std::filesystem::path& path, const SceneFileOptions& options)
+        : path_(path), file_(path.string()), dir_(path.parent_path()), options_(options) {}
+
+    Scene load();
+
+private:
+    void read_camera(const JsonReader& j, bool& fit, glm::dvec3& fit_direction);
+    void read_lights(const JsonReader& j);
+    void read_materials(const JsonReader& j);
+    void walk(const JsonReader& node, std::optional<glm::dvec3> inherited);
+    void apply_transform(const JsonReader& op);
+    void draw_mesh(const JsonReader& mesh, const JsonReader& node, std::optional<glm::dvec3> color, bool double_sided);
+    uint32_t procedural(const JsonReader& mesh, const std::string& type);
+    void instance_file(const JsonReader& mesh, std::optional<glm::dvec3> color);
+
+    std::filesystem::path path_;
+    std::string file_;
+    std::filesystem::path dir_;
+    SceneFileOptions options_;
+    const nlohmann::json* groups_ = nullptr;
+    Scene scene_;
+    ModelStack stack_;
+    std::map<std::string, glm::dvec3> materials_;
+    std::map<std::string, uint32_t> procedural_cache_;
+    std::map<std::string, CachedModel> file_cache_;
+    std::set<std::string> active_groups_;
+    std::size_t depth_ = 0;
+    bool explicit_near_far_ = false;
+};
+
+Scene Loader::load() {
+    const std::string text = read_model_file(path_, kMaxSceneBytes);
+    nlohmann::json doc;
+    try {
+        doc = nlohmann::json::parse(text);
+    } catch (const nlohmann::json::exception& e) {  // syntax (with line and column) or number overflow
+        throw InputError(file_ + ": not valid JSON: " + e.what());
+    }
+    const JsonReader root(doc, file_);
+    root.allow_keys({"lambert", "name", "camera", "ambient", "background", "lights", "materials", "groups", "nodes"});
+    if (root.has("lambert") && root.at("lambert").integer_in(1, 1) != 1) root.at("lambert").fail("unsupported version");
+    scene_.name = root.has("name") ? root.at("name").string() : path_.stem().string();
+    scene_.lighting.ambient = root.has("ambient") ? root.at("ambient").vec3_in(0.0, 1e6) : glm::dvec3(0.1);
+    scene_.background = root.has("background") ? root.at("background").vec3_in(0.0, 1.0) : glm::dvec3(0.0);
+    scene_.lighting.lights.clear();
+    if (root.has("lights")) read_lights(root.at("lights"));
+    if (root.has("materials")) read_materials(root.at("materials"));
+    if (root.has("groups")) {
+        root.at("groups").require_object();
+        groups_ = &root.at("groups").value();
+    }
+
+    const JsonReader nodes = root.at("nodes");
+    for (std::size_t i = 0; i < nodes.array_size(); ++i) walk(nodes.element(i), std::nullopt);
+    if (scene_.draws.empty()) root.fail("the scene draws nothing (no node has a mesh)");
+    if (scene_.lighting.lights.size() > LAMBERT_MAX_LIGHTS)
+        root.fail("the scene has " + std::to_string(scene_.lighting.lights.size()) + " lights; at most " +
+                  std::to_string(LAMBERT_MAX_LIGHTS) + " are supported");
+
+    bool fit = true;
+    glm::dvec3 fit_direction(0.0, 0.35, 1.0);
+    if (root.has("camera")) read_camera(root.at("camera"), fit, fit_direction);
+    const std::optional<Bounds> bounds = world_bounds(scene_);
+    if (!bounds) root.fail("the scene draws nothing");
+    if (fit) {
+        scene_.camera = fit_camera(*bounds, fit_direction, scene_.camera.up, scene_.camera.fov_y_degrees, options_.aspect);
+    } else if (!explicit_near_far_) {
+        // Near and far planes around the scene as seen from the eye.
+        const double radius = 0.5 * glm::length(bounds->hi - bounds->lo);
+        const double dist = glm::length(bounds->centre() - scene_.camera.eye);
+        scene_.camera.z_far = dist + 1.5 * radius + 1e-6;
+        scene_.camera.z_near = std::max(dist - 1.5 * radius, scene_.camera.z_far * 1e-5);
+    }
+    return std::move(scene_);
+}
+
+void Loader::read_camera(const JsonReader& j, bool& fit, glm::dvec3& fit_direction) {
+    if (j.is_string()) {
+        if (j.string() != "fit") j.fail("must be \"fit\" or an object");
+        return;
+    }
+    j.allow_keys({"fit", "direction", "eye", "target", "up", "fov_y", "near", "far"});
+    Camera& cam = scene_.camera;
+    cam.up = j.vec3_or("up", cam.up);
+    if (glm::length(cam.up) == 0.0) j.at("up").fail("must not be the zero vector");
+    if (j.has("fov_y")) cam.fov_y_degrees = j.at("fov_y").number_in(1.0, 170.0);
+    fit = j.has("fit") ? j.at("fit").boolean() : !j.has("eye");
+    if (fit) {
+        for (const char* k : {"eye", "target", "near", "far"})
+            if (j.has(k)) j.at(k).fail("not used with \"fit\": true");
+        if (j.has("direction")) {
+            fit_direction = j.at("direction").vec3();
+            if (glm::length(fit_direction) == 0.0) j.at("direction").fail("must not be the zero vector");
+        }
+        return;
+    }
+    if (j.has("direction")) j.at("direction").fail("only used with \"fit\": true");
+    cam.eye = j.at("eye").vec3();
+    cam.target = j.at("target").vec3();
+    if (glm::length(cam.target - cam.eye) == 0.0) j.at("target").fail("must differ from eye");
+    if (glm::length(glm::cross(cam.target - cam.eye, cam.up)) == 0.0) j.at("up").fail("must not be parallel to the view direction");
+    if (j.has("near") != j.has("far")) j.fail("give both \"near\" and \"far\", or neither");
+    if (j.has("near")) {
+        cam.z_near = j.at("near").number_in(1e-300, 1e300);
+        cam.z_far = j.at("far").number_in(1e-300, 1e300);
+        if (!(cam.z_far > cam.z_near)) j.at("far").fail("must be greater than near");
+        explicit_near_far_ = true;
+    }
+}
+
+void Loader::read_lights(const JsonReader& j) {
+    for (std::size_t i = 0; i < j.array_size(); ++i) {
+        const JsonReader l = j.element(i);
+        l.allow_keys({"direction", "diffuse"});
+        DirectionalLight light;
+        light.direction = l.at("direction").vec3();
+        if (!(glm::length(light.direction) > 0.0)) l.at("direction").fail("must not be the zero vector");
+        light.diffuse = l.has("diffuse") ? l.at("diffuse").vec3_in(0.0, 1e6) : glm::dvec3(1.0);
+        scene_.lighting.lights.push_back(light);
+    }
+}
+
+void Loader::read_materials(const JsonReader& j) {
+    j.require_object();
+    for (const auto& item : j.value().items()) {
+        const JsonReader m = j.at(item.key());
+        m.allow_keys({"color"});
+        materials_[item.key()] = m.at("color").vec3_in(0.0, 1.0);
+    }
+}
+
+void Loader::walk(const JsonReader& node, std::optional<glm::dvec3> inherited) {
+    node.allow_keys({"name", "transform", "mesh", "material", "color", "double_sided", "children", "group"});
+    if (++depth_ > kMaxDepth) node.fail("nodes nested deeper than " + std::to_string(kMaxDepth));
+    if (node.has("name")) node.at("name").string();
+
+    std::optional<glm::dvec3> color = inherited;
+    if (node.has("material")) {
+        const std::string name = node.at("material").string();
+        const auto it = materials_.find(name);
+        if (it == materials_.end()) node.at("material").fail("no material named \"" + name + "\"");
+        color = it->second;
+    }
+    if (node.has("color")) color = node.at("color").vec3_in(0.0, 1.0);
+    const bool double_sided = node.has("double_sided") && node.at("double_sided").boolean();
+
+    stack_.push();
+    if (node.has("transform")) {
+        const JsonReader ops = node.at("transform");
+        for (std::size_t i = 0; i < ops.array_size(); ++i) apply_transform(ops.element(i));
+    }
+    if (node.has("mesh")) draw_mesh(node.at("mesh"), node, color, double_sided);
+    if (node.has("group")) {
+        const JsonReader g = node.at("group");
+        const std::string name = g.string();
+        if (!groups_ || !groups_->contains(name)) g.fail("no group named \"" + name + "\"");
+        if (!active_groups_.insert(name).second) g.fail("group \"" + name + "\" contains itself (a cycle)");
+        const JsonReader members(groups_->at(name), file_, "groups." + name);
+        for (std::size_t i = 0; i < members.array_size(); ++i) walk(members.element(i), color);
+        active_groups_.erase(name);
+    }
+    if (node.has("children")) {
+        const JsonReader children = node.at("children");
+        for (std::size_t i = 0; i < children.array_size(); ++i) walk(children.element(i), color);
+    }
+    stack_.pop();
+    --depth_;
+}
+
+void Loader::apply_transform(const JsonReader& op) {
+    op.require_object();
+    if (op.value().size() != 1) op.fail("must have exactly one of translate, rotate, scale, matrix");
+    if (op.has("translate")) {
+        stack_.translate(op.at("translate").vec3());
+    } else if (op.has("rotate")) {
+        const JsonReader r = op.at("rotate");
+        r.allow_keys({"angle", "axis"});
+        const glm::dvec3 axis = r.at("axis").vec3();
+        if (!(glm::length(axis) > 0.0)) r.at("axis").fail("must not be the zero vector");
+        stack_.rotate(glm::radians(r.at("angle").number()), axis);
+    } else if (op.has("scale")) {
+        const JsonReader s = op.at("scale");
+        stack_.scale(s.value().is_number() ? glm::dvec3(s.number()) : s.vec3());
+    } else if (op.has("matrix")) {
+        const JsonReader m = op.at("matrix");
+        if (m.array_size() != 16) m.fail("must be an array of 16 numbers (column-major)");
+        glm::dmat4 mat;
+        for (int i = 0; i < 16; ++i) glm::value_ptr(mat)[i] = m.element(std::size_t(i)).number();
+        if (mat[0][3] != 0.0 || mat[1][3] != 0.0 || mat[2][3] != 0.0 || mat[3][3] != 1.0)
+            m.fail("must be affine: its last row must be 0 0 0 1 (entries 3, 7, 11, 15)");
+        stack_.multiply(mat);
+    } else {
+        op.fail("unknown transform \"" + op.value().begin().key() + "\" (allowed: translate, rotate, scale, matrix)");
+    }
+    const glm::dmat4& top = stack_.top();
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!std::isfinite(top[c][r])) op.fail("the composed transform overflows to a non-finite value");
+}
+
+void Loader::draw_mesh(const JsonReader& mesh, const JsonReader& node, std::optional<glm::dvec3> color, bool double_sided) {
+    if (mesh.has("file")) {
+        if (node.has("double_sided")) node.at("double_sided").fail("not used with a file mesh (the file decides)");
+        instance_file(mesh, color);
+        return;
+    }
+    const std::string type = mesh.is_string() ? mesh.string() : mesh.at("type").string();
+    const uint32_t index = procedural(mesh, type);
+    scene_.draws.push_back({index, stack_.top(), color.value_or(glm::dvec3(kDefaultGrey)), double_sided});
+}
+
+uint32_t Loader::procedural(const JsonReader& mesh, const std::string& type) {
+    const bool object = mesh.is_object();
+    auto count = [&](const char* key, uint32_t fallback, uint32_t lo) {
+        return object && mesh.has(key) ? mesh.at(key).integer_in(lo, kMaxSegments) : fallback;
+    };
+    std::string key;
+    Mesh m;
+    if (type == "sphere") {
+        if (object) mesh.allow_keys({"type", "segments", "rings"});
+        const uint32_t seg = count("segments", 64, 3), rings = count("rings", 32, 2);
+        key = "sphere:" + std::to_string(seg) + ":" + std::to_string(rings);
+        if (!procedural_cache_.count(key)) m = make_sphere(seg, rings);
+    } else if (type == "cube" || type == "plane") {
+        if (object) mesh.allow_keys({"type"});
+        key = type;
+        if (!procedural_cache_.count(key)) m = type == "cube" ? make_cube() : make_plane();
+    } else if (type == "cylinder") {
+        if (object) mesh.allow_keys({"type", "segments"});
+        const uint32_t seg = count("segments", 64, 3);
+        key = "cylinder:" + std::to_string(seg);
+        if (!procedural_cache_.count(key)) m = make_cylinder(seg);
+    } else if (type == "torus") {
+        if (object) mesh.allow_keys({"type", "segments", "rings", "major", "minor"});
+        const uint32_t seg = count("segments", 64, 3), rings = count("rings", 32, 3);
+        const double major = object && mesh.has("major") ? mesh.at("major").number_in(1e-30, 1e30) : 1.0;
+        const double minor = object && mesh.has("minor") ? mesh.at("minor").number_in(1e-30, 1e30) : 0.3;
+        if (!(minor < major)) mesh.fail("torus needs minor < major");
+        key = "torus:" + std::to_string(seg) + ":" + std::to_string(rings) + ":" + std::to_string(major) + ":" +
+              std::to_string(minor);
+        if (!procedural_cache_.count(key)) m = make_torus(major, minor, seg, rings);
+    } else {
+        (object ? mesh.at("type") : mesh).fail("unknown mesh type \"" + type +
+                                               "\" (allowed: sphere, cube, plane, cylinder, torus, or {\"file\": ...})");
+    }
+    const auto it = procedural_cache_.find(key);
+    if (it != procedural_cache_.end()) return it->second;
+    scene_.meshes.push_back(std::move(m));
+    const auto index = static_cast<uint32_t>(scene_.meshes.size() - 1);
+    procedural_cache_[key] = index;
+    return index;
+}
+
+void Loader::instance_file(const JsonReader& mesh, std::optional<glm::dvec3> color) {
+    mesh.allow_keys({"file", "flat_normals"});
+    const std::string rel = mesh.at("file").string();
+    if (rel.empty()) mesh.at("file").fail("must not be empty");
+    const std::filesystem::path p = std::filesystem::path(rel).is_absolute() ? std::filesystem::path(rel) : dir_ / rel;
+    ImportOptions import = options_.import;
+    if (mesh.has("flat_normals")) import.obj_flat_normals = mesh.at("flat_normals").boolean();
+    const std::string key = p.lexically_normal().string() + (import.obj_flat_normals ? "#flat" : "#smooth");
+
+    auto it = file_cache_.find(key);
+    if (it == file_cache_.end()) {
+        if (!std::filesystem::exists(p)) mesh.at("file").fail("no such file: " + p.string());
+        CachedModel cached;
+        ModelStack identity;
+        cached.fragment.lighting.lights.clear();
+        import_model(p, identity, cached.fragment, std::nullopt, import);
+        it = file_cache_.emplace(key, std::move(cached)).first;
+    }
+    CachedModel& model = it->second;
+    if (!model.base) {
+        model.base = static_cast<uint32_t>(scene_.meshes.size());
+        for (const Mesh& m : model.fragment.meshes) scene_.meshes.push_back(m);
+    }
+    for (const Draw& d : model.fragment.draws) {
+        Draw copy = d;
+        copy.mesh += *model.base;
+        copy.model = stack_.top() * d.model;
+        if (color) copy.color = *color;
+        scene_.draws.push_back(copy);
+    }
+    const glm::dmat3 a(stack_.top());
+    for (const DirectionalLight& l : model.fragment.lighting.lights) {
+        const glm::dvec3 dir = a * l.direction;
+        if (glm::length(dir) > 0.0) scene_.lighting.lights.push_back({glm::normalize(dir), l.diffuse});
+    }
+}
+
+}  // namespace
+
+Scene load_scene_file(const std::filesystem::path& path, const SceneFileOptions& options) {
+    return Loader(path, options).load();
+}
+
+}  // namespace lambert

@@ -1,0 +1,23 @@
+// Scene files: JSON documents that drive the lecture's ModelStack (format in the README and
+// assets/scenes/). Every node pushes the stack, applies its transform list in order (each entry
+// post-multiplies, so the last entry acts first on the vertices), draws its mesh, visits its
+// children, and pops.
+#pragma once
+
+#include <filesystem>
+
+#include "scene/model_import.hpp"
+#include "scene/scene.hpp"
+
+namespace lambert {
+
+struct SceneFileOptions {
+    ImportOptions import;
+    double aspect = 16.0 / 9.0;  // of the image, for "fit" cameras
+};
+
+// Throws InputError naming the file, the JSON path (or line and column for syntax errors) and
+// the reason for anything unusable, including a scene that draws nothing.
+Scene load_scene_file(const std::filesystem::path& path, const SceneFileOptions& options);
+
+}  // namespace lambert

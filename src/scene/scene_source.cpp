@@ -1,0 +1,53 @@
+#include "scene/scene_source.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+#include "math/model_stack.hpp"
+#include "scene/bounds.hpp"
+#include "scene/default_scene.hpp"
+#include "scene/input_error.hpp"
+
+namespace lambert {
+namespace {
+
+std::string lower_extension(const std::filesystem::path& p) {
+    std::string e = p.extension().string();
+    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return e;
+}
+
+Scene model_scene(const std::filesystem::path& path, const SceneFileOptions& options) {
+    Scene scene;
+    scene.name = path.filename().string();
+    scene.lighting.lights.clear();
+    ModelStack stack;
+    import_model(path, stack, scene, std::nullopt, options.import);
+    scene.lighting.ambient = glm::dvec3(0.15);
+    if (scene.lighting.lights.empty())
+        scene.lighting.lights.push_back({glm::dvec3(-0.4, 0.7, 0.6), glm::dvec3(0.85)});
+    scene.background = {0.05, 0.05, 0.08};
+    const auto bounds = world_bounds(scene);
+    if (!bounds) throw InputError(path.string() + ": nothing to draw");
+    scene.camera = fit_camera(*bounds, {0.3, 0.35, 1.0}, {0.0, 1.0, 0.0}, 40.0, options.aspect);
+    return scene;
+}
+
+}  // namespace
+
+Scene load_scene(const std::string& spec, const SceneFileOptions& options) {
+    if (spec == "default") return make_default_scene();
+    if (spec == "clear") {
+        Scene s = make_default_scene();
+        s.draws.clear();
+        return s;
+    }
+    const std::filesystem::path path(spec);
+    const std::string ext = lower_extension(path);
+    if (ext == ".json") return load_scene_file(path, options);
+    if (ext == ".gltf" || ext == ".glb" || ext == ".obj") return model_scene(path, options);
+    throw InputError(spec + ": not a built-in scene (default, clear), a scene file (.json) or a model (.gltf, .glb, .obj)");
+}
+
+}  // namespace lambert
