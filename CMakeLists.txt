@@ -4,6 +4,7 @@ project(lambert VERSION 0.1.0 LANGUAGES CXX)
 # Options. Defaults build what the README's commands need.
 option(LAMBERT_WERROR   "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(LAMBERT_TESTS    "Build the GoogleTest suites" ON)
+option(LAMBERT_VIEWER   "Build `lambert view` (needs GLFW); OFF gives a headless-only build" ON)
 set(LAMBERT_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
 set(CMAKE_CXX_STANDARD 20)
@@ -101,6 +102,23 @@ add_executable(lambert
 )
 target_link_libraries(lambert PRIVATE lambert_core lambert_shaderc CLI11::CLI11)
 lambert_set_warnings(lambert)
+
+# ---- viewer: the only code that sees GLFW ----
+if(LAMBERT_VIEWER)
+  find_package(glfw3 CONFIG REQUIRED)
+  add_library(lambert_viewer STATIC
+    src/viewer/orbit_camera.cpp
+    src/viewer/shader_reload.cpp
+    src/viewer/swapchain.cpp
+    src/viewer/viewer.cpp
+    src/viewer/window.cpp
+  )
+  target_link_libraries(lambert_viewer PUBLIC lambert_core lambert_shaderc PRIVATE glfw)
+  lambert_set_warnings(lambert_viewer)
+  target_sources(lambert PRIVATE src/app/cmd_view.cpp)
+  target_link_libraries(lambert PRIVATE lambert_viewer)
+  target_compile_definitions(lambert PRIVATE LAMBERT_HAS_VIEWER=1)
+endif()
 
 if(LAMBERT_TESTS)
   enable_testing()

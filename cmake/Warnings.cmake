@@ -4,7 +4,7 @@ function(lambert_set_warnings target)
     -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
     -Wno-missing-field-initializers  # Vk structs: `T info{sType}` zero-fills the rest
     -Wno-restrict  # GCC 12 false positive on std::string concatenation (GCC bug 105651)
-    -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Wnull-dereference)
+    -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)  # -Wnull-dereference: false positives inside libstdc++ with GCC 12 at -O3
   if(LAMBERT_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

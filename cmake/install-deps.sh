@@ -8,7 +8,9 @@ packages=(
   cmake ninja-build g++ pkg-config
   libvulkan-dev glslang-tools glslang-dev spirv-tools
   libglm-dev libpng-dev libcli11-dev nlohmann-json3-dev libtinygltf-dev libtinyobjloader-dev
-  libgtest-dev
+  libgtest-dev libglfw3-dev
+  # viewer tests: a virtual X display
+  xvfb xauth
   # run and test: the lavapipe CPU driver and the Khronos validation layer
   mesa-vulkan-drivers vulkan-validationlayers
 )

@@ -38,3 +38,16 @@ lambert_add_gtest(test_lighting gpu test_lighting.cpp)
 lambert_add_gtest(test_ellipsoid gpu test_ellipsoid.cpp)
 lambert_add_gtest(test_default_scene gpu test_default_scene.cpp)
 lambert_add_gtest(test_variants gpu test_variants.cpp)
+
+# ---- viewer tests: under a virtual X server (xvfb-run picks a free display) ----
+if(LAMBERT_VIEWER)
+  add_executable(test_viewer test_viewer.cpp)
+  target_link_libraries(test_viewer PRIVATE lambert_core GTest::gtest_main)
+  target_compile_definitions(test_viewer PRIVATE LAMBERT_BINARY="$<TARGET_FILE:lambert>"
+    LAMBERT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  lambert_set_warnings(test_viewer)
+  add_dependencies(test_viewer lambert)
+  find_program(XVFB_RUN xvfb-run REQUIRED)
+  add_test(NAME viewer_under_xvfb COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_viewer>)
+  set_tests_properties(viewer_under_xvfb PROPERTIES LABELS gpu TIMEOUT 300)
+endif()

@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     const Action render = add_render_command(app);
     const Action check_shaders = add_check_shaders_command(app);
+#ifdef LAMBERT_HAS_VIEWER
+    const Action view = add_view_command(app);
+#endif
 
     try {
         app.parse(argc, argv);
@@ -33,6 +36,9 @@ int main(int argc, char** argv) {
     try {
         if (app.got_subcommand("render")) return render();
         if (app.got_subcommand("check-shaders")) return check_shaders();
+#ifdef LAMBERT_HAS_VIEWER
+        if (app.got_subcommand("view")) return view();
+#endif
         return kExitUsage;
     } catch (const InputError& e) {
         std::fprintf(stderr, "lambert: %s\n", e.what());

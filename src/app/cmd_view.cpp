@@ -1,0 +1,63 @@
+// `lambert view [SCENE]`: the interactive viewer (built with LAMBERT_VIEWER=ON).
+#include <cstdio>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+#include <lambert/shader_sources.hpp>
+
+#include "app/commands.hpp"
+#include "app/exit_codes.hpp"
+#include "app/size_option.hpp"
+#include "viewer/viewer.hpp"
+
+namespace lambert {
+namespace {
+
+struct ViewArgs {
+    ViewerOptions options;
+    std::string size = "1280x720";
+    std::string variant;
+};
+
+int run_view(ViewArgs& args) {
+    const auto extent = parse_size(args.size);
+    if (!extent) {
+        std::fprintf(stderr, "lambert: --size: '%s' is not WIDTHxHEIGHT with both at least 1\n", args.size.c_str());
+        return kExitUsage;
+    }
+    args.options.size = *extent;
+    if (!args.variant.empty()) {
+        args.options.variant = parse_variant(args.variant);
+        if (!args.options.variant) {
+            std::fprintf(stderr, "lambert: --variant: '%s' is not ambient, rigid or full\n", args.variant.c_str());
+            return kExitUsage;
+        }
+    }
+    return run_viewer(args.options);
+}
+
+}  // namespace
+
+Action add_view_command(CLI::App& app) {
+    auto args = std::make_shared<ViewArgs>();
+    args->options.shader_dir = std::string(shader_source_dir());
+    CLI::App* cmd = app.add_subcommand("view", "Open a window on a scene (orbit, light and reload keys; h prints them)");
+    cmd->add_option("scene", args->options.scene, "Scene: as for render")->capture_default_str();
+    cmd->add_option("--size", args->size, "Window size WIDTHxHEIGHT")->capture_default_str();
+    cmd->add_option("--variant", args->variant, "Force a pipeline variant: ambient, rigid or full");
+    cmd->add_option("--shader-dir", args->options.shader_dir, "GLSL sources recompiled by the reload key")
+        ->capture_default_str();
+    cmd->add_flag("--validation", args->options.validation, "Enable the Khronos validation layer; any message fails the run");
+    cmd->add_option("--device", args->options.device, "Use the first device whose name contains this text");
+    cmd->add_option("--frames", args->options.frames, "Scripted run: exit after this many frames (0: until closed)");
+    cmd->add_option("--screenshot", args->options.screenshot,
+                    "PNG for the s key; in a scripted run, the last frame is saved here");
+    cmd->add_option("--resize-cycles", args->options.resize_cycles,
+                    "Scripted robustness run: this many resize / minimize / restore cycles");
+    cmd->add_option("--reload-after", args->options.reload_after,
+                    "Scripted run: reload the scene and shaders after this many frames");
+    cmd->add_flag("--frame-times", args->options.print_frame_times, "Print the median frame time at exit");
+    return [args] { return run_view(*args); };
+}
+
+}  // namespace lambert

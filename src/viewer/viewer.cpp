@@ -1,0 +1,336 @@
+#include "viewer/viewer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numbers>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "app/exit_codes.hpp"
+#include "image/png_io.hpp"
+#include "render/frame_images.hpp"
+#include "render/renderer.hpp"
+#include "scene/input_error.hpp"
+#include "scene/scene_source.hpp"
+#include "viewer/orbit_camera.hpp"
+#include "viewer/shader_reload.hpp"
+#include "viewer/swapchain.hpp"
+#include "viewer/window.hpp"
+#include "vk/check.hpp"
+#include "vk/context.hpp"
+
+namespace lambert {
+namespace {
+
+constexpr uint32_t kFramesInFlight = 2;
+
+const char* kHelp =
+    "lambert view keys:\n"
+    "  left drag: orbit   middle drag: pan   right drag / wheel: zoom\n"
+    "  a: toggle ambient  d: toggle diffuse  arrows: move the light\n"
+    "  c: reset camera    r: reload scene and shaders   s: screenshot   h: this help   Esc: quit\n";
+
+struct FrameSlot {
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    vk::UniqueFence done;           // signalled when the slot's last submission finished
+    vk::UniqueSemaphore acquired;   // swapchain image available
+    std::unique_ptr<FrameImages> images;
+};
+
+// What the keys change on top of the scene's own lighting.
+struct LightControls {
+    bool ambient = true, diffuse = true;
+    double yaw = 0.0, pitch = 0.0;  // rotation of every light direction, radians
+
+    Lighting apply(const Lighting& base) const {
+        Lighting l = base;
+        if (!ambient) l.ambient = glm::dvec3(0.0);
+        const glm::dmat4 r = glm::rotate(glm::rotate(glm::dmat4(1.0), yaw, {0.0, 1.0, 0.0}), pitch, {1.0, 0.0, 0.0});
+        for (DirectionalLight& d : l.lights) {
+            d.direction = glm::dvec3(r * glm::dvec4(d.direction, 0.0));
+            if (!diffuse) d.diffuse = glm::dvec3(0.0);
+        }
+        return l;
+    }
+};
+
+class Viewer {
+public:
+    explicit Viewer(const ViewerOptions& o);
+    ~Viewer();
+    int run();
+
+private:
+    void recreate_swapchain();
+    bool draw_frame(bool screenshot);
+    void handle(const Input& in, bool& quit, bool& screenshot);
+    void reload();
+    void save_screenshot(const FrameImages& images, const std::filesystem::path& path);
+    vk::ContextOptions context_options() const;
+
+    ViewerOptions options_;
+    Window window_;
+    vk::Context ctx_;
+    Swapchain swapchain_;
+    Renderer renderer_;
+    Scene scene_;
+    OrbitCamera orbit_;
+    LightControls lights_;
+    vk::UniqueCommandPool pool_;
+    FrameSlot slots_[kFramesInFlight];
+    uint64_t frame_ = 0;
+    bool needs_recreate_ = true;
+    uint32_t screenshot_count_ = 0;
+    std::vector<double> frame_ms_;
+};
+
+vk::ContextOptions Viewer::context_options() const {
+    vk::ContextOptions o;
+    o.validation = options_.validation;
+    o.device_name = options_.device;
+    o.instance_extensions = Window::required_instance_extensions();
+    o.device_extensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
+    return o;
+}
+
+Viewer::Viewer(const ViewerOptions& o)
+    : options_(o),
+      window_(o.size.width, o.size.height, "lambert"),
+      ctx_(context_options()),
+      swapchain_(ctx_, window_.create_surface(ctx_.instance())),
+      renderer_(ctx_, FrameImages::kFormat, kFramesInFlight) {
+    SceneFileOptions so;
+    so.aspect = o.size.aspect();
+    scene_ = load_scene(o.scene, so);
+    renderer_.set_scene(scene_, o.variant);
+    orbit_ = OrbitCamera(scene_.camera);
+
+    VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    pi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    pi.queueFamilyIndex = ctx_.queue_family();
+    VkCommandPool pool = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateCommandPool(ctx_.device(), &pi, nullptr, &pool));
+    pool_ = vk::UniqueCommandPool(ctx_.device(), pool);
+    for (FrameSlot& s : slots_) {
+        VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+        ai.commandPool = pool;
+        ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+        ai.commandBufferCount = 1;
+        VK_CHECK(vkAllocateCommandBuffers(ctx_.device(), &ai, &s.cmd));
+        VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+        fi.flags = VK_FENCE_CREATE_SIGNALED_BIT;  // nothing in flight yet
+        VkFence f = VK_NULL_HANDLE;
+        VK_CHECK(vkCreateFence(ctx_.device(), &fi, nullptr, &f));
+        s.done = vk::UniqueFence(ctx_.device(), f);
+        VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+        VkSemaphore sem = VK_NULL_HANDLE;
+        VK_CHECK(vkCreateSemaphore(ctx_.device(), &si, nullptr, &sem));
+        s.acquired = vk::UniqueSemaphore(ctx_.device(), sem);
+    }
+}
+
+Viewer::~Viewer() {
+    // One wait at shutdown: everything the slots, swapchain and renderer own is idle after it.
+    vkDeviceWaitIdle(ctx_.device());
+}
+
+void Viewer::recreate_swapchain() {
+    uint32_t w = 0, h = 0;
+    window_.framebuffer_size(w, h);
+    if (w == 0 || h == 0) return;  // minimized: keep needs_recreate_ set
+    VK_CHECK(vkDeviceWaitIdle(ctx_.device()));
+    swapchain_.recreate(w, h);
+    const VkExtent2D e = swapchain_.extent();
+    for (FrameSlot& s : slots_) s.images = std::make_unique<FrameImages>(ctx_, Extent{e.width, e.height});
+    needs_recreate_ = false;
+}
+
+void Viewer::save_screenshot(const FrameImages& images, const std::filesystem::path& path) {
+    write_png(path, images.pixels());
+    std::printf("lambert: saved %s (%ux%u)\n", path.c_str(), images.extent().width, images.extent().height);
+}
+
+// Records, submits and presents one frame. Returns false when nothing was drawn (swapchain out
+// of date or window minimized); the fence of the slot is reset only when a submit follows.
+bool Viewer::draw_frame(bool screenshot) {
+    FrameSlot& slot = slots_[frame_ % kFramesInFlight];
+    const VkFence done = slot.done.get();
+    VK_CHECK(vkWaitForFences(ctx_.device(), 1, &done, VK_TRUE, UINT64_MAX));
+    const std::optional<uint32_t> image = swapchain_.acquire(slot.acquired.get());
+    if (!image) {
+        needs_recreate_ = true;
+        return false;
+    }
+    VK_CHECK(vkResetFences(ctx_.device(), 1, &done));
+
+    VK_CHECK(vkResetCommandBuffer(slot.cmd, 0));
+    VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    VK_CHECK(vkBeginCommandBuffer(slot.cmd, &bi));
+    renderer_.set_lighting(lights_.apply(scene_.lighting));
+    slot.images->record_render(slot.cmd, renderer_, uint32_t(frame_ % kFramesInFlight), orbit_.camera());
+    if (screenshot) slot.images->record_readback(slot.cmd);
+
+    const VkImage target = swapchain_.image(*image);
+    // The acquire semaphore is waited on at the blit stage: the barrier's source scope chains to it.
+    image_barrier(slot.cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT, 0, VK_PIPELINE_STAGE_2_BLIT_BIT,
+                  VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+    const Extent e = slot.images->extent();
+    VkImageBlit region{};
+    region.srcSubresource = region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.srcOffsets[1] = region.dstOffsets[1] = {int32_t(e.width), int32_t(e.height), 1};
+    // Same size, so this is a copy that also converts RGBA to the swapchain's channel order.
+    vkCmdBlitImage(slot.cmd, slot.images->color_image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target,
+                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region, VK_FILTER_NEAREST);
+    image_barrier(slot.cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_NONE, 0, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
+    VK_CHECK(vkEndCommandBuffer(slot.cmd));
+
+    VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+    wait.semaphore = slot.acquired.get();
+    wait.stageMask = VK_PIPELINE_STAGE_2_BLIT_BIT;
+    VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+    signal.semaphore = swapchain_.ready_semaphore(*image);
+    signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+    VkCommandBufferSubmitInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+    cbi.commandBuffer = slot.cmd;
+    VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+    si.waitSemaphoreInfoCount = 1;
+    si.pWaitSemaphoreInfos = &wait;
+    si.commandBufferInfoCount = 1;
+    si.pCommandBufferInfos = &cbi;
+    si.signalSemaphoreInfoCount = 1;
+    si.pSignalSemaphoreInfos = &signal;
+    VK_CHECK(vkQueueSubmit2(ctx_.queue(), 1, &si, done));
+    if (!swapchain_.present(*image, swapchain_.ready_semaphore(*image))) needs_recreate_ = true;
+
+    if (screenshot) {
+        VK_CHECK(vkWaitForFences(ctx_.device(), 1, &done, VK_TRUE, UINT64_MAX));
+        std::filesystem::path path = options_.screenshot;
+        if (path.empty()) path = "lambert-view-" + std::to_string(++screenshot_count_) + ".png";
+        save_screenshot(*slot.images, path);
+    }
+    ++frame_;
+    return true;
+}
+
+void Viewer::reload() {
+    VK_CHECK(vkDeviceWaitIdle(ctx_.device()));
+    if (options_.scene != "default" && options_.scene != "clear") {
+        try {
+            SceneFileOptions so;
+            so.aspect = swapchain_.extent().width / double(std::max(1u, swapchain_.extent().height));
+            Scene fresh = load_scene(options_.scene, so);
+            renderer_.set_scene(fresh, options_.variant);
+            scene_ = std::move(fresh);
+            std::printf("lambert: reloaded %s\n", options_.scene.c_str());
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "lambert: reload kept the last good scene: %s\n", e.what());
+        }
+    }
+    if (!options_.shader_dir.empty()) reload_shaders(renderer_, options_.shader_dir);
+}
+
+void Viewer::handle(const Input& in, bool& quit, bool& screenshot) {
+    const Extent e{swapchain_.extent().width, swapchain_.extent().height};
+    const double scale = 1.0 / std::max(1u, e.height);
+    if (in.orbit_x != 0 || in.orbit_y != 0) orbit_.orbit(in.orbit_x * scale * 3.0, in.orbit_y * scale * 3.0);
+    if (in.pan_x != 0 || in.pan_y != 0) orbit_.pan(in.pan_x * scale, in.pan_y * scale);
+    if (in.zoom_y != 0) orbit_.zoom(std::exp(in.zoom_y * scale * 2.0));
+    const double step = 5.0 * std::numbers::pi / 180.0;
+    for (Key k : in.keys) switch (k) {
+            case Key::Escape: quit = true; break;
+            case Key::Help: std::fputs(kHelp, stdout); break;
+            case Key::ToggleAmbient: lights_.ambient = !lights_.ambient; break;
+            case Key::ToggleDiffuse: lights_.diffuse = !lights_.diffuse; break;
+            case Key::LightLeft: lights_.yaw -= step; break;
+            case Key::LightRight: lights_.yaw += step; break;
+            case Key::LightUp: lights_.pitch -= step; break;
+            case Key::LightDown: lights_.pitch += step; break;
+            case Key::ResetCamera: orbit_.reset(); break;
+            case Key::Reload: reload(); break;
+            case Key::Screenshot: screenshot = true; break;
+        }
+    if (in.close) quit = true;
+}
+
+int Viewer::run() {
+    using clock = std::chrono::steady_clock;
+    std::fputs(kHelp, stdout);
+    std::fflush(stdout);  // scripts wait for this line: the scene is loaded
+    auto last = clock::now(), last_title = last;
+    uint32_t presented = 0, cycle_step = 0;
+    bool reloaded = false;
+    const bool scripted = options_.frames > 0;
+    for (;;) {
+        bool quit = false, screenshot = false;
+        handle(window_.poll(), quit, screenshot);
+        if (quit) break;
+        if (options_.reload_after != 0 && presented == options_.reload_after && !reloaded) {
+            reload();
+            reloaded = true;
+        }
+        if (window_.take_resized()) needs_recreate_ = true;
+        if (needs_recreate_) {
+            recreate_swapchain();
+            if (needs_recreate_) {  // minimized (0 x 0): render nothing until it comes back
+                if (scripted) window_.restore();
+                window_.wait_while_minimized();
+                continue;
+            }
+        }
+        // Robustness script: resize, minimize and restore while frames are in flight.
+        if (options_.resize_cycles > 0 && cycle_step < 3 * options_.resize_cycles && presented % 2 == 1) {
+            switch (cycle_step % 3) {
+                case 0:
+                    window_.request_size(160 + (cycle_step * 37) % 480, 120 + (cycle_step * 53) % 360);
+                    needs_recreate_ = true;
+                    break;
+                case 1: window_.iconify(); break;
+                case 2: window_.restore(); break;
+            }
+            ++cycle_step;
+        }
+        const bool last_scripted = scripted && presented + 1 >= options_.frames &&
+                                   cycle_step >= 3 * options_.resize_cycles;
+        if (!draw_frame(screenshot || (last_scripted && !options_.screenshot.empty()))) continue;
+        ++presented;
+
+        const auto now = clock::now();
+        frame_ms_.push_back(std::chrono::duration<double, std::milli>(now - last).count());
+        last = now;
+        if (now - last_title > std::chrono::milliseconds(500)) {
+            char title[256];
+            std::snprintf(title, sizeof title, "lambert - %s - %.1f ms", scene_.name.c_str(), frame_ms_.back());
+            window_.set_title(title);
+            last_title = now;
+        }
+        if (last_scripted) break;
+    }
+    VK_CHECK(vkDeviceWaitIdle(ctx_.device()));
+    if (options_.print_frame_times && frame_ms_.size() > 1) {
+        std::vector<double> t(frame_ms_.begin() + 1, frame_ms_.end());  // the first includes start-up
+        std::sort(t.begin(), t.end());
+        std::printf("frames: %zu, median frame time %.2f ms at %ux%u\n", t.size(), t[t.size() / 2],
+                    swapchain_.extent().width, swapchain_.extent().height);
+    }
+    if (ctx_.message_count() != 0) {
+        std::fprintf(stderr, "lambert: %u validation message(s)\n", ctx_.message_count());
+        return kExitVulkan;
+    }
+    return kExitOk;
+}
+
+}  // namespace
+
+int run_viewer(const ViewerOptions& options) {
+    Viewer viewer(options);
+    return viewer.run();
+}
+
+}  // namespace lambert

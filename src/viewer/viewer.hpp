@@ -1,0 +1,36 @@
+// The interactive viewer behind `lambert view`: the same Renderer and FrameImages as headless
+// rendering, presented through a GLFW window.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "math/camera.hpp"
+#include "render/variant.hpp"
+
+namespace lambert {
+
+struct ViewerOptions {
+    std::string scene = "default";   // as for `lambert render`
+    Extent size{1280, 720};
+    bool validation = false;
+    std::string device;
+    std::optional<Variant> variant;
+    std::filesystem::path shader_dir;  // GLSL sources for reload (R)
+    // Scripted runs (tests, screenshots): stop after this many presented frames (0: run until
+    // closed), saving the last frame to `screenshot` when set.
+    uint32_t frames = 0;
+    std::filesystem::path screenshot;
+    // Robustness: during the run, this many resize / minimize / restore cycles.
+    uint32_t resize_cycles = 0;
+    // Scripted reload: act as if the reload key was pressed after this many frames (0: never).
+    uint32_t reload_after = 0;
+    bool print_frame_times = false;   // the median frame time at exit, on stdout
+};
+
+// Returns an ExitCode. Throws like `lambert render` on set-up errors.
+int run_viewer(const ViewerOptions& options);
+
+}  // namespace lambert
