@@ -69,10 +69,11 @@ add_library(lambert_core STATIC
   src/render/frame_images.cpp
   src/render/offscreen_target.cpp
   src/image/png_io.cpp
+  src/image/png_queue.cpp
 )
 target_include_directories(lambert_core PUBLIC src)
 target_link_libraries(lambert_core
-  PUBLIC Vulkan::Vulkan glm::glm lambert_shaders
+  PUBLIC Vulkan::Vulkan glm::glm lambert_shaders Threads::Threads
   PRIVATE PNG::PNG nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader)
 target_compile_definitions(lambert_core PUBLIC
   GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
@@ -99,6 +100,7 @@ add_executable(lambert
   src/app/cmd_render.cpp
   src/app/cmd_check_shaders.cpp
   src/app/size_option.cpp
+  src/app/frame_capture.cpp
 )
 target_link_libraries(lambert PRIVATE lambert_core lambert_shaderc CLI11::CLI11)
 lambert_set_warnings(lambert)

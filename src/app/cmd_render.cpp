@@ -5,10 +5,13 @@
 #include <optional>
 #include <string>
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
+#include "app/frame_capture.hpp"
 #include "app/size_option.hpp"
 #include "image/png_io.hpp"
 #include "render/offscreen_target.hpp"
@@ -28,6 +31,8 @@ struct RenderArgs {
     bool explain = false;
     bool validation = false;
     bool flat_normals = false;
+    uint32_t frames = 1;
+    double turn_degrees = 360.0;
 };
 
 int run_render(const RenderArgs& args) {
@@ -53,14 +58,24 @@ int run_render(const RenderArgs& args) {
     options.validation = args.validation;
     options.device_name = args.device;
     vk::Context ctx(options);
-    Renderer renderer(ctx, OffscreenTarget::kFormat);
+    const bool multi = args.frames > 1;
+    Renderer renderer(ctx, OffscreenTarget::kFormat, multi ? 2 : 1);
     renderer.set_scene(scene, forced);
     if (args.explain)
         std::printf("device: %s\nvariant: %s (%s)\n", ctx.properties().deviceName, info(renderer.variant().variant).name,
                     renderer.variant().reason.c_str());
-    OffscreenTarget target(ctx, *extent);
-    const ImageView8 pixels = target.render(renderer, scene.camera);
-    write_png(args.output, pixels);
+    if (multi) {
+        CaptureOptions capture;
+        capture.frames = args.frames;
+        capture.turn_degrees = args.turn_degrees;
+        capture.progress = ::isatty(STDERR_FILENO) != 0;
+        const CaptureStats stats = capture_frames(ctx, renderer, scene.camera, *extent, args.output, capture);
+        if (args.explain)
+            std::printf("frames: %u in %.3f s (%.1f frames/s)\n", stats.written, stats.seconds, stats.written / stats.seconds);
+    } else {
+        OffscreenTarget target(ctx, *extent);
+        write_png(args.output, target.render(renderer, scene.camera));
+    }
     if (ctx.message_count() != 0) {
         std::fprintf(stderr, "lambert: %u validation message(s)\n", ctx.message_count());
         return kExitVulkan;
@@ -77,6 +92,12 @@ Action add_render_command(CLI::App& app) {
     cmd->add_option("-o,--output", args->output, "Output PNG path (written atomically)")->capture_default_str();
     cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     cmd->add_option("--variant", args->variant, "Force a pipeline variant: ambient, rigid or full");
+    cmd->add_option("--frames", args->frames,
+                    "Write N frames of a camera turntable as numbered PNGs (OUT-0000.png, ...)")
+        ->check(CLI::Range(1u, 1000000u));
+    cmd->add_option("--turn", args->turn_degrees, "Total camera turn over all frames, degrees")
+        ->capture_default_str()
+        ->check(CLI::Range(-1e6, 1e6));
     cmd->add_flag("--flat-normals", args->flat_normals, "OBJ files without normals get flat normals (default: smooth)");
     cmd->add_flag("--explain", args->explain, "Print the device and the pipeline variant chosen, and why");
     cmd->add_flag("--validation", args->validation, "Enable the Khronos validation layer; any message fails the run");

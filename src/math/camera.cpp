@@ -24,6 +24,14 @@ glm::dmat4 camera_relative(const Camera& cam, const glm::dmat4& model) {
     return m;
 }
 
+Camera turntable(const Camera& cam, double angle_radians) {
+    Camera c = cam;
+    if (angle_radians == 0.0) return c;  // exactly the input: frame 0 equals a plain render
+    const glm::dmat4 r = glm::rotate(glm::dmat4(1.0), angle_radians, glm::normalize(cam.up));
+    c.eye = cam.target + glm::dvec3(r * glm::dvec4(cam.eye - cam.target, 0.0));
+    return c;
+}
+
 Ray pixel_ray(const Camera& cam, Extent extent, double px, double py) {
     const double ndc_x = 2.0 * px / extent.width - 1.0;
     const double ndc_y = 2.0 * py / extent.height - 1.0;

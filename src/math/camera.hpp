@@ -36,6 +36,10 @@ glm::dmat4 projection(const Camera& cam, double aspect);
 // T(-eye) * model: the model matrix the GPU receives.
 glm::dmat4 camera_relative(const Camera& cam, const glm::dmat4& model);
 
+// The camera turned about the line through its target along `up` by `angle_radians`
+// (right-handed): a turntable. Eye distance, target, up and lens are unchanged.
+Camera turntable(const Camera& cam, double angle_radians);
+
 struct Ray {
     glm::dvec3 origin;     // world space
     glm::dvec3 direction;  // world space, unit length

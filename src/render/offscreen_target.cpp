@@ -1,47 +1,80 @@
 #include "render/offscreen_target.hpp"
 
+#include <stdexcept>
+
 #include "vk/check.hpp"
 #include "vk/context.hpp"
 
 namespace lambert {
 
-OffscreenTarget::OffscreenTarget(const vk::Context& ctx, Extent extent) : ctx_(ctx), images_(ctx, extent) {
+OffscreenTarget::OffscreenTarget(const vk::Context& ctx, Extent extent, uint32_t slots) : ctx_(ctx) {
+    if (slots == 0) throw std::invalid_argument("OffscreenTarget needs at least one slot");
     VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     pi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
     pi.queueFamilyIndex = ctx.queue_family();
     VkCommandPool pool = VK_NULL_HANDLE;
     VK_CHECK(vkCreateCommandPool(ctx.device(), &pi, nullptr, &pool));
     pool_ = vk::UniqueCommandPool(ctx.device(), pool);
-    VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    ai.commandPool = pool;
-    ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    ai.commandBufferCount = 1;
-    VK_CHECK(vkAllocateCommandBuffers(ctx.device(), &ai, &cmd_));
-    VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    VkFence fence = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateFence(ctx.device(), &fi, nullptr, &fence));
-    fence_ = vk::UniqueFence(ctx.device(), fence);
+
+    slots_.reserve(slots);
+    for (uint32_t i = 0; i < slots; ++i) {
+        Slot& s = slots_.emplace_back(ctx, extent);
+        VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+        ai.commandPool = pool;
+        ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+        ai.commandBufferCount = 1;
+        VK_CHECK(vkAllocateCommandBuffers(ctx.device(), &ai, &s.cmd));
+        VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+        VkFence fence = VK_NULL_HANDLE;
+        VK_CHECK(vkCreateFence(ctx.device(), &fi, nullptr, &fence));
+        s.fence = vk::UniqueFence(ctx.device(), fence);
+    }
 }
 
-ImageView8 OffscreenTarget::render(Renderer& renderer, const Camera& camera) {
-    VK_CHECK(vkResetCommandBuffer(cmd_, 0));
+OffscreenTarget::~OffscreenTarget() {
+    // A frame may still be in flight when an exception unwinds past a submit.
+    for (Slot& s : slots_)
+        if (s.pending) {
+            const VkFence f = s.fence.get();
+            vkWaitForFences(ctx_.device(), 1, &f, VK_TRUE, UINT64_MAX);
+        }
+}
+
+void OffscreenTarget::submit(uint32_t slot, Renderer& renderer, const Camera& camera) {
+    Slot& s = slots_.at(slot);
+    if (s.pending) wait(slot);
+    VK_CHECK(vkResetCommandBuffer(s.cmd, 0));
     VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    VK_CHECK(vkBeginCommandBuffer(cmd_, &bi));
-    images_.record_render(cmd_, renderer, 0, camera);
-    images_.record_readback(cmd_);
-    VK_CHECK(vkEndCommandBuffer(cmd_));
+    VK_CHECK(vkBeginCommandBuffer(s.cmd, &bi));
+    s.images.record_render(s.cmd, renderer, slot, camera);
+    s.images.record_readback(s.cmd);
+    VK_CHECK(vkEndCommandBuffer(s.cmd));
 
     VkCommandBufferSubmitInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-    cbi.commandBuffer = cmd_;
+    cbi.commandBuffer = s.cmd;
     VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
     si.commandBufferInfoCount = 1;
     si.pCommandBufferInfos = &cbi;
-    const VkFence fence = fence_.get();
+    const VkFence fence = s.fence.get();
     VK_CHECK(vkResetFences(ctx_.device(), 1, &fence));  // reset only now that a submit follows
     VK_CHECK(vkQueueSubmit2(ctx_.queue(), 1, &si, fence));
-    VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
-    return images_.pixels();
+    s.pending = true;
+}
+
+ImageView8 OffscreenTarget::wait(uint32_t slot) {
+    Slot& s = slots_.at(slot);
+    if (s.pending) {
+        const VkFence fence = s.fence.get();
+        VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
+        s.pending = false;
+    }
+    return s.images.pixels();
+}
+
+ImageView8 OffscreenTarget::render(Renderer& renderer, const Camera& camera) {
+    submit(0, renderer, camera);
+    return wait(0);
 }
 
 }  // namespace lambert

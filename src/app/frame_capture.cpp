@@ -1,0 +1,66 @@
+#include "app/frame_capture.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <numbers>
+#include <string>
+
+#include "image/png_queue.hpp"
+#include "render/offscreen_target.hpp"
+#include "render/renderer.hpp"
+
+namespace lambert {
+
+std::filesystem::path numbered_path(const std::filesystem::path& pattern, uint32_t frame, uint32_t frames) {
+    const std::size_t digits = std::max<std::size_t>(4, std::to_string(frames > 0 ? frames - 1 : 0).size());
+    std::string number = std::to_string(frame);
+    number.insert(0, digits > number.size() ? digits - number.size() : 0, '0');
+    std::filesystem::path p = pattern;
+    const std::string ext = p.has_extension() ? p.extension().string() : ".png";
+    p.replace_filename(p.stem().string() + "-" + number + ext);
+    return p;
+}
+
+namespace {
+
+void draw_progress(uint32_t done, uint32_t total) {
+    constexpr int kWidth = 40;
+    const int filled = int(double(done) / total * kWidth);
+    std::fprintf(stderr, "\r[%.*s%*s] %u/%u frames", filled, "########################################", kWidth - filled,
+                 "", done, total);
+    if (done == total) std::fputc('\n', stderr);
+    std::fflush(stderr);
+}
+
+}  // namespace
+
+CaptureStats capture_frames(const vk::Context& ctx, Renderer& renderer, const Camera& camera, Extent extent,
+                            const std::filesystem::path& pattern, const CaptureOptions& options) {
+    constexpr uint32_t kSlots = 2;
+    const auto start = std::chrono::steady_clock::now();
+    OffscreenTarget target(ctx, extent, kSlots);
+    const uint32_t n = options.frames;
+    auto camera_of = [&](uint32_t k) {
+        return turntable(camera, options.turn_degrees * std::numbers::pi / 180.0 * k / n);
+    };
+
+    // The encoder reads the slot's mapped pixels directly (no copy), so a slot is submitted
+    // again only after the encoder finished the frame it held: frame k reuses frame k-2's slot.
+    PngQueue encoder(1);
+    target.submit(0, renderer, camera_of(0));
+    for (uint32_t k = 0; k < n; ++k) {
+        const ImageView8 pixels = target.wait(k % kSlots);
+        if (k + 1 < n) {
+            if (k >= 1) encoder.wait_completed(k - 1);  // frames 0..k-2 done: slot (k+1)%2 is free
+            target.submit((k + 1) % kSlots, renderer, camera_of(k + 1));
+        }
+        encoder.push(pixels, numbered_path(pattern, k, n));
+        if (options.progress) draw_progress(k, n);
+    }
+    encoder.drain();
+    if (options.progress) draw_progress(n, n);
+    const auto end = std::chrono::steady_clock::now();
+    return {n, std::chrono::duration<double>(end - start).count()};
+}
+
+}  // namespace lambert
