@@ -369,6 +369,12 @@ TEST(Import, GeometryChangingRequiredExtensionIsRefused) {
     }
 }
 
+TEST(Import, DeeplyNestedJsonIsRefused) {
+    TempDir dir;
+    const std::string nest = std::string(100000, '[') + std::string(100000, ']');
+    EXPECT_THROW(load(dir.write("nest.gltf", tiny_gltf(R"([{"mesh":0}])", R"(,"extras":)" + nest))), InputError);
+}
+
 TEST(Import, FailureLeavesSceneAndStackUnchanged) {
     Scene s;
     ModelStack stack;
@@ -470,17 +476,29 @@ TEST(Import, ConcavePolygonIsTriangulatedExactly) {
     for (const Tri& t : tris) EXPECT_GE(glm::dot(area_normal(t.p[0], t.p[1], t.p[2]), newell), 0.0);  // no flipped ear
 }
 
-TEST(Import, EarClippingHandlesAnLShape) {
-    const std::vector<glm::dvec3> l = {{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}};
-    const auto idx = triangulate_polygon(l);
-    ASSERT_EQ(idx.size(), 12u);
-    double area = 0;
-    for (std::size_t t = 0; t < idx.size(); t += 3) {
-        const glm::dvec3 n = area_normal(l[idx[t]], l[idx[t + 1]], l[idx[t + 2]]);
-        EXPECT_GE(n.z, 0.0);
-        area += 0.5 * n.z;
+TEST(Import, EarClippingRandomStarPolygons) {
+    // Star-shaped polygons (random radius per angle) are simple but very concave.
+    uint32_t seed = 12345;
+    const auto rnd = [&] { return (seed = seed * 1664525u + 1013904223u) / 4294967296.0; };
+    for (int trial = 0; trial < 300; ++trial) {
+        const std::size_t n = 3 + static_cast<std::size_t>(rnd() * 60);
+        std::vector<glm::dvec3> poly;
+        double want = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const double a = 2 * 3.141592653589793 * static_cast<double>(i) / static_cast<double>(n), r = 0.1 + rnd();
+            poly.emplace_back(r * std::cos(a), r * std::sin(a), 0.0);
+        }
+        for (std::size_t i = 0; i < n; ++i) want += 0.5 * glm::cross(poly[i], poly[(i + 1) % n]).z;
+        const auto idx = triangulate_polygon(poly);
+        ASSERT_EQ(idx.size(), 3 * (n - 2));
+        double got = 0;
+        for (std::size_t t = 0; t < idx.size(); t += 3) {
+            const double z = 0.5 * area_normal(poly[idx[t]], poly[idx[t + 1]], poly[idx[t + 2]]).z;
+            EXPECT_GE(z, -1e-12) << "trial " << trial;
+            got += z;
+        }
+        EXPECT_NEAR(got, want, 1e-9) << "trial " << trial;
     }
-    EXPECT_DOUBLE_EQ(area, 3.0);
 }
 
 TEST(Import, ObjSmoothingGroups) {
@@ -498,6 +516,9 @@ TEST(Import, ObjSmoothingGroups) {
     EXPECT_EQ(vertices("s off\nf 1 2 3\nf 2 4 3\n"), 6u);       // off: flat
     EXPECT_EQ(vertices("f 1 2 3\nf 2 4 3\n", true), 6u);        // the flat option
     EXPECT_EQ(vertices("vn 0 0 1\nf 1//1 2//1 3//1\nf 2//1 4//1 3//1\n"), 4u);  // given normals kept
+    EXPECT_EQ(vertices("f 1// 2// 3//\n"), 3u);                // empty normal slots
+    EXPECT_THROW(vertices("f 1 2 5\n"), InputError);           // vertex index out of range
+    EXPECT_THROW(vertices("f 1 2 -5\n"), InputError);
 }
 
 TEST(Import, ObjMaterialsGiveKdPerDraw) {
@@ -552,9 +573,9 @@ const std::map<std::string, std::size_t>& usable_bad_files() {
     return usable;
 }
 
-class BadCorpus : public ::testing::TestWithParam<std::string> {};
+class ImportBadCorpus : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(BadCorpus, ThrowsInputErrorNamingTheFileOrImportsCorrectly) {
+TEST_P(ImportBadCorpus, ThrowsInputErrorNamingTheFileOrImportsCorrectly) {
     const fs::path p = bad_dir() / GetParam();
     const auto usable = usable_bad_files().find(GetParam());
     try {
@@ -571,11 +592,11 @@ TEST_P(BadCorpus, ThrowsInputErrorNamingTheFileOrImportsCorrectly) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Files, BadCorpus, ::testing::ValuesIn(bad_files()), [](const auto& param_info) {
+INSTANTIATE_TEST_SUITE_P(Files, ImportBadCorpus, ::testing::ValuesIn(bad_files()), [](const auto& param_info) {
     std::string name = param_info.param;
     for (char& c : name)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     return name;
 });
 
-TEST(BadCorpusListing, HasEveryFile) { EXPECT_GE(bad_files().size(), 59u); }
+TEST(ImportBadCorpusListing, HasEveryFile) { EXPECT_GE(bad_files().size(), 59u); }

@@ -34,17 +34,34 @@ std::optional<Bounds> world_bounds(const Scene& scene) {
 }
 
 Camera fit_camera(const Bounds& bounds, glm::dvec3 direction, glm::dvec3 up, double fov_y_degrees, double aspect) {
-    const double radius = std::max(0.5 * glm::length(bounds.hi - bounds.lo), 1e-12 * (1.0 + glm::length(bounds.centre())));
-    const double half_y = 0.5 * glm::radians(fov_y_degrees);
-    const double half_x = std::atan(std::tan(half_y) * aspect);
-    const double distance = radius / std::sin(std::min(half_x, half_y)) * 1.05;
+    const glm::dvec3 dir = glm::normalize(direction);  // from the target towards the eye
+    const glm::dvec3 right = glm::normalize(glm::cross(-dir, up));
+    const glm::dvec3 true_up = glm::cross(right, -dir);
+    const double tan_y = std::tan(0.5 * glm::radians(fov_y_degrees));
+    const double tan_x = tan_y * aspect;
+    const glm::dvec3 centre = bounds.centre();
+
+    // The eye sits at centre + d * dir. A corner p (relative to the centre) is at depth
+    // d - p.dir in front of it and inside the image when |p.right| <= depth * tan_x and
+    // |p.up| <= depth * tan_y, so the smallest d is the largest of those bounds over the corners.
+    double d = 0.0;
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::dvec3 c((corner & 1) ? bounds.hi.x : bounds.lo.x, (corner & 2) ? bounds.hi.y : bounds.lo.y,
+                           (corner & 4) ? bounds.hi.z : bounds.lo.z);
+        const glm::dvec3 p = c - centre;
+        const double along = glm::dot(p, dir);
+        d = std::max({d, along + std::abs(glm::dot(p, right)) / tan_x, along + std::abs(glm::dot(p, true_up)) / tan_y});
+    }
+    const double radius = 0.5 * glm::length(bounds.hi - bounds.lo);
+    d = std::max(d * 1.08, 1e-12 * (1.0 + glm::length(centre)));  // a small margin around the image
+    if (!(d > 0.0)) d = 1.0;                                       // a single point
     Camera cam;
-    cam.target = bounds.centre();
-    cam.eye = cam.target + glm::normalize(direction) * distance;
+    cam.target = centre;
+    cam.eye = centre + dir * d;
     cam.up = up;
     cam.fov_y_degrees = fov_y_degrees;
-    cam.z_near = std::max(distance - 1.5 * radius, distance * 1e-4);
-    cam.z_far = distance + 1.5 * radius;
+    cam.z_far = d + 1.01 * radius + 1e-12;
+    cam.z_near = std::max(d - 1.01 * radius, cam.z_far * 1e-5);
     return cam;
 }
 

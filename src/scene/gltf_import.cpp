@@ -37,7 +37,7 @@ namespace {
 
 constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{1} << 31;  // tinygltf takes 32-bit sizes
 constexpr int kMaxNodeDepth = 1000;                // deeper hierarchies are refused (no recursion blow-up)
-constexpr std::size_t kMaxUnbackedElements = std::size_t{1} << 24;  // accessor without bufferView
+constexpr std::size_t kMaxUnbackedElements = std::size_t{1} << 22;  // accessor without bufferView
 
 // ---- tinygltf callbacks ----
 
@@ -62,13 +62,6 @@ bool fs_read(std::vector<unsigned char>* out, std::string* err, const std::strin
 bool fs_write(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
     if (err) *err += "writing is disabled\n";
     return false;
-}
-
-// tinygltf's messages end in newlines and may hold several lines: make them one line.
-std::string one_line(std::string s) {
-    while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
-    for (std::size_t at; (at = s.find('\n')) != std::string::npos;) s.replace(at, 1, "; ");
-    return s.empty() ? "tinygltf reported an unspecified error" : s;
 }
 
 uint32_t read_u32(const std::string& b, std::size_t at) {
@@ -99,6 +92,29 @@ void check_glb(const std::string& b, const std::string& file) {
     }
 }
 
+// JSON nested deeper than this is refused before parsing: tinygltf converts `extras` and
+// `extensions` recursively, so a hostile file of nested brackets would overflow the stack.
+constexpr int kMaxJsonDepth = 256;
+
+void check_json_depth(const char* json, std::size_t size, const std::string& file) {
+    int depth = 0;
+    bool in_string = false;
+    for (std::size_t i = 0; i < size; ++i) {
+        const char c = json[i];
+        if (in_string) {
+            if (c == '\\') ++i;  // skip the escaped character
+            else if (c == '"') in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > kMaxJsonDepth)
+                throw InputError(file + ": JSON is nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+}
+
 // ---- the reader ----
 
 class GltfReader {
@@ -115,8 +131,8 @@ private:
     std::vector<double> read_accessor(int index, const std::string& role, int type);
     const unsigned char* view_bytes(int view, std::size_t offset, std::size_t count, std::size_t elem,
                                     std::size_t& stride, const std::string& ctx) const;
-    // Index into out_.meshes of the converted primitive (built once, shared by every node that
-    // uses the mesh); nullopt when the primitive has no non-degenerate triangle.
+    // Index into out_.meshes of the converted primitive (built once per distinct geometry and
+    // shared by every draw of it); nullopt when the primitive has no non-degenerate triangle.
     std::optional<uint32_t> primitive_mesh(int mesh, std::size_t prim);
     Draw primitive_draw(const tinygltf::Primitive& prim) const;
     void check_graph(std::vector<int>& roots);
@@ -163,9 +179,10 @@ const unsigned char* GltfReader::view_bytes(int view, std::size_t offset, std::s
         fail(vctx + ": byteOffset " + std::to_string(bv.byteOffset) + " + byteLength " + std::to_string(bv.byteLength) +
              " exceeds the " + std::to_string(data.size()) + " bytes of buffer " + std::to_string(bv.buffer));
     if (stride == 0) stride = bv.byteStride == 0 ? elem : bv.byteStride;
-    if (stride < elem) fail(vctx + ": byteStride " + std::to_string(stride) + " is smaller than an element (" + std::to_string(elem) + " bytes)");
+    if (stride < elem || stride > 252)
+        fail(vctx + ": byteStride " + std::to_string(stride) + " is not in " + std::to_string(elem) + "..252 bytes");
     if (count > 0) {
-        // count was capped by the caller, so (count - 1) * stride cannot overflow.
+        // count < 2^32 (capped by the caller) and stride <= 252: no overflow.
         const std::size_t span = (count - 1) * stride + elem;
         if (!fits(offset, span, bv.byteLength))
             fail(ctx + ": byteOffset " + std::to_string(offset) + " + " + std::to_string(count) + " elements (" +
@@ -263,8 +280,6 @@ std::optional<uint32_t> GltfReader::primitive_mesh(int mesh_index, std::size_t p
     const tinygltf::Mesh& gm = m_.meshes[static_cast<std::size_t>(mesh_index)];
     const tinygltf::Primitive& prim = gm.primitives[p];
     const std::string ctx = "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(p);
-    if (const char* name = mode_name(prim.mode))
-        fail(ctx + ": primitive mode " + name + " is not supported: lambert draws triangles only");
     if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != TINYGLTF_MODE_TRIANGLE_STRIP && prim.mode != TINYGLTF_MODE_TRIANGLE_FAN)
         fail(ctx + ": primitive mode " + std::to_string(prim.mode) + " is not a glTF mode");
     const auto pos = prim.attributes.find("POSITION");
@@ -491,7 +506,12 @@ void import_gltf(const std::filesystem::path& path, ModelStack& stack, Scene& ou
     const std::string file = path.string();
     const std::string bytes = read_model_file(path, kMaxFileBytes);
     const bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
-    if (binary) check_glb(bytes, file);
+    if (binary) {
+        check_glb(bytes, file);
+        check_json_depth(bytes.data() + 20, read_u32(bytes, 12), file);
+    } else {
+        check_json_depth(bytes.data(), bytes.size(), file);
+    }
 
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(&ignore_image, nullptr);
@@ -503,7 +523,7 @@ void import_gltf(const std::filesystem::path& path, ModelStack& stack, Scene& ou
     const auto size = static_cast<unsigned int>(bytes.size());
     const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, size, base)
                            : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), size, base);
-    if (!ok) throw InputError(file + ": " + one_line(err));
+    if (!ok) throw InputError(file + ": " + one_line(err, "tinygltf reported an unspecified error"));
     GltfReader(file, model, stack, out, color).run();
 }
 

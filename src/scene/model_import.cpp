@@ -30,6 +30,12 @@ std::string read_model_file(const std::filesystem::path& path, std::uintmax_t ma
     return bytes;
 }
 
+std::string one_line(std::string s, const char* fallback) {
+    while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
+    for (std::size_t at; (at = s.find('\n')) != std::string::npos;) s.replace(at, 1, "; ");
+    return s.empty() ? fallback : s;
+}
+
 void import_model(const std::filesystem::path& path, ModelStack& stack, Scene& scene,
                   std::optional<glm::dvec3> color, const ImportOptions& options) {
     std::string ext = path.extension().string();

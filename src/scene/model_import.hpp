@@ -48,4 +48,8 @@ void import_model(const std::filesystem::path& path, ModelStack& stack, Scene& s
 // regular file or is larger than max_bytes. Shared by the importers.
 std::string read_model_file(const std::filesystem::path& path, std::uintmax_t max_bytes);
 
+// A parser's message as one line: trailing newlines dropped, inner ones turned into "; ";
+// `fallback` when nothing is left.
+std::string one_line(std::string message, const char* fallback);
+
 }  // namespace lambert

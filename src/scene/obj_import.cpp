@@ -118,12 +118,6 @@ TextFacts prepare_text(const std::string& in, std::string& out, const std::strin
     return facts;
 }
 
-std::string one_line(std::string s) {
-    while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
-    for (std::size_t at; (at = s.find('\n')) != std::string::npos;) s.replace(at, 1, "; ");
-    return s.empty() ? "tinyobjloader reported an unspecified error" : s;
-}
-
 // One output mesh being filled: one (shape, material) pair.
 struct Bucket {
     Mesh mesh;
@@ -263,7 +257,7 @@ void import_obj(const std::filesystem::path& path, Scene& out, const glm::dmat4&
     MtlReader mtl(path.parent_path());
     if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, &mtl, /*triangulate=*/false,
                           /*default_vcols_fallback=*/false))
-        throw InputError(file + ": " + one_line(err));
+        throw InputError(file + ": " + one_line(err, "tinyobjloader reported an unspecified error"));
 
     // prepare_text checked the numbers already; this guards against parser surprises.
     for (std::size_t i = 0; i < attrib.vertices.size(); ++i)
@@ -292,7 +286,11 @@ void import_obj(const std::filesystem::path& path, Scene& out, const glm::dmat4&
         if (b.material >= 0 && static_cast<std::size_t>(b.material) < materials.size()) {
             const tinyobj::material_t& mat = materials[static_cast<std::size_t>(b.material)];
             b.mesh.name += (b.mesh.name.empty() ? "" : "/") + mat.name;
-            for (int c = 0; c < 3; ++c) {
+            // tinyobjloader leaves Kd at 0 when absent: a black material with a diffuse texture
+            // (which is ignored) most likely means "colour from the texture", so keep the default.
+            const bool textured_only = mat.diffuse[0] == 0 && mat.diffuse[1] == 0 && mat.diffuse[2] == 0 &&
+                                       !mat.diffuse_texname.empty();
+            for (int c = 0; c < 3 && !textured_only; ++c) {
                 if (!std::isfinite(mat.diffuse[c])) throw InputError(file + ": material '" + mat.name + "': Kd is not finite");
                 d.color[c] = std::clamp(static_cast<double>(mat.diffuse[c]), 0.0, 1.0);
             }
