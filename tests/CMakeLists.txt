@@ -40,6 +40,7 @@ lambert_add_gtest(test_default_scene gpu test_default_scene.cpp)
 lambert_add_gtest(test_variants gpu test_variants.cpp)
 lambert_add_gtest(test_bad_corpus gpu test_bad_corpus.cpp)
 lambert_add_gtest(test_models gpu test_models.cpp)
+lambert_add_gtest(test_extreme gpu test_extreme.cpp)
 lambert_add_gtest(test_capture gpu test_capture.cpp ${PROJECT_SOURCE_DIR}/src/app/frame_capture.cpp)
 
 # ---- viewer tests: under a virtual X server (xvfb-run picks a free display) ----
