@@ -86,6 +86,8 @@ private:
     uint64_t frame_ = 0;
     bool needs_recreate_ = true;
     uint32_t screenshot_count_ = 0;
+    uint32_t minimized_waits_ = 0;  // loop turns that found the window minimized
+    uint32_t recreations_ = 0;      // swapchain (re)creations
     std::vector<double> frame_ms_;
 };
 
@@ -145,6 +147,7 @@ void Viewer::recreate_swapchain() {
     if (w == 0 || h == 0) return;  // minimized: keep needs_recreate_ set
     VK_CHECK(vkDeviceWaitIdle(ctx_.device()));
     swapchain_.recreate(w, h);
+    ++recreations_;
     const VkExtent2D e = swapchain_.extent();
     for (FrameSlot& s : slots_) s.images = std::make_unique<FrameImages>(ctx_, Extent{e.width, e.height});
     needs_recreate_ = false;
@@ -276,13 +279,16 @@ int Viewer::run() {
             reloaded = true;
         }
         if (window_.take_resized()) needs_recreate_ = true;
+        if (window_.minimized()) {  // render nothing until the window comes back
+            ++minimized_waits_;
+            if (scripted) window_.restore();
+            window_.wait_while_minimized(scripted ? 1.0 : 1e9);
+            needs_recreate_ = true;
+            continue;
+        }
         if (needs_recreate_) {
             recreate_swapchain();
-            if (needs_recreate_) {  // minimized (0 x 0): render nothing until it comes back
-                if (scripted) window_.restore();
-                window_.wait_while_minimized();
-                continue;
-            }
+            if (needs_recreate_) continue;  // the surface reported 0 x 0
         }
         // Robustness script: resize, minimize and restore while frames are in flight.
         if (options_.resize_cycles > 0 && cycle_step < 3 * options_.resize_cycles && presented % 2 == 1) {
@@ -316,8 +322,9 @@ int Viewer::run() {
     if (options_.print_frame_times && frame_ms_.size() > 1) {
         std::vector<double> t(frame_ms_.begin() + 1, frame_ms_.end());  // the first includes start-up
         std::sort(t.begin(), t.end());
-        std::printf("frames: %zu, median frame time %.2f ms at %ux%u\n", t.size(), t[t.size() / 2],
-                    swapchain_.extent().width, swapchain_.extent().height);
+        std::printf("frames: %zu, median frame time %.2f ms at %ux%u, %u minimized waits, %u swapchain recreations\n",
+                    t.size(), t[t.size() / 2], swapchain_.extent().width, swapchain_.extent().height, minimized_waits_,
+                    recreations_);
     }
     if (ctx_.message_count() != 0) {
         std::fprintf(stderr, "lambert: %u validation message(s)\n", ctx_.message_count());

@@ -107,13 +107,15 @@ Input Window::poll() {
     return out;
 }
 
-void Window::wait_while_minimized() {
+bool Window::minimized() const {
     int w = 0, h = 0;
     glfwGetFramebufferSize(window_, &w, &h);
-    while ((w == 0 || h == 0) && !glfwWindowShouldClose(window_)) {
-        glfwWaitEventsTimeout(0.1);
-        glfwGetFramebufferSize(window_, &w, &h);
-    }
+    return w == 0 || h == 0 || glfwGetWindowAttrib(window_, GLFW_ICONIFIED) != 0;
+}
+
+void Window::wait_while_minimized(double timeout_seconds) {
+    const double until = glfwGetTime() + timeout_seconds;
+    while (minimized() && !glfwWindowShouldClose(window_) && glfwGetTime() < until) glfwWaitEventsTimeout(0.05);
 }
 
 void Window::framebuffer_size(uint32_t& w, uint32_t& h) const {

@@ -37,7 +37,10 @@ public:
     VkSurfaceKHR create_surface(VkInstance instance) const;
 
     Input poll();                           // non-blocking
-    void wait_while_minimized();            // blocks on events while the framebuffer is 0 x 0
+    // Iconified, or a 0 x 0 framebuffer: nothing can be presented.
+    bool minimized() const;
+    // Blocks on events while minimized, at most `timeout_seconds`.
+    void wait_while_minimized(double timeout_seconds);
     void framebuffer_size(uint32_t& w, uint32_t& h) const;
     bool take_resized();                    // a resize happened since the last call
     void set_title(const std::string& title);
