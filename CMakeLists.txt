@@ -48,6 +48,7 @@ add_library(lambert_core STATIC
   src/math/reference.cpp
   src/math/raycast.cpp
   src/vk/check.cpp
+  src/vk/commands.cpp
   src/vk/context.cpp
   src/vk/memory.cpp
   src/vk/pipeline.cpp

@@ -16,8 +16,9 @@ function(lambert_add_gtest name label)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-add_library(lambert_test_support STATIC support/gpu_fixture.cpp)
+add_library(lambert_test_support STATIC support/gpu_fixture.cpp support/cli.cpp)
 target_include_directories(lambert_test_support PUBLIC .)
+target_compile_definitions(lambert_test_support PRIVATE LAMBERT_BINARY="$<TARGET_FILE:lambert>")
 target_link_libraries(lambert_test_support PUBLIC lambert_core GTest::gtest)
 lambert_set_warnings(lambert_test_support)
 
@@ -46,7 +47,7 @@ lambert_add_gtest(test_capture gpu test_capture.cpp ${PROJECT_SOURCE_DIR}/src/ap
 # ---- viewer tests: under a virtual X server (xvfb-run picks a free display) ----
 if(LAMBERT_VIEWER)
   add_executable(test_viewer test_viewer.cpp)
-  target_link_libraries(test_viewer PRIVATE lambert_core GTest::gtest_main)
+  target_link_libraries(test_viewer PRIVATE lambert_core lambert_test_support GTest::gtest_main)
   target_compile_definitions(test_viewer PRIVATE LAMBERT_BINARY="$<TARGET_FILE:lambert>"
     LAMBERT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   lambert_set_warnings(test_viewer)

@@ -9,10 +9,10 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include "image/png_io.hpp"
+#include "support/cli.hpp"
 
 namespace lambert {
 namespace {
@@ -38,17 +38,11 @@ TEST_P(BadCorpus, RefusedClearlyOrRenderedNeverCrashes) {
     const fs::path dir = fs::temp_directory_path() / ("lambert-bad-" + std::to_string(::getpid()));
     fs::create_directories(dir);
     const fs::path out = dir / "out.png";
-    const std::string cmd = "timeout 60 " + std::string(LAMBERT_BINARY) + " render '" + input.string() + "' -o '" +
-                            out.string() + "' --size 64x48 --validation 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    ASSERT_NE(p, nullptr);
-    std::string text;
-    char buf[4096];
-    std::size_t n;
-    while ((n = fread(buf, 1, sizeof buf, p)) > 0) text.append(buf, n);
-    const int status = pclose(p);
-    ASSERT_TRUE(WIFEXITED(status)) << "killed by a signal: " << text;
-    const int code = WEXITSTATUS(status);
+    const test::CliResult r = test::run_lambert(
+        "render '" + input.string() + "' -o '" + out.string() + "' --size 64x48 --validation", "timeout 60");
+    const std::string& text = r.output;
+    ASSERT_NE(r.exit_code, -1) << "killed by a signal: " << text;
+    const int code = r.exit_code;
     ASSERT_NE(code, 124) << "hung (timeout): " << input;
     if (code == 0) {
         EXPECT_NO_THROW(read_png(out)) << input;

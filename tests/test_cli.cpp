@@ -5,29 +5,15 @@
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "support/cli.hpp"
 #include <sys/wait.h>
 #include <unistd.h>
 
 namespace lambert {
 namespace {
 
-struct Result {
-    int exit_code;
-    std::string output;  // stdout and stderr
-};
-
-Result run(const std::string& args) {
-    const std::string cmd = std::string(LAMBERT_BINARY) + " " + args + " 2>&1";
-    Result r{-1, {}};
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return r;
-    char buf[4096];
-    std::size_t n;
-    while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-    const int status = pclose(p);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
+using test::run_lambert;
 
 class Cli : public ::testing::Test {
 protected:
@@ -40,10 +26,10 @@ protected:
 };
 
 TEST_F(Cli, HelpExitsZeroAndNamesTheCommands) {
-    const Result r = run("--help");
+    const auto r = run_lambert("--help");
     EXPECT_EQ(r.exit_code, 0);
     EXPECT_NE(r.output.find("render"), std::string::npos);
-    const Result rr = run("render --help");
+    const auto rr = run_lambert("render --help");
     EXPECT_EQ(rr.exit_code, 0);
     EXPECT_NE(rr.output.find("--size"), std::string::npos);
 }
@@ -51,7 +37,7 @@ TEST_F(Cli, HelpExitsZeroAndNamesTheCommands) {
 TEST_F(Cli, BadSizesAreUsageErrorsWithNoOutput) {
     for (const char* size : {"0x10", "10x0", "-5x10", "10", "axb", "10x10x10", "99999999999x10", ""}) {
         const auto out = dir_ / "x.png";
-        const Result r = run(std::string("render -o ") + out.string() + " --size '" + size + "'");
+        const auto r = run_lambert(std::string("render -o ") + out.string() + " --size '" + size + "'");
         EXPECT_EQ(r.exit_code, 2) << size << ": " << r.output;
         EXPECT_NE(r.output.find("--size"), std::string::npos) << r.output;
         EXPECT_FALSE(std::filesystem::exists(out)) << size;
@@ -60,7 +46,7 @@ TEST_F(Cli, BadSizesAreUsageErrorsWithNoOutput) {
 
 TEST_F(Cli, SizeAboveTheDeviceLimitIsRefusedClearly) {
     const auto out = dir_ / "x.png";
-    const Result r = run("render -o " + out.string() + " --size 100000x16");
+    const auto r = run_lambert("render -o " + out.string() + " --size 100000x16");
     EXPECT_NE(r.exit_code, 0);
     EXPECT_NE(r.output.find("outside"), std::string::npos) << r.output;
     EXPECT_FALSE(std::filesystem::exists(out));
@@ -68,7 +54,7 @@ TEST_F(Cli, SizeAboveTheDeviceLimitIsRefusedClearly) {
 
 TEST_F(Cli, UnwritableOutputIsAnOutputErrorAndLeavesNothing) {
     const auto out = dir_ / "missing-folder" / "x.png";
-    const Result r = run("render -o " + out.string() + " --size 32x32");
+    const auto r = run_lambert("render -o " + out.string() + " --size 32x32");
     EXPECT_EQ(r.exit_code, 4) << r.output;
     EXPECT_NE(r.output.find(out.string()), std::string::npos) << r.output;
     EXPECT_FALSE(std::filesystem::exists(out.parent_path()));
@@ -76,23 +62,16 @@ TEST_F(Cli, UnwritableOutputIsAnOutputErrorAndLeavesNothing) {
 
 TEST_F(Cli, NoVulkanDriverIsAClearMessage) {
     const auto out = dir_ / "x.png";
-    const std::string env = "VK_DRIVER_FILES=/nonexistent.json VK_ICD_FILENAMES=/nonexistent.json ";
-    const std::string cmd = env + LAMBERT_BINARY + " render -o " + out.string() + " --size 32x32 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    ASSERT_NE(p, nullptr);
-    std::string text;
-    char buf[4096];
-    std::size_t n;
-    while ((n = fread(buf, 1, sizeof buf, p)) > 0) text.append(buf, n);
-    const int status = pclose(p);
-    EXPECT_EQ(WEXITSTATUS(status), 5) << text;
-    EXPECT_NE(text.find("no Vulkan"), std::string::npos) << text;
+    const auto r = run_lambert("render -o " + out.string() + " --size 32x32",
+                               "VK_DRIVER_FILES=/nonexistent.json VK_ICD_FILENAMES=/nonexistent.json");
+    EXPECT_EQ(r.exit_code, 5) << r.output;
+    EXPECT_NE(r.output.find("no Vulkan"), std::string::npos) << r.output;
     EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 TEST_F(Cli, ExplainNamesTheVariantAndWhy) {
     const auto out = dir_ / "x.png";
-    const Result r = run("render --explain -o " + out.string() + " --size 64x48");
+    const auto r = run_lambert("render --explain -o " + out.string() + " --size 64x48");
     EXPECT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("variant: full"), std::string::npos) << r.output;
     EXPECT_TRUE(std::filesystem::exists(out));

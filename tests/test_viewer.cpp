@@ -11,29 +11,15 @@
 #include <unistd.h>
 
 #include "image/png_io.hpp"
+#include "support/cli.hpp"
 
 namespace lambert {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-    int exit_code = -1;
-    std::string output;
-};
-
-Result run(const std::string& args) {
-    const std::string cmd = std::string(LAMBERT_BINARY) + " " + args + " 2>&1";
-    Result r;
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return r;
-    char buf[4096];
-    std::size_t n;
-    while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-    const int status = pclose(p);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
+using Result = test::CliResult;
+Result run(const std::string& args) { return test::run_lambert(args); }
 
 int max_difference(const RgbaImage& a, const RgbaImage& b) {
     if (a.width != b.width || a.height != b.height) return 1 << 20;

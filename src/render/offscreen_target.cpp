@@ -3,31 +3,19 @@
 #include <stdexcept>
 
 #include "vk/check.hpp"
+#include "vk/commands.hpp"
 #include "vk/context.hpp"
 
 namespace lambert {
 
-OffscreenTarget::OffscreenTarget(const vk::Context& ctx, Extent extent, uint32_t slots) : ctx_(ctx) {
+OffscreenTarget::OffscreenTarget(const vk::Context& ctx, Extent extent, uint32_t slots)
+    : ctx_(ctx), pool_(vk::create_command_pool(ctx)) {
     if (slots == 0) throw std::invalid_argument("OffscreenTarget needs at least one slot");
-    VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    pi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-    pi.queueFamilyIndex = ctx.queue_family();
-    VkCommandPool pool = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateCommandPool(ctx.device(), &pi, nullptr, &pool));
-    pool_ = vk::UniqueCommandPool(ctx.device(), pool);
-
     slots_.reserve(slots);
     for (uint32_t i = 0; i < slots; ++i) {
         Slot& s = slots_.emplace_back(ctx, extent);
-        VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-        ai.commandPool = pool;
-        ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-        ai.commandBufferCount = 1;
-        VK_CHECK(vkAllocateCommandBuffers(ctx.device(), &ai, &s.cmd));
-        VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-        VkFence fence = VK_NULL_HANDLE;
-        VK_CHECK(vkCreateFence(ctx.device(), &fi, nullptr, &fence));
-        s.fence = vk::UniqueFence(ctx.device(), fence);
+        s.cmd = vk::allocate_command_buffer(ctx, pool_.get());
+        s.fence = vk::create_fence(ctx);
     }
 }
 

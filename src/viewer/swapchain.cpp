@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "vk/check.hpp"
+#include "vk/commands.hpp"
 #include "vk/context.hpp"
 
 namespace lambert {
@@ -77,12 +78,7 @@ void Swapchain::recreate(uint32_t width, uint32_t height) {
     VK_CHECK(vkGetSwapchainImagesKHR(ctx_.device(), swapchain_, &n, nullptr));
     images_.resize(n);
     VK_CHECK(vkGetSwapchainImagesKHR(ctx_.device(), swapchain_, &n, images_.data()));
-    for (uint32_t i = 0; i < n; ++i) {
-        VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-        VkSemaphore s = VK_NULL_HANDLE;
-        VK_CHECK(vkCreateSemaphore(ctx_.device(), &si, nullptr, &s));
-        ready_.emplace_back(ctx_.device(), s);
-    }
+    for (uint32_t i = 0; i < n; ++i) ready_.push_back(vk::create_semaphore(ctx_));
 }
 
 std::optional<uint32_t> Swapchain::acquire(VkSemaphore acquired) {

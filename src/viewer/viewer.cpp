@@ -22,6 +22,7 @@
 #include "viewer/swapchain.hpp"
 #include "viewer/window.hpp"
 #include "vk/check.hpp"
+#include "vk/commands.hpp"
 #include "vk/context.hpp"
 
 namespace lambert {
@@ -112,27 +113,11 @@ Viewer::Viewer(const ViewerOptions& o)
     renderer_.set_scene(scene_, o.variant);
     orbit_ = OrbitCamera(scene_.camera);
 
-    VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    pi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-    pi.queueFamilyIndex = ctx_.queue_family();
-    VkCommandPool pool = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateCommandPool(ctx_.device(), &pi, nullptr, &pool));
-    pool_ = vk::UniqueCommandPool(ctx_.device(), pool);
+    pool_ = vk::create_command_pool(ctx_);
     for (FrameSlot& s : slots_) {
-        VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-        ai.commandPool = pool;
-        ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-        ai.commandBufferCount = 1;
-        VK_CHECK(vkAllocateCommandBuffers(ctx_.device(), &ai, &s.cmd));
-        VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-        fi.flags = VK_FENCE_CREATE_SIGNALED_BIT;  // nothing in flight yet
-        VkFence f = VK_NULL_HANDLE;
-        VK_CHECK(vkCreateFence(ctx_.device(), &fi, nullptr, &f));
-        s.done = vk::UniqueFence(ctx_.device(), f);
-        VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-        VkSemaphore sem = VK_NULL_HANDLE;
-        VK_CHECK(vkCreateSemaphore(ctx_.device(), &si, nullptr, &sem));
-        s.acquired = vk::UniqueSemaphore(ctx_.device(), sem);
+        s.cmd = vk::allocate_command_buffer(ctx_, pool_.get());
+        s.done = vk::create_fence(ctx_, true);  // nothing in flight yet
+        s.acquired = vk::create_semaphore(ctx_);
     }
 }
 
