@@ -6,12 +6,19 @@ option(LAMBERT_WERROR   "Treat compiler warnings as errors (CI turns this on)" O
 option(LAMBERT_TESTS    "Build the GoogleTest suites" ON)
 option(LAMBERT_VIEWER   "Build `lambert view` (needs GLFW); OFF gives a headless-only build" ON)
 set(LAMBERT_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+option(LAMBERT_FUZZ     "Build only the libFuzzer targets in fuzz/ (needs clang; no Vulkan)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# A fuzzing build is the input loaders and their libFuzzer targets, nothing else.
+if(LAMBERT_FUZZ)
+  add_subdirectory(fuzz)
+  return()
 endif()
 
 # Every dependency comes from Debian packages (cmake/install-deps.sh installs them).
@@ -23,6 +30,7 @@ find_package(nlohmann_json CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)        # libtinygltf (compiled, Debian)
 find_package(tinyobjloader CONFIG REQUIRED)
+find_package(meshoptimizer CONFIG REQUIRED)  # libmeshoptimizer-dev: vertex-cache order at upload
 
 include(cmake/Warnings.cmake)
 include(cmake/Shaders.cmake)
@@ -37,6 +45,10 @@ lambert_add_shader_library(lambert_shaders
     rigid_vert    vert shaders/lit.vert LIGHTING=1
     full_vert     vert shaders/lit.vert LIGHTING=2
     diffuse_frag  frag shaders/lit.frag LIGHTING=1
+    # Comparison variants for `lambert bench accuracy`, used only when forced (variant.hpp).
+    shader_inverse_vert vert shaders/lit.vert LIGHTING=3
+    gouraud_vert  vert shaders/lit.vert LIGHTING=2,SHADING=1
+    gouraud_frag  frag shaders/lit.frag LIGHTING=2,SHADING=1
 )
 
 # ---- core library: everything but main(), shared by the CLI and the tests ----
@@ -69,13 +81,15 @@ add_library(lambert_core STATIC
   src/render/renderer.cpp
   src/render/frame_images.cpp
   src/render/offscreen_target.cpp
+  src/render/frustum.cpp
+  src/render/vertex_order.cpp
   src/image/png_io.cpp
   src/image/png_queue.cpp
 )
 target_include_directories(lambert_core PUBLIC src)
 target_link_libraries(lambert_core
   PUBLIC Vulkan::Vulkan glm::glm lambert_shaders Threads::Threads
-  PRIVATE PNG::PNG nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader)
+  PRIVATE PNG::PNG nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer)
 target_compile_definitions(lambert_core PUBLIC
   GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
 lambert_set_warnings(lambert_core)
@@ -95,15 +109,43 @@ target_link_libraries(lambert_shaderc
   PUBLIC lambert_core
   PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits SPIRV-Tools-static)
 lambert_set_warnings(lambert_shaderc)
+if(LAMBERT_SANITIZE)
+  # Debian builds glslang without RTTI, and UBSan's vptr check needs the typeinfo of its classes.
+  target_compile_options(lambert_shaderc PRIVATE -fno-sanitize=vptr)
+endif()
+
+# ---- bench: `lambert bench accuracy` (scenes, analytic reference, comparison, timing, report) ----
+add_library(lambert_bench STATIC
+  src/bench/accuracy_scenes.cpp
+  src/bench/accuracy_reference.cpp
+  src/bench/accuracy_compare.cpp
+  src/bench/accuracy_configs.cpp
+  src/bench/frame_timer.cpp
+  src/bench/accuracy_run.cpp
+  src/bench/accuracy_report.cpp
+  src/bench/accuracy_plot.cpp
+  # `lambert bench perf`: frames against floors and peers (glmark2, f3d), capture, load
+  src/bench/perf_scenes.cpp
+  src/bench/perf_frames.cpp
+  src/bench/perf_process.cpp
+  src/bench/perf_peers.cpp
+  src/bench/perf_report.cpp
+  src/bench/perf_run.cpp
+)
+target_link_libraries(lambert_bench PUBLIC lambert_core)
+lambert_set_warnings(lambert_bench)
 
 add_executable(lambert
   src/app/main.cpp
   src/app/cmd_render.cpp
   src/app/cmd_check_shaders.cpp
+  src/app/cmd_bench.cpp
   src/app/size_option.cpp
   src/app/frame_capture.cpp
+  src/app/interrupt.cpp
+  src/bench/perf_command.cpp
 )
-target_link_libraries(lambert PRIVATE lambert_core lambert_shaderc CLI11::CLI11)
+target_link_libraries(lambert PRIVATE lambert_core lambert_shaderc lambert_bench CLI11::CLI11)
 lambert_set_warnings(lambert)
 
 # ---- viewer: the only code that sees GLFW ----

@@ -1,19 +1,28 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages lambert needs to build, run and test, when any is missing.
 # Idempotent and quiet when everything is already there. Needs root (or sudo) only to install.
+#
+#   bash cmake/install-deps.sh          what the README's commands need
+#   bash cmake/install-deps.sh fuzz     also clang and libFuzzer, for the fuzz/ build (.ci/run)
 set -euo pipefail
 
 packages=(
   # build
   cmake ninja-build g++ pkg-config
   libvulkan-dev glslang-tools glslang-dev spirv-tools
-  libglm-dev libpng-dev libcli11-dev nlohmann-json3-dev libtinygltf-dev libtinyobjloader-dev
+  libglm-dev libpng-dev libcli11-dev nlohmann-json3-dev libtinygltf-dev libtinyobjloader-dev libmeshoptimizer-dev
   libgtest-dev libglfw3-dev
   # viewer tests: a virtual X display
   xvfb xauth
   # run and test: the lavapipe CPU driver and the Khronos validation layer
   mesa-vulkan-drivers vulkan-validationlayers
 )
+for group in "$@"; do
+  case $group in
+    fuzz) packages+=(clang-14 libclang-rt-14-dev) ;;  # libFuzzer + ASan/UBSan runtimes for clang
+    *) echo "install-deps: unknown group '$group' (known: fuzz)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

@@ -24,5 +24,11 @@
 #define LAMBERT_LIGHTING_AMBIENT 0  // no lights: no normal attribute, no normal matrix
 #define LAMBERT_LIGHTING_RIGID 1    // normals by mat3(model): exact for rigid/uniform transforms
 #define LAMBERT_LIGHTING_FULL 2     // normals by the pushed normal matrix
+#define LAMBERT_LIGHTING_SHADER_INVERSE 3  // normals by transpose(inverse(mat3(model))) per vertex
+                                           // (a comparison variant for `lambert bench accuracy`)
+
+// SHADING variant values: where the formula is evaluated (default: per fragment).
+#define LAMBERT_SHADING_FRAGMENT 0  // per fragment, from the interpolated, renormalized normal
+#define LAMBERT_SHADING_VERTEX 1    // per vertex (Gouraud): the vertex stage shades, colours are interpolated
 
 #endif

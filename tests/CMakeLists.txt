@@ -31,18 +31,32 @@ lambert_add_gtest(test_check_shaders cpu test_check_shaders.cpp)
 target_link_libraries(test_check_shaders PRIVATE lambert_shaderc)
 lambert_add_gtest(test_import cpu test_import.cpp)
 lambert_add_gtest(test_scene_file cpu test_scene_file.cpp)
+# The fuzzers' findings (tests/data/fuzz-regressions/), replayed through their entry point.
+lambert_add_gtest(test_fuzz_regressions cpu test_fuzz_regressions.cpp ${PROJECT_SOURCE_DIR}/fuzz/harness.cpp)
+target_include_directories(test_fuzz_regressions PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
 lambert_add_gtest(test_variant_choice cpu test_variant_choice.cpp)
 lambert_add_gtest(test_procedural cpu test_procedural.cpp)
+lambert_add_gtest(test_vertex_order cpu test_vertex_order.cpp)
 
 # ---- GPU tests (lavapipe, validation layer on, zero messages required) ----
 lambert_add_gtest(test_lighting gpu test_lighting.cpp)
 lambert_add_gtest(test_ellipsoid gpu test_ellipsoid.cpp)
 lambert_add_gtest(test_default_scene gpu test_default_scene.cpp)
 lambert_add_gtest(test_variants gpu test_variants.cpp)
+# `lambert bench accuracy --quick` end to end (one test; the bench itself is a program, not a test).
+lambert_add_gtest(test_bench_accuracy gpu test_bench_accuracy.cpp)
+# `lambert bench perf --quick` end to end at a tiny size (likewise one test, times never asserted).
+lambert_add_gtest(test_bench_perf gpu test_bench_perf.cpp)
+lambert_add_gtest(test_frustum gpu test_frustum.cpp)
 lambert_add_gtest(test_bad_corpus gpu test_bad_corpus.cpp)
 lambert_add_gtest(test_models gpu test_models.cpp)
 lambert_add_gtest(test_extreme gpu test_extreme.cpp)
-lambert_add_gtest(test_capture gpu test_capture.cpp ${PROJECT_SOURCE_DIR}/src/app/frame_capture.cpp)
+lambert_add_gtest(test_capture gpu test_capture.cpp ${PROJECT_SOURCE_DIR}/src/app/frame_capture.cpp
+  ${PROJECT_SOURCE_DIR}/src/app/interrupt.cpp)
+# Positive controls: rules broken on purpose must be reported (proves the layer is really on).
+lambert_add_gtest(test_validation_control gpu test_validation_control.cpp)
+# Faults and limits through the CLI (Ctrl-C, unwritable outputs, huge inputs) and determinism.
+lambert_add_gtest(test_faults gpu test_faults.cpp)
 
 # ---- viewer tests: under a virtual X server (xvfb-run picks a free display) ----
 if(LAMBERT_VIEWER)

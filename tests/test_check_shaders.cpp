@@ -82,7 +82,8 @@ TEST(CheckShaders, ExplicitSourceFileIsCheckedAsEachOfItsVariants) {
     const Result r = check_shaders("shaders/lit.frag");
     EXPECT_EQ(r.exit_code, 0) << dump(r);
     EXPECT_EQ(r.lines, (std::vector<std::string>{"shaders/lit.frag [ambient_frag]: ok",
-                                                 "shaders/lit.frag [diffuse_frag]: ok", "2 ok, 0 failed"}));
+                                                 "shaders/lit.frag [diffuse_frag]: ok",
+                                                 "shaders/lit.frag [gouraud_frag]: ok", "3 ok, 0 failed"}));
 }
 
 TEST(CheckShaders, SyntaxErrorNamesFileAndLine) {

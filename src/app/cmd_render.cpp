@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include <unistd.h>
@@ -12,7 +13,9 @@
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
 #include "app/frame_capture.hpp"
+#include "app/interrupt.hpp"
 #include "app/size_option.hpp"
+#include "app/stage_timer.hpp"
 #include "image/png_io.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
@@ -21,6 +24,17 @@
 
 namespace lambert {
 namespace {
+
+// write_png that gives up once Ctrl-C (or SIGTERM) arrived, leaving no file, and then throws
+// Interrupted.
+void write_png_interruptible(const std::filesystem::path& path, const ImageView8& pixels) {
+    try {
+        write_png(path, pixels, [] { return interrupted(); });
+    } catch (const WriteCancelled&) {
+        throw_if_interrupted();
+        throw;
+    }
+}
 
 struct RenderArgs {
     std::string scene = "default";
@@ -33,7 +47,55 @@ struct RenderArgs {
     bool flat_normals = false;
     uint32_t frames = 1;
     double turn_degrees = 360.0;
+    bool timings = false;
 };
+
+StageTimer g_stages;  // --timings (app/stage_timer.hpp)
+
+// The Vulkan part of `render`: device, pipelines, frames, PNGs. `messages` receives the
+// Context's validation message counter, which outlives the Context.
+int render_frames(const RenderArgs& args, const Scene& scene, Extent extent, std::optional<Variant> forced,
+                  std::shared_ptr<const vk::MessageCounter>& messages) {
+    vk::ContextOptions options;
+    options.validation = args.validation;
+    options.device_name = args.device;
+    vk::Context ctx(options);
+    messages = ctx.message_counter();
+    g_stages.mark("instance + device");
+    try {
+        check_extent(ctx, extent);  // before any pipeline is built
+    } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "lambert: --size: %s\n", e.what());
+        return kExitUsage;
+    }
+    throw_if_interrupted();
+    const bool multi = args.frames > 1;
+    Renderer renderer(ctx, OffscreenTarget::kFormat, multi ? 2 : 1);
+    renderer.set_scene(scene, forced);
+    g_stages.mark("upload + pipeline");
+    if (args.explain)
+        std::printf("device: %s\nvariant: %s (%s)\n", ctx.properties().deviceName, info(renderer.variant().variant).name,
+                    renderer.variant().reason.c_str());
+    throw_if_interrupted();
+    if (multi) {
+        CaptureOptions capture;
+        capture.frames = args.frames;
+        capture.turn_degrees = args.turn_degrees;
+        capture.progress = ::isatty(STDERR_FILENO) != 0;
+        const CaptureStats stats = capture_frames(ctx, renderer, scene.camera, extent, args.output, capture);
+        if (args.explain)
+            std::printf("frames: %u in %.3f s (%.1f frames/s)\n", stats.written, stats.seconds, stats.written / stats.seconds);
+    } else {
+        OffscreenTarget target(ctx, extent);
+        g_stages.mark("images");
+        const ImageView8 pixels = target.render(renderer, scene.camera);
+        g_stages.mark("first frame (incl. readback)");
+        throw_if_interrupted();
+        write_png_interruptible(args.output, pixels);
+        g_stages.mark("PNG");
+    }
+    return kExitOk;
+}
 
 int run_render(const RenderArgs& args) {
     const auto extent = parse_size(args.size);
@@ -52,32 +114,20 @@ int run_render(const RenderArgs& args) {
     SceneFileOptions scene_options;
     scene_options.aspect = extent->aspect();
     scene_options.import.obj_flat_normals = args.flat_normals;
+    install_interrupt_handlers();  // from here on Ctrl-C stops at the next safe point (app/interrupt.hpp)
+    if (args.timings) g_stages.enable();
     const Scene scene = load_scene(args.scene, scene_options);
+    g_stages.mark("parse + load");
+    throw_if_interrupted();
 
-    vk::ContextOptions options;
-    options.validation = args.validation;
-    options.device_name = args.device;
-    vk::Context ctx(options);
-    const bool multi = args.frames > 1;
-    Renderer renderer(ctx, OffscreenTarget::kFormat, multi ? 2 : 1);
-    renderer.set_scene(scene, forced);
-    if (args.explain)
-        std::printf("device: %s\nvariant: %s (%s)\n", ctx.properties().deviceName, info(renderer.variant().variant).name,
-                    renderer.variant().reason.c_str());
-    if (multi) {
-        CaptureOptions capture;
-        capture.frames = args.frames;
-        capture.turn_degrees = args.turn_degrees;
-        capture.progress = ::isatty(STDERR_FILENO) != 0;
-        const CaptureStats stats = capture_frames(ctx, renderer, scene.camera, *extent, args.output, capture);
-        if (args.explain)
-            std::printf("frames: %u in %.3f s (%.1f frames/s)\n", stats.written, stats.seconds, stats.written / stats.seconds);
-    } else {
-        OffscreenTarget target(ctx, *extent);
-        write_png(args.output, target.render(renderer, scene.camera));
-    }
-    if (ctx.message_count() != 0) {
-        std::fprintf(stderr, "lambert: %u validation message(s)\n", ctx.message_count());
+    // Read after render_frames returned, i.e. after every Vulkan object, the device and the
+    // instance are destroyed: the layer reports objects still alive at vkDestroyDevice.
+    std::shared_ptr<const vk::MessageCounter> messages;
+    if (const int code = render_frames(args, scene, *extent, forced, messages); code != kExitOk) return code;
+    g_stages.mark("teardown");
+    g_stages.print(stderr);
+    if (messages->total() != 0) {
+        std::fprintf(stderr, "lambert: %u validation message(s)\n", messages->total());
         return kExitVulkan;
     }
     return kExitOk;
@@ -99,6 +149,7 @@ Action add_render_command(CLI::App& app) {
         ->capture_default_str()
         ->check(CLI::Range(-1e6, 1e6));
     cmd->add_flag("--flat-normals", args->flat_normals, "OBJ files without normals get flat normals (default: smooth)");
+    cmd->add_flag("--timings", args->timings, "Print a start-up breakdown (load, device, upload + pipeline, first frame, PNG) to stderr");
     cmd->add_flag("--explain", args->explain, "Print the device and the pipeline variant chosen, and why");
     cmd->add_flag("--validation", args->validation, "Enable the Khronos validation layer; any message fails the run");
     cmd->add_option("--device", args->device, "Use the first device whose name contains this text");

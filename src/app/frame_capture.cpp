@@ -5,6 +5,7 @@
 #include <numbers>
 #include <string>
 
+#include "app/interrupt.hpp"
 #include "image/png_queue.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
@@ -49,9 +50,13 @@ CaptureStats capture_frames(const vk::Context& ctx, Renderer& renderer, const Ca
     PngQueue encoder(1);
     target.submit(0, renderer, camera_of(0));
     for (uint32_t k = 0; k < n; ++k) {
+        throw_if_interrupted();  // Ctrl-C stops between frames; frames written so far are whole
         const ImageView8 pixels = target.wait(k % kSlots);
         if (k + 1 < n) {
-            if (k >= 1) encoder.wait_completed(k - 1);  // frames 0..k-2 done: slot (k+1)%2 is free
+            // Slot (k+1)%2 holds frame k-1: it is free once frames 0..k-1 are encoded. (Waiting
+            // for k-1 jobs only, as before, let frame k+1's readback overwrite frame k-1's pixels
+            // while the encoder could still be reading them.)
+            if (k >= 1) encoder.wait_completed(k);
             target.submit((k + 1) % kSlots, renderer, camera_of(k + 1));
         }
         encoder.push(pixels, numbered_path(pattern, k, n));

@@ -8,6 +8,7 @@
 
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
+#include "app/interrupt.hpp"
 #include "image/png_io.hpp"
 #include "scene/input_error.hpp"
 #include "vk/check.hpp"
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     const Action render = add_render_command(app);
     const Action check_shaders = add_check_shaders_command(app);
+    const Action bench = add_bench_command(app);
 #ifdef LAMBERT_HAS_VIEWER
     const Action view = add_view_command(app);
 #endif
@@ -36,10 +38,14 @@ int main(int argc, char** argv) {
     try {
         if (app.got_subcommand("render")) return render();
         if (app.got_subcommand("check-shaders")) return check_shaders();
+        if (app.got_subcommand("bench")) return bench();
 #ifdef LAMBERT_HAS_VIEWER
         if (app.got_subcommand("view")) return view();
 #endif
         return kExitUsage;
+    } catch (const Interrupted& e) {
+        std::fprintf(stderr, "lambert: %s: stopped at a safe point, no partial file left\n", e.what());
+        return e.exit_code();
     } catch (const InputError& e) {
         std::fprintf(stderr, "lambert: %s\n", e.what());
         return kExitInput;

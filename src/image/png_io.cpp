@@ -31,13 +31,17 @@ struct FileCloser {
 };
 using File = std::unique_ptr<std::FILE, FileCloser>;
 
-// libpng reports errors through longjmp; keep its message for the exception.
+// libpng reports errors through longjmp; keep its message, and errno (libpng's own message
+// for a failed fwrite is only "Write Error"), for the exception.
 struct PngErrorState {
     std::string message;
+    int error_number = 0;
 };
 
 void on_png_error(png_structp png, png_const_charp msg) {
-    static_cast<PngErrorState*>(png_get_error_ptr(png))->message = msg ? msg : "unknown libpng error";
+    auto* state = static_cast<PngErrorState*>(png_get_error_ptr(png));
+    state->error_number = errno;  // before anything else can change it
+    state->message = msg ? msg : "unknown libpng error";
     png_longjmp(png, 1);
 }
 void on_png_warning(png_structp, png_const_charp) {}
@@ -50,16 +54,20 @@ std::filesystem::path temporary_sibling(const std::filesystem::path& path) {
     return path.parent_path() / name;
 }
 
-// Returns an empty string on success, the libpng error otherwise. No C++ objects with
-// destructors live in this frame across setjmp.
-std::string encode(std::FILE* f, const ImageView8& image) {
+constexpr const char* kCancelled = "cancelled";
+
+// Returns an empty string on success, kCancelled when `cancel` said stop, the libpng error
+// otherwise. No C++ objects with destructors live in this frame across setjmp.
+std::string encode(std::FILE* f, const ImageView8& image, const std::function<bool()>& cancel) {
     PngErrorState state;
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &state, on_png_error, on_png_warning);
     if (!png) return "out of memory";
     png_infop info = png_create_info_struct(png);
     if (!info || setjmp(png_jmpbuf(png))) {
         png_destroy_write_struct(&png, &info);
-        return state.message.empty() ? "out of memory" : state.message;
+        std::string message = state.message.empty() ? "out of memory" : state.message;
+        if (std::ferror(f) && state.error_number != 0) message += std::string(": ") + std::strerror(state.error_number);
+        return message;
     }
     png_init_io(png, f);
     png_set_compression_level(png, 1);
@@ -68,8 +76,13 @@ std::string encode(std::FILE* f, const ImageView8& image) {
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_write_info(png, info);
     png_set_filler(png, 0, PNG_FILLER_AFTER);  // rows are RGBA in memory: libpng drops the A byte
-    for (uint32_t y = 0; y < image.height; ++y)
+    for (uint32_t y = 0; y < image.height; ++y) {
+        if (cancel && y % 64 == 0 && cancel()) {
+            png_destroy_write_struct(&png, &info);
+            return kCancelled;
+        }
         png_write_row(png, image.data + y * image.row_pitch);
+    }
     png_write_end(png, nullptr);
     png_destroy_write_struct(&png, &info);
     return {};
@@ -77,17 +90,24 @@ std::string encode(std::FILE* f, const ImageView8& image) {
 
 }  // namespace
 
-void write_png(const std::filesystem::path& path, const ImageView8& image) {
+void write_png(const std::filesystem::path& path, const ImageView8& image, const std::function<bool()>& cancel) {
     if (image.width == 0 || image.height == 0) throw ImageFileError(path.string() + ": cannot write an empty image");
+    std::error_code status_error;
+    const auto status = std::filesystem::status(path, status_error);  // follows symbolic links
+    if (!status_error && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+        throw ImageFileError("cannot write " + path.string() +
+                             ": it exists and is not a regular file (a device, FIFO or folder); lambert only "
+                             "creates or replaces regular files");
     const std::filesystem::path tmp = temporary_sibling(path);
     std::FILE* raw = std::fopen(tmp.c_str(), "wb");
     if (!raw)
         throw ImageFileError("cannot write " + path.string() + ": " + std::strerror(errno));
     File f(raw);
-    std::string error = encode(f.get(), image);
+    std::string error = encode(f.get(), image, cancel);
     if (error.empty() && std::fflush(f.get()) != 0) error = std::strerror(errno);
     if (error.empty() && ::fsync(::fileno(f.get())) != 0 && errno != EINVAL) error = std::strerror(errno);
     if (std::fclose(f.release()) != 0 && error.empty()) error = std::strerror(errno);
+    if (error.empty() && cancel && cancel()) error = kCancelled;
     if (error.empty()) {
         std::error_code ec;
         std::filesystem::rename(tmp, path, ec);
@@ -96,6 +116,7 @@ void write_png(const std::filesystem::path& path, const ImageView8& image) {
     }
     std::error_code ignored;
     std::filesystem::remove(tmp, ignored);
+    if (error == kCancelled) throw WriteCancelled("writing " + path.string() + " was cancelled; nothing was written");
     throw ImageFileError("cannot write " + path.string() + ": " + error);
 }
 

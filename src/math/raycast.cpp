@@ -1,6 +1,8 @@
 #include "math/raycast.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -50,6 +52,32 @@ std::optional<RayHit> intersect_quad(const Ray& ray, const glm::dmat4& model) {
     glm::dvec3 n = world_normal(model, {0.0, 0.0, 1.0});
     const bool front = glm::dot(n, ray.direction) < 0.0;
     return RayHit{s, front ? n : -n, front};
+}
+
+std::optional<RayHit> intersect_box(const Ray& ray, const glm::dmat4& model) {
+    const ObjectRay r = to_object(ray, model);
+    // Slabs: the entry parameter is the largest of the per-axis entries, the exit the smallest
+    // of the exits; the entry axis names the face.
+    double enter = -std::numeric_limits<double>::infinity(), leave = std::numeric_limits<double>::infinity();
+    int face = -1;
+    for (int axis = 0; axis < 3; ++axis) {
+        const double o = r.o[axis], d = r.d[axis];
+        if (d == 0.0) {
+            if (std::abs(o) > 1.0) return std::nullopt;
+            continue;
+        }
+        const double s_neg = (-1.0 - o) / d, s_pos = (1.0 - o) / d;
+        const double near = std::min(s_neg, s_pos), far = std::max(s_neg, s_pos);
+        if (near > enter) {
+            enter = near;
+            face = 2 * axis + (s_pos < s_neg ? 1 : 0);  // entering through +axis when moving towards -axis
+        }
+        leave = std::min(leave, far);
+    }
+    if (face < 0 || !(enter <= leave) || !(enter > 0.0)) return std::nullopt;
+    glm::dvec3 n(0.0);
+    n[face / 2] = face % 2 ? 1.0 : -1.0;
+    return RayHit{enter, world_normal(model, n), true, face};
 }
 
 }  // namespace lambert

@@ -11,8 +11,9 @@
 namespace lambert {
 
 // Everything in double until the last step: the model matrix is made camera-relative
-// (T(-eye) * M) so large translations cancel before the conversion to float.
-DrawConstants make_draw_constants(const PreparedDraw& draw, const Camera& camera);
+// (T(-eye) * M) so large translations cancel before the conversion to float. The normal matrix
+// is the one info(variant).normal_source names (lambert's, unless a comparison variant asks).
+DrawConstants make_draw_constants(const PreparedDraw& draw, const Camera& camera, Variant variant = Variant::Full);
 
 // The lecture's ModelStack::toShader(): pushes the model matrix and colour, and the normal
 // matrix only when the variant declares it (the Vulkan form of the optional setNormalLoc()).

@@ -8,7 +8,6 @@
 #include "vk/context.hpp"
 
 namespace lambert {
-namespace {
 
 void check_extent(const vk::Context& ctx, Extent e) {
     const VkPhysicalDeviceLimits& lim = ctx.properties().limits;
@@ -20,11 +19,21 @@ void check_extent(const vk::Context& ctx, Extent e) {
                                     " (limit of " + ctx.properties().deviceName + ")");
 }
 
+namespace {
+
 void check_format(const vk::Context& ctx, VkFormat format, VkFormatFeatureFlags need, const char* what) {
     VkFormatProperties p;
     vkGetPhysicalDeviceFormatProperties(ctx.physical_device(), format, &p);
     if ((p.optimalTilingFeatures & need) != need)
         throw vk::NoDeviceError(std::string("the device cannot use the ") + what + " format lambert needs");
+}
+
+void check_samples(const vk::Context& ctx, VkSampleCountFlagBits samples) {
+    const VkPhysicalDeviceLimits& lim = ctx.properties().limits;
+    const VkSampleCountFlags supported = lim.framebufferColorSampleCounts & lim.framebufferDepthSampleCounts;
+    if ((supported & samples) == 0 || (samples & (samples - 1)) != 0)
+        throw std::invalid_argument(std::to_string(unsigned(samples)) + "x multisampling is not supported by " +
+                                    ctx.properties().deviceName);
 }
 
 }  // namespace
@@ -48,8 +57,10 @@ void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 
-FrameImages::FrameImages(const vk::Context& ctx, Extent extent) : ctx_(ctx), extent_(extent) {
+FrameImages::FrameImages(const vk::Context& ctx, Extent extent, VkSampleCountFlagBits samples)
+    : ctx_(ctx), extent_(extent), samples_(samples) {
     check_extent(ctx, extent);
+    check_samples(ctx, samples);
     check_format(ctx, kFormat.color,
                  VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT | VK_FORMAT_FEATURE_BLIT_SRC_BIT,
                  "colour");
@@ -58,7 +69,10 @@ FrameImages::FrameImages(const vk::Context& ctx, Extent extent) : ctx_(ctx), ext
     color_ = vk::Image(ctx, {kFormat.color, e, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                              VK_IMAGE_ASPECT_COLOR_BIT, kFormat.samples});
     depth_ = vk::Image(ctx, {kFormat.depth, e, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT,
-                             kFormat.samples});
+                             samples});
+    if (samples != VK_SAMPLE_COUNT_1_BIT)
+        msaa_color_ = vk::Image(ctx, {kFormat.color, e, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_ASPECT_COLOR_BIT,
+                                      samples});
 }
 
 void FrameImages::record_render(VkCommandBuffer cmd, Renderer& renderer, uint32_t slot, const Camera& camera) {
@@ -74,7 +88,18 @@ void FrameImages::record_render(VkCommandBuffer cmd, Renderer& renderer, uint32_
                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
                   VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
 
-    renderer.record(cmd, slot, camera, {color_.view(), depth_.view(), {extent_.width, extent_.height}});
+    const VkExtent2D e{extent_.width, extent_.height};
+    if (samples_ == VK_SAMPLE_COUNT_1_BIT) {
+        renderer.record(cmd, slot, camera, {color_.view(), depth_.view(), e});
+    } else {
+        // The multisampled colour image: written by the previous frame's rendering and read by
+        // its resolve, both in the colour-attachment stage.
+        image_barrier(cmd, msaa_color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                      VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                      VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+        renderer.record(cmd, slot, camera, {msaa_color_.view(), depth_.view(), e, color_.view(), samples_});
+    }
 
     image_barrier(cmd, color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT,

@@ -19,8 +19,11 @@ class FrameImages {
 public:
     static constexpr TargetFormat kFormat{VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_D32_SFLOAT, VK_SAMPLE_COUNT_1_BIT};
 
-    // Throws std::invalid_argument for a zero size or one above the device's limits.
-    FrameImages(const vk::Context& ctx, Extent extent);
+    // Throws std::invalid_argument for a zero size or one above the device's limits, or a sample
+    // count the device cannot render colour and depth with. With `samples` > 1 the frame renders
+    // into multisampled colour and depth images and resolves (averages) into the single-sample
+    // colour image that readback and blits use; the renderer must be made with format().
+    FrameImages(const vk::Context& ctx, Extent extent, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
 
     // Records the frame: attachments to their layouts (old contents discarded), the renderer's
     // draws, then the colour image to TRANSFER_SRC_OPTIMAL for record_readback / blits.
@@ -34,14 +37,22 @@ public:
 
     VkImage color_image() const { return color_.handle(); }
     Extent extent() const { return extent_; }
+    // kFormat with this frame's sample count: what the Renderer drawing into it must use.
+    TargetFormat format() const { return {kFormat.color, kFormat.depth, samples_}; }
 
 private:
     const vk::Context& ctx_;
     Extent extent_;
-    vk::Image color_;
-    vk::Image depth_;
+    VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
+    vk::Image color_;          // single-sample: rendered into (1x) or resolved into (MSAA)
+    vk::Image msaa_color_;     // only with samples_ > 1
+    vk::Image depth_;          // samples_ samples
     vk::Buffer readback_;  // created on the first record_readback
 };
+
+// Throws std::invalid_argument, naming the device's limit, for a zero size or one that the
+// device cannot render (FrameImages checks this too; callers use it to refuse a size early).
+void check_extent(const vk::Context& ctx, Extent extent);
 
 // Image layout transition with a synchronization2 barrier on the whole colour or depth image.
 void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkPipelineStageFlags2 src_stage,

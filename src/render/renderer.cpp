@@ -100,13 +100,18 @@ void Renderer::set_scene(const Scene& scene, std::optional<Variant> force) {
 
     std::vector<std::unique_ptr<GpuMesh>> meshes;
     for (const Mesh& m : scene.meshes) meshes.push_back(std::make_unique<GpuMesh>(ctx_, m, info(choice.variant).normals));
+    std::vector<MeshBox> boxes;
+    for (const Mesh& m : scene.meshes) boxes.push_back(mesh_box(m.positions));
 
-    const bool variant_changed = !pipeline_ || choice.variant != choice_.variant;
+    const bool variant_changed = !pipeline_ || choice.variant != choice_.variant ||
+                                 scene.lighting.lights.size() != pipeline_lights_;
     meshes_ = std::move(meshes);
+    boxes_ = std::move(boxes);
     draws_ = std::move(draws);
     choice_ = std::move(choice);
     lighting_ = scene.lighting;
     background_ = scene.background;
+    retired_.clear();  // no frame is in flight during set_scene
     if (variant_changed) create_pipeline();
 }
 
@@ -133,14 +138,23 @@ void Renderer::create_pipeline() {
     desc.color_format = format_.color;
     desc.depth_format = format_.depth;
     desc.samples = format_.samples;
+    desc.specialization = {static_cast<uint32_t>(lighting_.lights.size())};  // LAMBERT_LIGHT_COUNT
     vk::UniquePipeline pipeline = vk::create_graphics_pipeline(dev, desc);
     // Replace only once both exist: a failure above leaves the previous pipeline working.
     pipeline_ = std::move(pipeline);
     layout_ = std::move(layout);
+    pipeline_lights_ = static_cast<uint32_t>(lighting_.lights.size());
 }
 
 void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, const Attachments& target) {
     if (!pipeline_) throw std::logic_error("Renderer::record before set_scene");
+    if (lighting_.lights.size() != pipeline_lights_) {  // set_lighting changed the light count
+        retired_.emplace_back(std::move(pipeline_), std::move(layout_));
+        create_pipeline();
+    }
+    if (target.samples != format_.samples || (target.samples != VK_SAMPLE_COUNT_1_BIT && !target.resolve))
+        throw std::logic_error("Renderer::record: the attachments' sample count differs from the renderer's format, or a "
+                               "multisampled target has no resolve image");
     FrameUniforms u{};
     u.view_proj = glm::mat4(projection(camera, double(target.extent.width) / target.extent.height) * view_rotation(camera));
     u.ambient = glm::vec4(glm::vec3(lighting_.ambient), 0.0f);
@@ -158,6 +172,12 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
     color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     color.clearValue.color = {{float(background_.r), float(background_.g), float(background_.b), 1.0f}};
+    if (target.samples != VK_SAMPLE_COUNT_1_BIT) {
+        color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+        color.resolveImageView = target.resolve;
+        color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        color.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;  // only the resolved image is kept
+    }
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     depth.imageView = target.depth;
     depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
@@ -180,7 +200,14 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &sets_[slot], 0, nullptr);
 
     const bool normals = info(choice_.variant).normals;
+    const glm::dmat4 clip_from_world = projection(camera, double(target.extent.width) / target.extent.height) *
+                                       view_rotation(camera);
+    culled_ = 0;
     for (const PreparedDraw& d : draws_.draws) {
+        if (culling_ && outside_frustum(boxes_[d.draw.mesh], clip_from_world * camera_relative(camera, d.draw.model))) {
+            ++culled_;
+            continue;
+        }
         const GpuMesh& mesh = *meshes_[d.draw.mesh];
         const VkBuffer buffers[2] = {mesh.positions(), mesh.normals()};
         const VkDeviceSize offsets[2] = {0, 0};
@@ -190,7 +217,7 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
         // Meshes wind front faces counter-clockwise; the y-flipped projection and Vulkan's
         // y-down framebuffer cancel out, so CCW stays front. A mirrored transform reverses it.
         vkCmdSetFrontFace(cmd, d.normal.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
-        to_shader(cmd, layout_.get(), choice_.variant, make_draw_constants(d, camera));
+        to_shader(cmd, layout_.get(), choice_.variant, make_draw_constants(d, camera, choice_.variant));
         vkCmdDrawIndexed(cmd, mesh.index_count(), 1, 0, 0, 0);
     }
     vkCmdEndRendering(cmd);

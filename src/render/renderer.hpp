@@ -13,6 +13,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include "render/frustum.hpp"
 #include "render/gpu_mesh.hpp"
 #include "render/variant.hpp"
 #include "scene/draw_list.hpp"
@@ -31,10 +32,15 @@ struct TargetFormat {
 };
 
 // Attachments of one frame, already in COLOR_ATTACHMENT_OPTIMAL / DEPTH_ATTACHMENT_OPTIMAL.
+// `color` and `depth` have `samples` samples, which must be the renderer's TargetFormat::samples.
+// With more than one sample, `resolve` (single-sample, COLOR_ATTACHMENT_OPTIMAL) receives the
+// average of the samples at the end of rendering and `color`'s contents are not kept.
 struct Attachments {
     VkImageView color = VK_NULL_HANDLE;
     VkImageView depth = VK_NULL_HANDLE;
     VkExtent2D extent{};
+    VkImageView resolve = VK_NULL_HANDLE;  // required when samples > 1, unused otherwise
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
 };
 
 class Renderer {
@@ -68,6 +74,12 @@ public:
     // GPU has finished the previous frame that used `slot`.
     void record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, const Attachments& target);
 
+    // Frustum culling (on by default): record() skips a draw whose mesh bounds lie outside the
+    // view frustum (render/frustum.hpp: conservative, never a visible one). culled_draws() is
+    // how many draws the last record() skipped.
+    void set_frustum_culling(bool on) { culling_ = on; }
+    uint32_t culled_draws() const { return culled_; }
+
 private:
     void create_pipeline();
     std::span<const uint32_t> spirv(const char* name) const;
@@ -82,8 +94,16 @@ private:
     VariantChoice choice_{Variant::Full, ""};
     vk::UniquePipelineLayout layout_;
     vk::UniquePipeline pipeline_;
+    // The pipeline is specialized on the light count (shaders/lighting.glsl). A set_lighting
+    // that changes the count makes record() build a new one; the old ones may still be used by
+    // frames in flight, so they are kept until set_scene.
+    uint32_t pipeline_lights_ = 0;
+    std::vector<std::pair<vk::UniquePipeline, vk::UniquePipelineLayout>> retired_;
     std::map<std::string, std::vector<uint32_t>> overrides_;
     std::vector<std::unique_ptr<GpuMesh>> meshes_;
+    std::vector<MeshBox> boxes_;  // model-space bounds of each mesh, computed at set_scene
+    bool culling_ = true;
+    uint32_t culled_ = 0;
     DrawList draws_;
     Lighting lighting_;
     glm::dvec3 background_{0.0};

@@ -1,5 +1,7 @@
 #include "render/variant.hpp"
 
+#include <iterator>
+
 #include "render/gpu_interface.hpp"
 
 namespace lambert {
@@ -9,12 +11,17 @@ const VariantInfo& info(Variant v) {
         {"ambient", "ambient_vert", "ambient_frag", false, LAMBERT_PC_SIZE_NO_NORMAL},
         {"rigid", "rigid_vert", "diffuse_frag", true, LAMBERT_PC_SIZE_NO_NORMAL},
         {"full", "full_vert", "diffuse_frag", true, LAMBERT_PC_SIZE_FULL},
+        {"float_inverse", "full_vert", "diffuse_frag", true, LAMBERT_PC_SIZE_FULL,
+         NormalMatrixSource::FloatInverseTranspose},
+        {"shader_inverse", "shader_inverse_vert", "diffuse_frag", true, LAMBERT_PC_SIZE_NO_NORMAL},
+        {"gouraud", "gouraud_vert", "gouraud_frag", true, LAMBERT_PC_SIZE_FULL},
     };
+    static_assert(std::size(table) == std::size(kAllVariants));
     return table[static_cast<int>(v)];
 }
 
 std::optional<Variant> parse_variant(std::string_view name) {
-    for (Variant v : {Variant::Ambient, Variant::Rigid, Variant::Full})
+    for (Variant v : kAllVariants)
         if (name == info(v).name) return v;
     return std::nullopt;
 }

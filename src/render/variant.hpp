@@ -15,6 +15,23 @@ enum class Variant {
     Ambient,  // no diffuse light: positions only, color*ambient, 80-byte push constants
     Rigid,    // every transform rigid or uniformly scaled: normals by mat3(model), 80 bytes
     Full,     // some transform general or singular: normals by the pushed normal matrix, 128 bytes
+    // Comparison variants for `lambert bench accuracy`: choose_variant() never returns them,
+    // they are used only when forced.
+    FloatInverse,   // full's shaders, but the pushed matrix is inverseTranspose(mat3(model)) computed
+                    // on the CPU in float (normal-matrix method (b)), 128 bytes
+    ShaderInverse,  // transpose(inverse(mat3(model))) per vertex in the shader (method (c)), 80 bytes
+    Gouraud,        // full's normals, the formula per vertex and the colour interpolated, 128 bytes
+};
+
+// Every variant, in enum order.
+inline constexpr Variant kAllVariants[] = {Variant::Ambient,      Variant::Rigid,         Variant::Full,
+                                           Variant::FloatInverse, Variant::ShaderInverse, Variant::Gouraud};
+
+// Which normal matrix fills DrawConstants::normal_matrix (pushed only when push_constant_bytes
+// is LAMBERT_PC_SIZE_FULL).
+enum class NormalMatrixSource {
+    Lambert,               // lambert::normal_matrix(): double cofactor, scaled, sign of det
+    FloatInverseTranspose  // glm::inverseTranspose of the float 3x3 the GPU receives
 };
 
 struct VariantInfo {
@@ -23,10 +40,12 @@ struct VariantInfo {
     const char* fragment_shader;
     bool normals;                 // the normal attribute is read
     uint32_t push_constant_bytes;
+    NormalMatrixSource normal_source = NormalMatrixSource::Lambert;
 };
 
 const VariantInfo& info(Variant v);
-std::optional<Variant> parse_variant(std::string_view name);  // "ambient", "rigid", "full"
+// "ambient", "rigid", "full", and the comparison variants "float_inverse", "shader_inverse", "gouraud".
+std::optional<Variant> parse_variant(std::string_view name);
 
 struct VariantChoice {
     Variant variant;

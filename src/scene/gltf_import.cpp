@@ -38,6 +38,10 @@ namespace {
 constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{1} << 31;  // tinygltf takes 32-bit sizes
 constexpr int kMaxNodeDepth = 1000;                // deeper hierarchies are refused (no recursion blow-up)
 constexpr std::size_t kMaxUnbackedElements = std::size_t{1} << 22;  // accessor without bufferView
+// Components (count x VEC3/SCALAR size) read from accessors, summed over the whole file: a small
+// file can make many primitives read the same large or unbacked accessor, so the per-accessor
+// caps alone do not bound memory and time. 2^25 is e.g. 5 million triangles with normals.
+constexpr std::size_t kMaxComponentsPerFile = std::size_t{1} << 25;
 
 // ---- tinygltf callbacks ----
 
@@ -148,6 +152,7 @@ private:
     // (POSITION, NORMAL, indices accessors, mode) -> out_.meshes index, or -1 (no triangles).
     // Primitives that differ only in material, in one glTF mesh or several, share one Mesh.
     std::map<std::array<int, 4>, int64_t> geometry_;
+    std::size_t components_read_ = 0;  // against kMaxComponentsPerFile
 };
 
 // Push on construction, pop on destruction: keeps the ModelStack balanced through throws.
@@ -231,10 +236,16 @@ std::vector<double> GltfReader::read_accessor(int index, const std::string& role
     if (a.count > (a.bufferView < 0 ? kMaxUnbackedElements : std::size_t{std::numeric_limits<uint32_t>::max()}))
         fail(ctx + ": count " + std::to_string(a.count) + " is too large");
 
+    // The buffer bounds first: a count that the file's bytes cannot back (e.g. "count": 4000000000
+    // on a small buffer) is refused before anything of that size is allocated.
+    std::size_t stride = 0;
+    const unsigned char* p = a.bufferView >= 0 ? view_bytes(a.bufferView, a.byteOffset, a.count, elem, stride, ctx) : nullptr;
+    components_read_ += a.count * ncomp;  // count < 2^32: no overflow
+    if (components_read_ > kMaxComponentsPerFile)
+        fail(ctx + ": the file's primitives read more than " + std::to_string(kMaxComponentsPerFile) +
+             " accessor components in total");
     std::vector<double> values(a.count * ncomp, 0.0);  // spec: no bufferView means zeros
     if (a.bufferView >= 0) {
-        std::size_t stride = 0;
-        const unsigned char* p = view_bytes(a.bufferView, a.byteOffset, a.count, elem, stride, ctx);
         for (std::size_t i = 0; i < a.count; ++i)
             for (std::size_t c = 0; c < ncomp; ++c) values[i * ncomp + c] = component(p + i * stride + c * csize, a.componentType, a.normalized);
     }

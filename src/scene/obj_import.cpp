@@ -58,6 +58,15 @@ struct TextFacts {
     bool lines_or_points = false;   // any `l` or `p` statement
 };
 
+// An optional sign and decimal digits whose value fits an int.
+bool is_int(const std::string& s) {
+    const std::size_t digits = s.find_first_not_of("+-") == 1 ? 1 : 0;
+    if (s.size() == digits || s.size() - digits > 10 || s.find_first_not_of("0123456789", digits) != std::string::npos)
+        return false;
+    const long long v = std::strtoll(s.c_str(), nullptr, 10);
+    return v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max();
+}
+
 // Rewrites the text for tinyobjloader and checks what it would get silently wrong, with the
 // line number: line ends become \n (tinyobjloader also ends lines at a lone \r); empty trailing
 // face slots ("1//", "1/2/") are dropped, since it reads them as the invalid index 0; `v`/`vn`
@@ -104,6 +113,15 @@ TextFacts prepare_text(const std::string& in, std::string& out, const std::strin
             for (std::size_t i = 1; i < words.size(); ++i) {
                 std::string& w = words[i];
                 while (!w.empty() && w.back() == '/') w.pop_back();
+                // tinyobjloader reads indices with atoi, which turns "99999999999" into -1 (the
+                // last vertex) and "2x" into 2: each part must be an integer that fits an int.
+                for (std::size_t p = 0; p <= w.size();) {
+                    const std::size_t slash = std::min(w.find('/', p), w.size());
+                    const std::string part = w.substr(p, slash - p);
+                    if (!part.empty() && !is_int(part))
+                        throw InputError(where() + "face index '" + part + "' is not an integer in the range of int");
+                    p = slash + 1;
+                }
                 out += ' ';
                 out += w;
             }

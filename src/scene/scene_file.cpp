@@ -1,6 +1,7 @@
 #include "scene/scene_file.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <set>
 #include <string>
@@ -21,6 +22,12 @@ namespace {
 constexpr std::uintmax_t kMaxSceneBytes = 64u << 20;
 constexpr std::size_t kMaxDepth = 256;          // nesting of nodes and groups
 constexpr uint32_t kMaxSegments = 4096;
+// Limits on what a small file can make the loader build, each checked before the work is done:
+// groups instanced inside groups multiply (20 levels of two uses each are a million nodes), and
+// a few bytes of "segments" ask for millions of vertices.
+constexpr std::size_t kMaxNodeVisits = std::size_t{1} << 16;   // nodes walked, each group use counted
+constexpr std::size_t kMaxDraws = std::size_t{1} << 16;        // draws, model-file primitives included
+constexpr uint64_t kMaxProceduralVertices = uint64_t{1} << 22; // summed over distinct procedural meshes
 constexpr double kDefaultGrey = 0.8;
 
 struct CachedModel {
@@ -57,6 +64,8 @@ private:
     std::map<std::string, CachedModel> file_cache_;
     std::set<std::string> active_groups_;
     std::size_t depth_ = 0;
+    std::size_t nodes_visited_ = 0;
+    uint64_t procedural_vertices_ = 0;
     bool explicit_near_far_ = false;
 };
 
@@ -164,6 +173,9 @@ void Loader::read_materials(const JsonReader& j) {
 void Loader::walk(const JsonReader& node, std::optional<glm::dvec3> inherited) {
     node.allow_keys({"name", "transform", "mesh", "material", "color", "double_sided", "children", "group"});
     if (++depth_ > kMaxDepth) node.fail("nodes nested deeper than " + std::to_string(kMaxDepth));
+    if (++nodes_visited_ > kMaxNodeVisits)
+        node.fail("the scene expands to more than " + std::to_string(kMaxNodeVisits) +
+                  " nodes (each use of a group counts its nodes again)");
     if (node.has("name")) node.at("name").string();
 
     std::optional<glm::dvec3> color = inherited;
@@ -238,6 +250,7 @@ void Loader::draw_mesh(const JsonReader& mesh, const JsonReader& node, std::opti
     }
     const std::string type = mesh.is_string() ? mesh.string() : mesh.at("type").string();
     const uint32_t index = procedural(mesh, type);
+    if (scene_.draws.size() + 1 > kMaxDraws) mesh.fail("the scene has more than " + std::to_string(kMaxDraws) + " draws");
     scene_.draws.push_back({index, stack_.top(), color.value_or(glm::dvec3(kDefaultGrey)), double_sided});
 }
 
@@ -246,13 +259,25 @@ uint32_t Loader::procedural(const JsonReader& mesh, const std::string& type) {
     auto count = [&](const char* key, uint32_t fallback, uint32_t lo) {
         return object && mesh.has(key) ? mesh.at(key).integer_in(lo, kMaxSegments) : fallback;
     };
+    // Counts the vertices of a mesh about to be generated (an upper bound) against the budget.
+    auto budget = [&](uint64_t vertices) {
+        procedural_vertices_ += vertices;
+        if (procedural_vertices_ > kMaxProceduralVertices)
+            mesh.fail("the scene's procedural meshes would have " + std::to_string(procedural_vertices_) +
+                      " vertices; at most " + std::to_string(kMaxProceduralVertices) +
+                      " are allowed (use fewer segments or rings)");
+    };
+    auto grid = [](uint32_t a, uint32_t b) { return (uint64_t{a} + 1) * (uint64_t{b} + 1); };
     std::string key;
     Mesh m;
     if (type == "sphere") {
         if (object) mesh.allow_keys({"type", "segments", "rings"});
         const uint32_t seg = count("segments", 64, 3), rings = count("rings", 32, 2);
         key = "sphere:" + std::to_string(seg) + ":" + std::to_string(rings);
-        if (!procedural_cache_.count(key)) m = make_sphere(seg, rings);
+        if (!procedural_cache_.count(key)) {
+            budget(grid(seg, rings));
+            m = make_sphere(seg, rings);
+        }
     } else if (type == "cube" || type == "plane") {
         if (object) mesh.allow_keys({"type"});
         key = type;
@@ -261,7 +286,10 @@ uint32_t Loader::procedural(const JsonReader& mesh, const std::string& type) {
         if (object) mesh.allow_keys({"type", "segments"});
         const uint32_t seg = count("segments", 64, 3);
         key = "cylinder:" + std::to_string(seg);
-        if (!procedural_cache_.count(key)) m = make_cylinder(seg);
+        if (!procedural_cache_.count(key)) {
+            budget(4 * (uint64_t{seg} + 2));
+            m = make_cylinder(seg);
+        }
     } else if (type == "torus") {
         if (object) mesh.allow_keys({"type", "segments", "rings", "major", "minor"});
         const uint32_t seg = count("segments", 64, 3), rings = count("rings", 32, 3);
@@ -270,7 +298,10 @@ uint32_t Loader::procedural(const JsonReader& mesh, const std::string& type) {
         if (!(minor < major)) mesh.fail("torus needs minor < major");
         key = "torus:" + std::to_string(seg) + ":" + std::to_string(rings) + ":" + std::to_string(major) + ":" +
               std::to_string(minor);
-        if (!procedural_cache_.count(key)) m = make_torus(major, minor, seg, rings);
+        if (!procedural_cache_.count(key)) {
+            budget(grid(seg, rings));
+            m = make_torus(major, minor, seg, rings);
+        }
     } else {
         (object ? mesh.at("type") : mesh).fail("unknown mesh type \"" + type +
                                                "\" (allowed: sphere, cube, plane, cylinder, torus, or {\"file\": ...})");
@@ -302,6 +333,8 @@ void Loader::instance_file(const JsonReader& mesh, std::optional<glm::dvec3> col
         it = file_cache_.emplace(key, std::move(cached)).first;
     }
     CachedModel& model = it->second;
+    if (scene_.draws.size() + model.fragment.draws.size() > kMaxDraws)
+        mesh.fail("the scene has more than " + std::to_string(kMaxDraws) + " draws");
     if (!model.base) {
         model.base = static_cast<uint32_t>(scene_.meshes.size());
         for (const Mesh& m : model.fragment.meshes) scene_.meshes.push_back(m);

@@ -113,7 +113,7 @@ LayoutRules generic_rules() { return LayoutRules{}; }
 LayoutRules lambert_rules(std::string_view name) {
     LayoutRules rules;
     rules.lambert_structs = true;
-    for (Variant v : {Variant::Ambient, Variant::Rigid, Variant::Full}) {
+    for (Variant v : kAllVariants) {
         const VariantInfo& vi = info(v);
         if (name != vi.vertex_shader && name != vi.fragment_shader) continue;
         if (vi.push_constant_bytes > kMaxPushConstantBytes)

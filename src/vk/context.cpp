@@ -18,6 +18,7 @@ VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT
     auto* counter = static_cast<MessageCounter*>(user);
     const bool error = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) != 0;
     (error ? counter->errors : counter->warnings).fetch_add(1);
+    counter->record_id(data && data->pMessageIdName ? data->pMessageIdName : "");
     if (counter->print)
         std::fprintf(stderr, "lambert: validation %s: %s\n", error ? "error" : "warning",
                      data && data->pMessage ? data->pMessage : "(no message)");
@@ -56,6 +57,16 @@ int type_rank(VkPhysicalDeviceType t) {
 }
 
 }  // namespace
+
+void MessageCounter::record_id(const char* id) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (ids_.size() < kMaxIds) ids_.emplace_back(id);
+}
+
+std::vector<std::string> MessageCounter::ids() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return ids_;
+}
 
 Context::Context(const ContextOptions& options) : counter_(std::make_shared<MessageCounter>()) {
     counter_->print = options.print_messages;

@@ -4,8 +4,10 @@
 #pragma once
 
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -24,12 +26,25 @@ struct ContextOptions {
     std::string device_name;
 };
 
-// Counts what the validation layer reported (warnings and errors); shared with the callback.
+// Counts what the validation layer reported (warnings and errors); shared with the callback,
+// which may run on any thread.
 struct MessageCounter {
+    static constexpr std::size_t kMaxIds = 64;  // ids kept; counting goes on past this
+
     std::atomic<uint32_t> warnings{0};
     std::atomic<uint32_t> errors{0};
     bool print = true;
     uint32_t total() const { return warnings.load() + errors.load(); }
+
+    // Called by the messenger for each message: its pMessageIdName (e.g. "SYNC-HAZARD-WRITE-AFTER-WRITE"
+    // or a "VUID-..."), or "" when the layer gave none.
+    void record_id(const char* id);
+    // The ids of the first kMaxIds messages, in the order they came.
+    std::vector<std::string> ids() const;
+
+private:
+    mutable std::mutex mutex_;
+    std::vector<std::string> ids_;
 };
 
 class Context {

@@ -24,6 +24,15 @@ UniquePipeline create_graphics_pipeline(VkDevice device, const GraphicsPipelineD
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
     stages[1].module = fs.get();
     stages[1].pName = "main";
+    std::vector<VkSpecializationMapEntry> entries;
+    for (uint32_t i = 0; i < desc.specialization.size(); ++i)
+        entries.push_back({i, uint32_t(i * sizeof(uint32_t)), sizeof(uint32_t)});
+    VkSpecializationInfo spec{};
+    spec.mapEntryCount = static_cast<uint32_t>(entries.size());
+    spec.pMapEntries = entries.data();
+    spec.dataSize = desc.specialization.size() * sizeof(uint32_t);
+    spec.pData = desc.specialization.data();
+    if (!entries.empty()) stages[0].pSpecializationInfo = stages[1].pSpecializationInfo = &spec;
 
     std::vector<VkVertexInputBindingDescription> bindings;
     std::vector<VkVertexInputAttributeDescription> attributes;

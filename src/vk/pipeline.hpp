@@ -27,6 +27,8 @@ struct GraphicsPipelineDesc {
     VkFormat color_format = VK_FORMAT_UNDEFINED;
     VkFormat depth_format = VK_FORMAT_UNDEFINED;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    // Specialization constants for both stages: element i is the uint constant_id i.
+    std::vector<uint32_t> specialization;
 };
 
 // Triangle lists, depth test LESS with writes, no blending. Dynamic state: viewport, scissor,

@@ -1,0 +1,63 @@
+# libFuzzer targets for lambert's input loaders: fuzz_scene (scene files), fuzz_obj (OBJ + MTL)
+# and fuzz_gltf (glTF/GLB). Included by the top-level CMakeLists.txt when LAMBERT_FUZZ=ON, which
+# then builds nothing else: no Vulkan, no shaders, no GLFW. Needs clang with libFuzzer (Debian:
+# clang-14 libclang-rt-14-dev, `bash cmake/install-deps.sh fuzz`):
+#
+#   CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DLAMBERT_FUZZ=ON
+#   cmake --build build-fuzz
+#   ./build-fuzz/fuzz/fuzz_obj -max_total_time=60 corpus/ assets/models tests/data/bad/obj
+#
+# fuzz/run.sh runs all three the way CI does. Everything is built with
+# -fsanitize=fuzzer-no-link,address,undefined; the targets link -fsanitize=fuzzer.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "LAMBERT_FUZZ=ON needs clang (libFuzzer): CC=clang-14 CXX=clang++-14 cmake -DLAMBERT_FUZZ=ON ...")
+endif()
+
+find_package(glm CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+include(${PROJECT_SOURCE_DIR}/cmake/Warnings.cmake)
+
+set(LAMBERT_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+add_compile_options(-fsanitize=fuzzer-no-link ${LAMBERT_FUZZ_FLAGS})
+add_link_options(-fsanitize=address,undefined)
+
+# The Vulkan-free part of lambert_core that the loaders need (same sources; a file missing here
+# shows up as a link error in this build).
+add_library(lambert_loaders STATIC
+  ${PROJECT_SOURCE_DIR}/src/math/model_stack.cpp
+  ${PROJECT_SOURCE_DIR}/src/math/normal_matrix.cpp
+  ${PROJECT_SOURCE_DIR}/src/math/camera.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/procedural.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/mesh_tools.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/gltf_import.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/obj_import.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/model_import.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/json_reader.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/bounds.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/scene_file.cpp
+)
+target_include_directories(lambert_loaders PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(lambert_loaders PUBLIC glm::glm nlohmann_json::nlohmann_json lambert_parsers)
+target_compile_definitions(lambert_loaders PUBLIC
+  GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
+lambert_set_warnings(lambert_loaders)
+
+# tinygltf and tinyobjloader, instrumented (see parsers.cpp). Their own code is not held to
+# lambert's warning set.
+add_library(lambert_parsers STATIC parsers.cpp)
+target_compile_definitions(lambert_parsers PUBLIC
+  TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYOBJLOADER_USE_DOUBLE)
+target_link_libraries(lambert_parsers PUBLIC nlohmann_json::nlohmann_json)
+
+add_library(lambert_fuzz_harness STATIC harness.cpp)
+target_include_directories(lambert_fuzz_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(lambert_fuzz_harness PRIVATE LAMBERT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(lambert_fuzz_harness PUBLIC lambert_loaders)
+lambert_set_warnings(lambert_fuzz_harness)
+
+foreach(target scene obj gltf)
+  add_executable(fuzz_${target} fuzz_${target}.cpp)
+  target_link_libraries(fuzz_${target} PRIVATE lambert_fuzz_harness)
+  target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  lambert_set_warnings(fuzz_${target})
+endforeach()

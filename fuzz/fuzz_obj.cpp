@@ -1,0 +1,12 @@
+// libFuzzer target: Wavefront OBJ files, with an optional embedded .mtl (lambert::import_model).
+// An input must load or be refused with InputError; anything else (a crash, a sanitizer report,
+// another exception, a timeout, more memory than the run allows) is a finding. See fuzz/README.md.
+#include <cstddef>
+#include <cstdint>
+
+#include "harness.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
+    lambert::fuzz::load_input(lambert::fuzz::Format::Obj, data, size);
+    return 0;
+}

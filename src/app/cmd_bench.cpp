@@ -1,0 +1,156 @@
+// `lambert bench <benchmark>`: a parent command whose subcommands are benchmarks. Today:
+//   lambert bench accuracy [--size WxH]... [--frames N] [--quick] [--out DIR] [--images DIR] [--validation] [--device TEXT]
+// which renders the bench scenes in many configurations, times them and compares each frame with
+// an analytic reference (src/bench/), writing accuracy.csv, accuracy.md and accuracy.png to DIR.
+// A new benchmark adds its subcommand in add_bench_command and a branch in its action.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "app/commands.hpp"
+#include "app/exit_codes.hpp"
+#include "app/size_option.hpp"
+#include "bench/accuracy_plot.hpp"
+#include "bench/accuracy_report.hpp"
+#include "bench/accuracy_run.hpp"
+#include "render/frame_images.hpp"
+#include "app/frame_capture.hpp"
+#include "bench/perf_command.hpp"
+#include "vk/context.hpp"
+
+namespace lambert {
+namespace {
+
+struct AccuracyArgs {
+    std::vector<std::string> sizes;  // empty: 1920x1080 and 320x180 (--quick: 160x90)
+    int frames = 10;
+    bool frames_given = false;
+    bool quick = false;
+    std::string out = "bench-results";
+    bool validation = false;
+    std::string device;
+    std::string images;  // empty: no PNGs
+};
+
+int run_accuracy(const AccuracyArgs& args) {
+    bench::BenchOptions options;
+    options.quick = args.quick;
+    std::vector<std::string> sizes = args.sizes;
+    if (sizes.empty()) sizes = args.quick ? std::vector<std::string>{"160x90"} : std::vector<std::string>{"1920x1080", "320x180"};
+    for (const std::string& text : sizes) {
+        const auto extent = parse_size(text);
+        if (!extent) {
+            std::fprintf(stderr, "lambert: --size: '%s' is not WIDTHxHEIGHT with both at least 1\n", text.c_str());
+            return kExitUsage;
+        }
+        options.sizes.push_back(*extent);
+    }
+    if (args.frames < 1) {
+        std::fprintf(stderr, "lambert: --frames: must be at least 1, got %d\n", args.frames);
+        return kExitUsage;
+    }
+    options.frames = args.quick && !args.frames_given ? 2 : args.frames;
+    options.warmup = args.quick ? 1 : 2;
+    options.image_dir = args.images;
+
+    const std::filesystem::path out(args.out);
+    std::error_code ec;
+    for (const auto& [flag, dir] : {std::pair{"--out", out}, std::pair{"--images", options.image_dir}}) {
+        if (dir.empty()) continue;
+        std::filesystem::create_directories(dir, ec);
+        if (ec || !std::filesystem::is_directory(dir)) {
+            std::fprintf(stderr, "lambert: %s: cannot create the folder %s: %s\n", flag, dir.c_str(),
+                         ec ? ec.message().c_str() : "not a folder");
+            return kExitOutput;
+        }
+    }
+
+    vk::ContextOptions ctx_options;
+    ctx_options.validation = args.validation;
+    ctx_options.device_name = args.device;
+    vk::Context ctx(ctx_options);
+    std::printf("device: %s%s%s\n", ctx.properties().deviceName, ctx.validation_enabled() ? ", validation layer " : "",
+                ctx.validation_enabled() ? ctx.validation_layer_version().c_str() : "");
+    bench::BenchResult result;
+    try {
+        for (const Extent& e : options.sizes) check_extent(ctx, e);  // refuse before any work
+        result = bench::run_accuracy_bench(ctx, options, stdout);
+    } catch (const std::invalid_argument& e) {  // a size or sample count the device cannot render
+        std::fprintf(stderr, "lambert: bench accuracy: %s\n", e.what());
+        return kExitUsage;
+    }
+
+    try {
+        bench::write_csv(out / "accuracy.csv", result);
+        const bench::PlotOutcome plot = bench::write_plot(out, result);
+        bench::write_markdown(out / "accuracy.md", result, plot.message);
+        std::printf("%s\n", plot.message.c_str());
+    } catch (const std::runtime_error& e) {
+        std::fprintf(stderr, "lambert: %s\n", e.what());
+        return kExitOutput;
+    }
+    for (const bench::Row& first : result.rows) {
+        if (first.config.id() != result.rows.front().config.id()) continue;  // once per scene and size
+        const auto best = bench::cheapest_within_1_lsb(result, first.scene, first.size);
+        std::printf("cheapest within 1 LSB interior, %s %ux%u: %s\n", first.scene.c_str(), first.size.width,
+                    first.size.height, best ? (bench::label(best->config) + ", " + std::to_string(best->frame_ms) + " ms").c_str() : "none");
+    }
+    std::printf("wrote %s, %s\n", (out / "accuracy.csv").c_str(), (out / "accuracy.md").c_str());
+    if (ctx.message_count() != 0) {
+        std::fprintf(stderr, "lambert: %u validation message(s)\n", ctx.message_count());
+        return kExitVulkan;
+    }
+    return kExitOk;
+}
+
+}  // namespace
+
+Action add_bench_command(CLI::App& app) {
+    CLI::App* bench = app.add_subcommand("bench", "Benchmarks (see `lambert bench --help`)");
+    bench->require_subcommand(1);
+
+    auto acc = std::make_shared<AccuracyArgs>();
+    CLI::App* cmd = bench->add_subcommand(
+        "accuracy", "Error against run time: render fixed scenes in many configurations and compare each with an "
+                    "analytic double-precision ray cast; writes a CSV, a markdown report and a plot");
+    cmd->add_option("--size", acc->sizes, "Image size WIDTHxHEIGHT; repeat or give a comma-separated list (default "
+                                          "1920x1080,320x180; --quick: 160x90)")
+        ->delimiter(',');
+    CLI::Option* frames = cmd->add_option("--frames", acc->frames, "Timed frames per configuration (median reported)")
+                              ->capture_default_str();
+    cmd->add_flag("--quick", acc->quick, "A tiny run for tests: few configurations, a small size, 2 frames");
+    cmd->add_option("--out", acc->out, "Output folder for accuracy.csv, accuracy.md, accuracy.png")->capture_default_str();
+    cmd->add_flag("--validation", acc->validation, "Enable the Khronos validation layer; any message fails the run");
+    cmd->add_option("--device", acc->device, "Use the first device whose name contains this text");
+    cmd->add_option("--images", acc->images, "Also write each reference and each rendered frame as a PNG to this folder");
+
+    // `bench perf` (src/bench/perf_*): its capture rows run the `render --frames N` path.
+    CLI::App* perf_cmd = nullptr;
+    const Action perf = lambert::bench::add_perf_command(
+        *bench,
+        [](const vk::Context& ctx, Renderer& renderer, const Camera& camera, Extent extent,
+           const std::filesystem::path& pattern, uint32_t n) {
+            CaptureOptions capture;
+            capture.frames = n;
+            return capture_frames(ctx, renderer, camera, extent, pattern, capture).seconds;
+        },
+        &perf_cmd);
+
+    return [bench, cmd, acc, frames, perf_cmd, perf] {
+        if (bench->got_subcommand(cmd)) {
+            acc->frames_given = frames->count() > 0;
+            return run_accuracy(*acc);
+        }
+        if (bench->got_subcommand(perf_cmd)) return perf();
+        return int(kExitUsage);
+    };
+}
+
+}  // namespace lambert

@@ -1,0 +1,163 @@
+#include "bench/accuracy_report.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+namespace lambert::bench {
+namespace {
+
+std::string format(const char* fmt, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, fmt, v);
+    return buf;
+}
+
+std::string size_text(Extent e) { return std::to_string(e.width) + "x" + std::to_string(e.height); }
+
+std::ofstream open_for_writing(const std::filesystem::path& path) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(path.string() + ": cannot open for writing");
+    return out;
+}
+
+void finish(std::ofstream& out, const std::filesystem::path& path) {
+    out.flush();
+    if (!out) throw std::runtime_error(path.string() + ": write failed");
+}
+
+std::string today_utc() {
+    const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    std::tm tm{};
+    gmtime_r(&now, &tm);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%d", &tm);
+    return buf;
+}
+
+// The distinct sizes and scenes of the result, in order of first appearance.
+std::vector<Extent> sizes_of(const BenchResult& r) {
+    std::vector<Extent> out;
+    for (const Row& row : r.rows) {
+        bool seen = false;
+        for (const Extent& e : out) seen = seen || (e.width == row.size.width && e.height == row.size.height);
+        if (!seen) out.push_back(row.size);
+    }
+    return out;
+}
+std::vector<std::string> scenes_of(const BenchResult& r) {
+    std::vector<std::string> out;
+    for (const Row& row : r.rows)
+        if (out.empty() || out.back() != row.scene) out.push_back(row.scene);
+    return out;
+}
+
+}  // namespace
+
+std::string label(const Config& c) {
+    return std::string(c.variant == Variant::Gouraud ? "vertex" : "fragment") + " (" + c.method() + ") " +
+           std::to_string(c.segments) + " seg " + std::to_string(c.samples) + "x";
+}
+
+std::string csv_header() {
+    return "scene,width,height,config,shading,normals,segments,rings,msaa,triangles,frames,frame_ms,wall_ms,"
+           "interior_pixels,interior_max,interior_rms,edge_pixels,edge_max,edge_rms,background_max,share_over_1,"
+           "pareto_interior,pareto_edge";
+}
+
+void write_csv(const std::filesystem::path& path, const BenchResult& result) {
+    std::ofstream out = open_for_writing(path);
+    out << csv_header() << '\n';
+    for (const Row& r : result.rows) {
+        const PixelErrors& e = r.errors;
+        out << r.scene << ',' << r.size.width << ',' << r.size.height << ',' << r.config.id() << ','
+            << r.config.shading() << ',' << r.config.method() << ',' << r.config.segments << ',' << r.config.rings()
+            << ',' << r.config.samples << ',' << r.triangles << ',' << result.frames << ','
+            << format("%.4f", r.frame_ms) << ',' << format("%.4f", r.wall_ms) << ',' << e.interior_pixels << ','
+            << e.interior_max << ',' << format("%.4f", e.interior_rms) << ',' << e.edge_pixels << ',' << e.edge_max
+            << ',' << format("%.4f", e.edge_rms) << ',' << e.background_max << ',' << format("%.5f", e.share_over_1)
+            << ',' << int(r.pareto_interior) << ',' << int(r.pareto_edge) << '\n';
+    }
+    finish(out, path);
+}
+
+std::optional<Row> cheapest_within_1_lsb(const BenchResult& result, const std::string& scene, Extent size) {
+    std::optional<Row> best;
+    for (const Row& r : result.rows)
+        if (r.scene == scene && r.size.width == size.width && r.size.height == size.height &&
+            r.errors.interior_max <= 1 && (!best || r.frame_ms < best->frame_ms))
+            best = r;
+    return best;
+}
+
+void write_markdown(const std::filesystem::path& path, const BenchResult& result, const std::string& plot_note) {
+    std::ostringstream md;
+    md << "# lambert bench accuracy\n\n"
+       << "Run " << today_utc() << " on " << result.device;
+    if (!result.driver.empty()) md << ", " << result.driver;
+    md << ", " << std::thread::hardware_concurrency() << " hardware threads";
+    if (!result.load_before.empty())
+        md << "; load average (1, 5, 15 min) " << result.load_before << " before and " << result.load_after << " after";
+    md << ".\n\n"
+       << "- **Frame time**: median of " << result.frames << " frames after " << result.warmup
+       << " warm-up frames, each one submission (clear, draws, copy to a host buffer) waited for; measured with "
+       << result.time_source << " (the `wall_ms` CSV column is the fence wall time from submit to the end of the "
+       << "wait). The timed frames go round-robin over all configurations of a scene and size, so load from other "
+          "processes spreads over all of them.\n"
+       << "- **Errors** in 8-bit units against an analytic double-precision ray cast (normal = normalize(M^-T n), "
+          "the lecture's formula, clamped, rounded last). *Interior*: pixels whose reference centre ray hits a surface "
+          "and whose coverage is full; compared with the centre value. *Edge*: partial coverage at 8x8 jittered "
+          "supersampling, or a different surface than a neighbour; compared with the box-filtered average. "
+          "`>1`: share of interior + edge pixels off by more than 1.\n"
+       << "- **Pareto**: `I` on the front of frame time vs interior RMS, `E` of frame time vs edge RMS (per scene "
+          "and size).\n\n";
+
+    md << "## Cheapest configuration with every interior pixel within 1 LSB\n\n"
+       << "Other configurations within 1 LSB that are at most 5% slower are listed too: differences that small "
+          "are within the timing noise of a shared machine.\n\n"
+       << "| scene | size | configuration | frame ms | triangles | interior max / RMS | edge RMS | also within 5% |\n"
+       << "|---|---|---|---:|---:|---|---:|---|\n";
+    for (const std::string& scene : scenes_of(result))
+        for (const Extent& size : sizes_of(result)) {
+            const std::optional<Row> best = cheapest_within_1_lsb(result, scene, size);
+            md << "| " << scene << " | " << size_text(size) << " | ";
+            if (!best) {
+                md << "none within 1 LSB | | | | | |\n";
+                continue;
+            }
+            std::string close;
+            for (const Row& r : result.rows)
+                if (r.scene == scene && r.size.width == size.width && r.size.height == size.height &&
+                    r.errors.interior_max <= 1 && r.config.id() != best->config.id() && r.frame_ms <= 1.05 * best->frame_ms)
+                    close += (close.empty() ? "" : ", ") + label(r.config) + " (" + format("%.2f", r.frame_ms) + ")";
+            md << label(best->config) << " | " << format("%.2f", best->frame_ms) << " | " << best->triangles << " | "
+               << best->errors.interior_max << " / " << format("%.3f", best->errors.interior_rms) << " | "
+               << format("%.2f", best->errors.edge_rms) << " | " << close << " |\n";
+        }
+
+    md << "\n## All configurations\n\n"
+       << "| scene | size | shading | normals | segments | MSAA | triangles | frame ms | interior max | interior RMS "
+          "| edge max | edge RMS | >1 | Pareto |\n"
+       << "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+    for (const Row& r : result.rows) {
+        const PixelErrors& e = r.errors;
+        md << "| " << r.scene << " | " << size_text(r.size) << " | " << r.config.shading() << " | "
+           << method_name(r.config.method()) << " | " << r.config.segments << " | " << r.config.samples << "x | "
+           << r.triangles << " | " << format("%.2f", r.frame_ms) << " | " << e.interior_max << " | "
+           << format("%.3f", e.interior_rms) << " | " << e.edge_max << " | " << format("%.2f", e.edge_rms) << " | "
+           << format("%.1f%%", 100.0 * e.share_over_1) << " | " << (r.pareto_interior ? "I" : "")
+           << (r.pareto_edge ? "E" : "") << " |\n";
+    }
+    md << "\n" << plot_note << "\n";
+
+    std::ofstream out = open_for_writing(path);
+    out << md.str();
+    finish(out, path);
+}
+
+}  // namespace lambert::bench

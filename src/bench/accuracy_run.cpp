@@ -1,0 +1,142 @@
+#include "bench/accuracy_run.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <memory>
+
+#include "bench/accuracy_reference.hpp"
+#include "bench/accuracy_scenes.hpp"
+#include "bench/frame_timer.hpp"
+#include "image/png_io.hpp"
+#include "render/frame_images.hpp"
+#include "render/renderer.hpp"
+#include "vk/context.hpp"
+
+namespace lambert::bench {
+namespace {
+
+std::string driver_info(const vk::Context& ctx) {
+    VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+    VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+    props.pNext = &driver;
+    vkGetPhysicalDeviceProperties2(ctx.physical_device(), &props);
+    return driver.driverInfo;
+}
+
+// The reference's expected values as an RGBA image.
+RgbaImage as_image(const ReferenceImage& ref) {
+    RgbaImage img{ref.extent.width, ref.extent.height, std::vector<uint8_t>(4 * ref.cls.size(), 255)};
+    for (std::size_t i = 0; i < ref.cls.size(); ++i)
+        for (std::size_t c = 0; c < 3; ++c) img.pixels[4 * i + c] = ref.rgb[3 * i + c];
+    return img;
+}
+
+std::string load_average() {
+    std::ifstream in("/proc/loadavg");
+    std::string one, five, fifteen;
+    if (!(in >> one >> five >> fifteen)) return "";
+    return one + " " + five + " " + fifteen;
+}
+
+VkSampleCountFlagBits sample_bits(uint32_t samples) { return static_cast<VkSampleCountFlagBits>(samples); }
+
+// One configuration of the current scene and size, set up and compared, collecting its times.
+struct Pending {
+    Config config;
+    const Scene* drawn = nullptr;
+    FrameImages* images = nullptr;  // shared by the configurations with the same sample count
+    std::unique_ptr<Renderer> renderer;
+    PixelErrors errors;
+    std::vector<double> wall_ms, gpu_ms;
+};
+
+// True when `a` is at least as good as `b` in both and better in one.
+bool dominates(double time_a, double err_a, double time_b, double err_b) {
+    return time_a <= time_b && err_a <= err_b && (time_a < time_b || err_a < err_b);
+}
+
+}  // namespace
+
+BenchResult run_accuracy_bench(const vk::Context& ctx, const BenchOptions& options, std::FILE* progress) {
+    BenchResult result;
+    result.device = ctx.properties().deviceName;
+    result.driver = driver_info(ctx);
+    result.frames = options.frames;
+    result.warmup = options.warmup;
+    result.load_before = load_average();
+    FrameTimer timer(ctx);
+    result.time_source = timer.has_timestamps() ? "Vulkan timestamps" : "fence wall time";
+    const std::vector<Config> grid = config_grid(options.quick);
+
+    for (const BenchScene& scene : bench_scenes()) {
+        std::map<uint32_t, Scene> meshes;  // tessellations of this scene, by segments
+        for (const Extent& size : options.sizes) {
+            const ReferenceImage reference = make_reference(scene, size);
+            const std::string stem = scene.name + "-" + std::to_string(size.width) + "x" + std::to_string(size.height);
+            if (!options.image_dir.empty())
+                write_png(options.image_dir / ("reference-" + stem + ".png"), as_image(reference).view());
+
+            // Every configuration is set up, warmed up and compared first; then the timed frames
+            // go round-robin over all of them, so that load from other processes on a shared
+            // machine spreads over every configuration instead of skewing a few.
+            std::map<uint32_t, std::unique_ptr<FrameImages>> images;  // by sample count
+            std::vector<Pending> pending;
+            for (const Config& config : grid) {
+                auto it = meshes.find(config.segments);
+                if (it == meshes.end()) it = meshes.emplace(config.segments, tessellate(scene, config.segments)).first;
+                std::unique_ptr<FrameImages>& target = images[config.samples];
+                if (!target) target = std::make_unique<FrameImages>(ctx, size, sample_bits(config.samples));
+                Pending p{config, &it->second, target.get(), std::make_unique<Renderer>(ctx, target->format()), {}, {}, {}};
+                p.renderer->set_scene(*p.drawn, config.variant);
+                for (int i = 0; i < std::max(1, options.warmup); ++i) timer.frame(*p.images, *p.renderer, p.drawn->camera);
+                p.errors = compare(reference, p.images->pixels());
+                if (!options.image_dir.empty())
+                    write_png(options.image_dir / (stem + "-" + config.id() + ".png"), p.images->pixels());
+                pending.push_back(std::move(p));
+            }
+            for (int round = 0; round < options.frames; ++round)
+                for (Pending& p : pending) {
+                    const FrameTime t = timer.frame(*p.images, *p.renderer, p.drawn->camera);
+                    p.wall_ms.push_back(t.wall_ms);
+                    p.gpu_ms.push_back(t.gpu_ms);
+                }
+
+            for (const Pending& p : pending) {
+                Row row;
+                row.scene = scene.name;
+                row.size = size;
+                row.config = p.config;
+                row.triangles = triangle_count(*p.drawn);
+                row.wall_ms = median(p.wall_ms);
+                row.frame_ms = timer.has_timestamps() ? median(p.gpu_ms) : row.wall_ms;
+                row.errors = p.errors;
+                if (progress)
+                    std::fprintf(progress,
+                                 "[%s %ux%u] %-16s %9.2f ms (wall %9.2f)  interior max %3d rms %7.3f  edge max %3d rms "
+                                 "%7.3f\n",
+                                 scene.name.c_str(), size.width, size.height, p.config.id().c_str(), row.frame_ms,
+                                 row.wall_ms, row.errors.interior_max, row.errors.interior_rms, row.errors.edge_max,
+                                 row.errors.edge_rms);
+                result.rows.push_back(std::move(row));
+            }
+        }
+    }
+    mark_pareto(result.rows);
+    result.load_after = load_average();
+    return result;
+}
+
+void mark_pareto(std::vector<Row>& rows) {
+    for (Row& r : rows) {
+        r.pareto_interior = r.pareto_edge = true;
+        for (const Row& o : rows) {
+            if (&o == &r || o.scene != r.scene || o.size.width != r.size.width || o.size.height != r.size.height)
+                continue;
+            if (dominates(o.frame_ms, o.errors.interior_rms, r.frame_ms, r.errors.interior_rms)) r.pareto_interior = false;
+            if (dominates(o.frame_ms, o.errors.edge_rms, r.frame_ms, r.errors.edge_rms)) r.pareto_edge = false;
+        }
+    }
+}
+
+}  // namespace lambert::bench

@@ -1,0 +1,61 @@
+// `lambert bench accuracy` without the command line: renders every bench scene at every size in
+// every configuration, times the frames and compares each frame with the reference.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "bench/accuracy_compare.hpp"
+#include "bench/accuracy_configs.hpp"
+#include "math/camera.hpp"
+
+namespace lambert::vk { class Context; }
+
+namespace lambert::bench {
+
+struct BenchOptions {
+    std::vector<Extent> sizes;  // each renders every scene and configuration
+    int frames = 10;            // timed frames per configuration (>= 1)
+    int warmup = 2;             // untimed frames before them (pipeline compilation, caches)
+    bool quick = false;         // config_grid(true)
+    // When not empty: write each reference (reference-SCENE-WxH.png) and each rendered frame
+    // (SCENE-WxH-CONFIG.png) there, for inspection.
+    std::filesystem::path image_dir;
+};
+
+struct Row {
+    std::string scene;
+    Extent size;
+    Config config;
+    uint64_t triangles = 0;
+    double frame_ms = 0.0;  // median over the timed frames: GPU timestamps, or wall time without them
+    double wall_ms = 0.0;   // median fence wall time (submit to the end of the wait)
+    PixelErrors errors;
+    bool pareto_interior = false;  // on the front of (frame_ms, interior_rms) for its scene and size
+    bool pareto_edge = false;      // on the front of (frame_ms, edge_rms)
+};
+
+struct BenchResult {
+    std::vector<Row> rows;      // scene-major, then size, then config_grid order
+    std::string time_source;    // "Vulkan timestamps" or "fence wall time"
+    std::string device;         // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+    std::string driver;         // e.g. "Mesa 22.3.6 (LLVM 15.0.6)"; empty when unknown
+    int frames = 0;
+    int warmup = 0;
+    // /proc/loadavg's 1, 5 and 15 minute load averages before and after the run (empty where
+    // there is no /proc): how much else was running on the CPUs that lavapipe renders with.
+    std::string load_before, load_after;
+};
+
+// Prints one line per configuration to `progress` (nullptr: silent). Throws what the renderer
+// throws (std::invalid_argument for a size or sample count the device cannot do).
+BenchResult run_accuracy_bench(const vk::Context& ctx, const BenchOptions& options, std::FILE* progress);
+
+// Marks the Pareto fronts: a row is on a front when no row of the same scene and size is at
+// least as fast and at least as accurate, and strictly better in one of the two.
+void mark_pareto(std::vector<Row>& rows);
+
+}  // namespace lambert::bench

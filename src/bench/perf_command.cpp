@@ -1,0 +1,107 @@
+#include "bench/perf_command.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+
+#include <CLI/CLI.hpp>
+
+#include "app/exit_codes.hpp"
+#include "app/size_option.hpp"
+#include "bench/perf_run.hpp"
+
+namespace lambert::bench {
+namespace {
+
+struct PerfArgs {
+    std::string size;  // empty: 1920x1080 (--quick: 64x36)
+    int frames = 15;
+    int runs = 5;
+    bool quick = false;
+    bool no_culling = false;
+    std::string model;  // empty: the 1M-triangle glb (--quick: Box.glb)
+    std::string out = "bench-results";
+    bool validation = false;
+    std::string device;
+};
+
+std::filesystem::path self_exe() {
+    std::error_code ec;
+    const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+    return ec ? std::filesystem::path("lambert") : p;
+}
+
+int run_perf(const PerfArgs& a, const CaptureFn& capture) {
+    PerfOptions o;
+    o.quick = a.quick;
+    const std::string size = !a.size.empty() ? a.size : a.quick ? "64x36" : "1920x1080";
+    const auto extent = parse_size(size);
+    if (!extent) {
+        std::fprintf(stderr, "lambert: --size: '%s' is not WIDTHxHEIGHT with both at least 1\n", size.c_str());
+        return kExitUsage;
+    }
+    if (a.frames < 1 || a.runs < 1) {
+        std::fprintf(stderr, "lambert: --frames and --runs must be at least 1\n");
+        return kExitUsage;
+    }
+    o.size = *extent;
+    o.frames = a.quick ? 3 : a.frames;
+    o.warmup = a.quick ? 1 : 3;
+    o.runs = a.quick ? 1 : a.runs;
+    o.capture_frames = a.quick ? 3 : 24;
+    o.culling = !a.no_culling;
+    o.validation = a.validation;
+    o.device = a.device;
+    o.capture = capture;
+    o.lambert = self_exe();
+    o.model = !a.model.empty() ? a.model
+              : a.quick        ? "assets/models/box/Box.glb"
+                               : "assets/models/metal-rough-spheres-notex/MetalRoughSpheresNoTextures.glb";
+    o.out = a.out;
+    std::error_code ec;
+    std::filesystem::create_directories(o.out, ec);
+    if (ec || !std::filesystem::is_directory(o.out)) {
+        std::fprintf(stderr, "lambert: --out: cannot create the folder %s\n", o.out.c_str());
+        return kExitOutput;
+    }
+    PerfResult result;
+    uint32_t messages = 0;
+    try {
+        messages = run_perf_bench(o, result, stdout);
+    } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "lambert: bench perf: %s\n", e.what());
+        return kExitUsage;
+    }
+    std::printf("wrote %s, %s\n", (o.out / "perf.csv").c_str(), (o.out / "perf.md").c_str());
+    if (messages != 0) {
+        std::fprintf(stderr, "lambert: %u validation message(s)\n", messages);
+        return kExitVulkan;
+    }
+    return kExitOk;
+}
+
+}  // namespace
+
+std::function<int()> add_perf_command(CLI::App& bench, CaptureFn capture, CLI::App** command) {
+    auto a = std::make_shared<PerfArgs>();
+    CLI::App* cmd = bench.add_subcommand(
+        "perf", "Speed against floors and peers: frame vs clear+readback, glmark2, f3d, capture throughput, load; "
+                "writes perf.csv and perf.md");
+    cmd->add_option("--size", a->size, "Image size WIDTHxHEIGHT (default 1920x1080; --quick: 64x36)");
+    cmd->add_option("--frames", a->frames, "Timed frames per case (median reported)")->capture_default_str();
+    cmd->add_option("--runs", a->runs, "Whole-process runs per one-shot comparison")->capture_default_str();
+    cmd->add_flag("--quick", a->quick, "A tiny run for tests: small size, few frames, no peers, Box.glb");
+    cmd->add_option("--model", a->model, "glTF/glb for the one-shot, load and memory rows (default: the 1M-triangle "
+                                         "assets/models/metal-rough-spheres-notex glb)");
+    cmd->add_flag("--no-culling", a->no_culling, "Turn frustum culling off in every case (for before/after rows)");
+    cmd->add_option("--out", a->out, "Output folder for perf.csv and perf.md")->capture_default_str();
+    cmd->add_flag("--validation", a->validation, "Enable the Khronos validation layer; any message fails the run");
+    cmd->add_option("--device", a->device, "Use the first device whose name contains this text");
+    *command = cmd;
+    return [a, capture] { return run_perf(*a, capture); };
+}
+
+}  // namespace lambert::bench

@@ -1,0 +1,261 @@
+#include "bench/perf_frames.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <thread>
+
+#include <sys/resource.h>
+
+#include "bench/accuracy_scenes.hpp"
+#include "bench/frame_timer.hpp"
+#include "bench/perf_scenes.hpp"
+#include "image/png_io.hpp"
+#include "render/offscreen_target.hpp"
+#include "render/renderer.hpp"
+#include "scene/scene_source.hpp"
+#include "vk/context.hpp"
+
+namespace lambert::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// CPU time of every thread of this process so far (user + system), in ms.
+double process_cpu_ms() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 + double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
+}
+
+// Cores this process can get right now on a shared machine: one busy thread per core for
+// `ms`, CPU time obtained over wall time.
+double available_cores(double ms) {
+    const unsigned n = std::max(1u, std::thread::hardware_concurrency());
+    const double cpu0 = process_cpu_ms();
+    const auto t0 = Clock::now();
+    std::vector<std::thread> spinners;
+    for (unsigned i = 0; i < n; ++i)
+        spinners.emplace_back([ms] {
+            const auto start = Clock::now();
+            while (ms_since(start) < ms) {
+            }
+        });
+    for (std::thread& t : spinners) t.join();
+    return (process_cpu_ms() - cpu0) / ms_since(t0);
+}
+
+double vm_hwm_mb() {
+    std::ifstream status("/proc/self/status");
+    for (std::string line; std::getline(status, line);)
+        if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;  // kB
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
+std::string tris_label(uint64_t n) {
+    if (n == 0) return "0 tris";
+    if (n >= 1000000) return std::to_string(n / 1000) + "k tris (" + std::to_string(n) + ")";
+    return std::to_string((n + 500) / 1000) + "k tris (" + std::to_string(n) + ")";
+}
+
+// One scene ready to draw: its renderer and its frame images.
+struct Case {
+    Case(const vk::Context& ctx, const Scene& s, const PerfOptions& o) : scene(s), renderer(ctx, OffscreenTarget::kFormat),
+                                                                      images(ctx, o.size) {
+        renderer.set_scene(scene);
+        renderer.set_frustum_culling(o.culling);
+    }
+    Scene scene;
+    Renderer renderer;
+    FrameImages images;
+    std::vector<double> wall, gpu;
+    // One frame: record + submit + wait, including the readback copy; the GPU time of the same
+    // frame from its timestamps.
+    void frame(FrameTimer& timer, bool keep) {
+        const auto t = Clock::now();
+        const FrameTimes f = timer.run(images, renderer, scene.camera, 0, 1);
+        const double ms = ms_since(t);
+        if (!keep) return;
+        wall.push_back(ms);
+        gpu.push_back(f.gpu_ms.empty() ? NAN : f.gpu_ms.front());
+    }
+};
+
+struct Medians {
+    double wall = 0.0, gpu = 0.0;
+};
+
+// Alternates frames of `a` and `b` so both see the same machine noise; wall and GPU times come
+// from the same frames.
+std::pair<Medians, Medians> paired(const vk::Context& ctx, Case& a, Case& b, const PerfOptions& o) {
+    FrameTimer timer(ctx);
+    a.wall.clear(), a.gpu.clear(), b.wall.clear(), b.gpu.clear();
+    for (int i = 0; i < o.warmup + o.frames; ++i) {
+        a.frame(timer, i >= o.warmup);
+        b.frame(timer, i >= o.warmup);
+    }
+    return {{median(a.wall), median(a.gpu)}, {median(b.wall), median(b.gpu)}};
+}
+
+std::string size_text(Extent e) { return std::to_string(e.width) + "x" + std::to_string(e.height); }
+
+}  // namespace
+
+double ratio_of(double value, double base) {
+    return (std::isfinite(base) && base != 0.0) ? value / base : std::numeric_limits<double>::quiet_NaN();
+}
+
+void run_load_rows(const PerfOptions& o, PerfResult& result, std::FILE* log) {
+    if (o.model.empty() || !std::filesystem::exists(o.model)) {
+        result.skipped.push_back("load: model " + o.model.string() + " not found");
+        return;
+    }
+    const double hwm_before = vm_hwm_mb();
+    std::vector<double> times;
+    uint64_t tris = 0;
+    const int runs = o.quick ? 1 : 3;
+    for (int i = 0; i < runs; ++i) {
+        const auto t = Clock::now();
+        const Scene s = load_scene(o.model.string(), SceneFileOptions{});
+        times.push_back(ms_since(t));
+        tris = triangle_count(s);
+    }
+    const double hwm_after = vm_hwm_mb();
+    const std::string name = o.model.filename().string() + ", " + tris_label(tris) + " drawn";
+    result.rows.push_back({"load", name + ": load_scene", median(times), "", NAN, NAN, "ms",
+                           "median of " + std::to_string(runs) + ", parse + import, in process"});
+    result.rows.push_back({"load", name + ": VmHWM after load", hwm_after, "VmHWM before load", hwm_before,
+                           ratio_of(hwm_after, hwm_before), "MB", "/proc/self/status, before any Vulkan object"});
+    std::fprintf(log, "load %s: %.1f ms, VmHWM %.1f -> %.1f MB\n", name.c_str(), median(times), hwm_before, hwm_after);
+}
+
+void run_frame_rows(const vk::Context& ctx, const PerfOptions& o, PerfResult& result, std::FILE* log) {
+    Case floor(ctx, clear_scene(), o);
+    const std::string at = " at " + size_text(o.size);
+    std::vector<uint32_t> counts = o.quick ? std::vector<uint32_t>{10000} : std::vector<uint32_t>{10000, 100000, 1000000};
+    double floor_gpu = NAN, floor_wall = NAN;
+    {
+        Case zero(ctx, clear_scene(), o);
+        const auto [f, z] = paired(ctx, floor, zero, o);
+        floor_gpu = f.gpu;
+        floor_wall = f.wall;
+        result.rows.push_back({"frame", "0 tris" + at, z.wall, "floor (clear + readback)", f.wall, ratio_of(z.wall, f.wall),
+                               "ms", "GPU " + std::to_string(z.gpu) + " ms"});
+        std::fprintf(log, "frame 0 tris: %.2f ms, floor %.2f ms (GPU %.2f)\n", z.wall, f.wall, f.gpu);
+    }
+    for (uint32_t n : counts) {
+        Case c(ctx, sphere_scene(n), o);
+        const auto [f, m] = paired(ctx, floor, c, o);
+        const uint64_t tris = triangle_count(c.scene);
+        result.rows.push_back({"frame", "sphere " + tris_label(tris) + at, m.wall, "floor", f.wall,
+                               ratio_of(m.wall, f.wall), "ms", "GPU " + std::to_string(m.gpu) + " ms, floor GPU " +
+                               std::to_string(f.gpu) + " ms"});
+        // Goal: ours <= 1.1 x (floor + the rasterizer's cost of these triangles), the raster cost
+        // being the GPU-time difference against the floor.
+        const double raster = std::max(0.0, m.gpu - f.gpu);
+        result.rows.push_back({"overhead", "sphere " + tris_label(tris) + at, m.wall, "floor + raster cost (GPU delta)",
+                               f.wall + raster, ratio_of(m.wall, f.wall + raster), "ms", "goal <= 1.1"});
+        std::fprintf(log, "frame sphere %llu tris: %.2f ms (GPU %.2f), floor %.2f ms (GPU %.2f)\n",
+                     static_cast<unsigned long long>(tris), m.wall, m.gpu, f.wall, f.gpu);
+    }
+    (void)floor_gpu;
+    (void)floor_wall;
+
+    // The bunny-class frame (compared with glmark2 by the peer rows, which read this row).
+    {
+        Case c(ctx, sphere_scene(o.quick ? 5000 : 70000), o);
+        const auto [f, m] = paired(ctx, floor, c, o);
+        result.rows.push_back({"bunny", "sphere " + tris_label(triangle_count(c.scene)) + at, m.wall, "floor", f.wall,
+                               ratio_of(m.wall, f.wall), "ms", "GPU " + std::to_string(m.gpu) + " ms"});
+    }
+    // Frustum culling: a grid of spheres, most outside the view.
+    {
+        const uint32_t side = o.quick ? 3 : 8;
+        Case on(ctx, sphere_grid_scene(side, o.quick ? 2000 : 16000), o);
+        PerfOptions off_options = o;
+        off_options.culling = false;
+        Case off(ctx, on.scene, off_options);
+        const auto [a, b] = paired(ctx, off, on, o);
+        const std::string name = "sphere grid " + std::to_string(side * side) + " draws, " +
+                                 tris_label(triangle_count(on.scene)) + at;
+        result.rows.push_back({"culling", name + (o.culling ? ", culling on" : ", culling off"), b.wall,
+                               "culling off", a.wall, ratio_of(b.wall, a.wall), "ms",
+                               std::to_string(on.renderer.culled_draws()) + " draws culled a frame; GPU " +
+                                   std::to_string(b.gpu) + " vs " + std::to_string(a.gpu) + " ms"});
+        std::fprintf(log, "culling: %.2f ms (on) vs %.2f ms (off), %u culled\n", b.wall, a.wall, on.renderer.culled_draws());
+    }
+    // A model file's frame (the 1M-triangle glb by default).
+    if (!o.model.empty() && std::filesystem::exists(o.model)) {
+        SceneFileOptions so;
+        so.aspect = o.size.aspect();
+        Case c(ctx, load_scene(o.model.string(), so), o);
+        const auto [f, m] = paired(ctx, floor, c, o);
+        result.rows.push_back({"frame", o.model.filename().string() + ", " + tris_label(triangle_count(c.scene)) + at,
+                               m.wall, "floor", f.wall, ratio_of(m.wall, f.wall), "ms",
+                               "GPU " + std::to_string(m.gpu) + " ms"});
+        std::fprintf(log, "frame %s: %.2f ms (GPU %.2f)\n", o.model.filename().c_str(), m.wall, m.gpu);
+    }
+}
+
+void run_capture_rows(const vk::Context& ctx, const PerfOptions& o, PerfResult& result, std::FILE* log) {
+    if (!o.capture) {
+        result.skipped.push_back("capture: no capture function");
+        return;
+    }
+    const uint32_t n = o.capture_frames;
+    SceneFileOptions so;
+    so.aspect = o.size.aspect();
+    const Scene scene = load_scene("default", so);
+    const std::filesystem::path dir = o.out / "capture";
+    std::filesystem::create_directories(dir);
+    const std::string label = "default scene, " + std::to_string(n) + " frames at " + size_text(o.size);
+
+    Renderer renderer(ctx, OffscreenTarget::kFormat, 2);
+    renderer.set_scene(scene);
+    renderer.set_frustum_culling(o.culling);
+    // Render only: the same turntable, every frame rendered and read back, nothing encoded.
+    OffscreenTarget target(ctx, o.size);
+    target.render(renderer, scene.camera);  // warm-up (first-frame JIT)
+    auto t = Clock::now();
+    double cpu = process_cpu_ms();
+    for (uint32_t k = 0; k < n; ++k) target.render(renderer, turntable(scene.camera, 2.0 * std::numbers::pi * k / n));
+    const double render_fps = n / (ms_since(t) / 1000.0);
+    const double render_cpu = (process_cpu_ms() - cpu) / n;  // all threads: ours and lavapipe's
+    // Encode only: the last frame's pixels, encoded n times on this thread.
+    const RgbaImage image = RgbaImage::copy_of(target.wait(0));
+    t = Clock::now();
+    cpu = process_cpu_ms();
+    for (uint32_t k = 0; k < n; ++k) write_png(dir / "encode-only.png", image.view());
+    const double encode_fps = n / (ms_since(t) / 1000.0);
+    const double encode_cpu = (process_cpu_ms() - cpu) / n;
+    // The capture path itself.
+    cpu = process_cpu_ms();
+    const double seconds = o.capture(ctx, renderer, scene.camera, o.size, dir / "frame.png", n);
+    const double capture_fps = n / seconds;
+    const double capture_cpu = (process_cpu_ms() - cpu) / n;
+    // Both stages are CPU work: overlapped, they cannot beat (cores this process can get) /
+    // (render + encode CPU ms a frame). Other processes on a shared machine take cores away.
+    const double cores = available_cores(300.0);
+    const double cpu_bound_fps = 1000.0 * cores / (render_cpu + encode_cpu);
+    const double slower = std::min(render_fps, encode_fps);
+    result.rows.push_back({"capture", label + ": render --frames N", capture_fps,
+                           render_fps <= encode_fps ? "render-only (slower)" : "encode-only (slower)", slower,
+                           ratio_of(capture_fps, slower), "frames/s", "goal >= 0.9"});
+    result.rows.push_back({"capture", label + ": render --frames N vs CPU bound", capture_fps,
+                           "cores available (" + std::to_string(cores) + ") / (render + encode CPU ms a frame)",
+                           cpu_bound_fps,
+                           ratio_of(capture_fps, cpu_bound_fps), "frames/s",
+                           "capture used " + std::to_string(capture_cpu) + " CPU ms a frame"});
+    result.rows.push_back({"capture", label + ": render-only", render_fps, "", NAN, NAN, "frames/s",
+                           "render + readback; " + std::to_string(render_cpu) + " CPU ms a frame (all threads)"});
+    result.rows.push_back({"capture", label + ": encode-only", encode_fps, "", NAN, NAN, "frames/s",
+                           "write_png, one thread; " + std::to_string(encode_cpu) + " CPU ms a frame"});
+    std::fprintf(log, "capture: %.1f frames/s (%.1f CPU ms a frame); render-only %.1f (%.1f CPU ms), encode-only %.1f (%.1f CPU ms); CPU bound %.1f frames/s on the %.2f cores available\n",
+                 capture_fps, capture_cpu, render_fps, render_cpu, encode_fps, encode_cpu, cpu_bound_fps, cores);
+}
+
+}  // namespace lambert::bench

@@ -1,0 +1,40 @@
+#include "bench/perf_run.hpp"
+
+#include <memory>
+
+#include "bench/frame_timer.hpp"
+#include "bench/perf_frames.hpp"
+#include "bench/perf_peers.hpp"
+#include "bench/perf_report.hpp"
+#include "render/frame_images.hpp"
+#include "vk/context.hpp"
+
+namespace lambert::bench {
+
+uint32_t run_perf_bench(const PerfOptions& o, PerfResult& result, std::FILE* log) {
+    run_load_rows(o, result, log);
+    std::shared_ptr<const vk::MessageCounter> messages;
+    {
+        vk::ContextOptions co;
+        co.validation = o.validation;
+        co.device_name = o.device;
+        vk::Context ctx(co);
+        check_extent(ctx, o.size);
+        result.device = ctx.properties().deviceName;
+        result.timing_method = FrameTimer(ctx).has_timestamps()
+                                   ? "Vulkan timestamp queries (vkCmdWriteTimestamp2 at the start of the command buffer "
+                                     "and after the readback copy)"
+                                   : "none: the queue has no timestamps (CPU wall time only)";
+        std::fprintf(log, "device: %s%s\n", result.device.c_str(), ctx.validation_enabled() ? ", validation layer on" : "");
+        run_frame_rows(ctx, o, result, log);
+        run_capture_rows(ctx, o, result, log);
+        messages = ctx.message_counter();
+    }  // messages sent while the device is destroyed count too
+    run_peer_rows(o, result, log);
+    write_perf_csv(o.out / "perf.csv", result);
+    write_perf_markdown(o.out / "perf.md", result);
+    for (const std::string& s : result.skipped) std::fprintf(log, "skipped: %s\n", s.c_str());
+    return messages->total();
+}
+
+}  // namespace lambert::bench

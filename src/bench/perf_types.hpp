@@ -1,0 +1,62 @@
+// `lambert bench perf`: options and the result rows every part of the benchmark fills in.
+// Each row is a paired comparison measured in the same run: ours against a baseline (a floor,
+// a peer program, or another path of lambert), with medians and their ratio.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "math/camera.hpp"
+
+namespace lambert {
+class Renderer;
+namespace vk { class Context; }
+}  // namespace lambert
+
+namespace lambert::bench {
+
+// Runs `frames` frames of the `render --frames N` capture path writing PNGs named after
+// `pattern`; returns the seconds it took. Provided by the app layer (src/app/frame_capture).
+using CaptureFn = std::function<double(const vk::Context&, Renderer&, const Camera&, Extent,
+                                       const std::filesystem::path& pattern, uint32_t frames)>;
+
+struct PerfOptions {
+    bool quick = false;               // tiny sizes, few frames, no peers, small model
+    Extent size{1920, 1080};
+    int frames = 15;                  // timed frames per case (median reported)
+    int warmup = 3;
+    int runs = 5;                     // whole-process runs for one-shot comparisons
+    uint32_t capture_frames = 24;     // frames for the capture throughput rows
+    std::filesystem::path out;        // output folder (also scratch for PNGs)
+    std::filesystem::path model;      // glTF/glb for the one-shot, load and memory rows
+    std::filesystem::path lambert;    // this executable, for whole-process runs
+    bool validation = false;
+    std::string device;
+    bool culling = true;              // frustum culling on in the renderer (for before/after rows)
+    CaptureFn capture;
+};
+
+struct PerfRow {
+    std::string group;     // "frame", "peer", "startup", "capture", "load", ...
+    std::string name;      // the case, e.g. "sphere 100k tris"
+    double value = 0.0;    // ours (median)
+    std::string baseline;  // what it is compared with
+    double base = 0.0;     // the baseline's median (NaN: none)
+    double ratio = 0.0;    // value / base (NaN: none)
+    std::string unit;      // "ms", "MB", "frames/s"
+    std::string note;      // method, sample counts, a skip reason
+};
+
+struct PerfResult {
+    std::string device;
+    std::string timing_method;  // how GPU time was taken
+    std::vector<PerfRow> rows;
+    std::vector<std::string> skipped;  // one line per skipped comparison, with the reason
+};
+
+// Ratio helper: NaN when the baseline is missing or zero.
+double ratio_of(double value, double base);
+
+}  // namespace lambert::bench

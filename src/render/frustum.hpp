@@ -1,0 +1,29 @@
+// Per-object frustum culling for Renderer::record. Conservative by construction: a draw is
+// skipped only when its mesh's model-space bounding box lies, with a margin, entirely on the
+// outside of one clip plane, so nothing that could cover a pixel is ever culled.
+#pragma once
+
+#include <span>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace lambert {
+
+// Axis-aligned box in model space. An empty box (no points) has lo > hi and is never culled.
+struct MeshBox {
+    glm::dvec3 lo{1.0};
+    glm::dvec3 hi{-1.0};
+};
+
+// The box around every position (all of them, indexed or not: a superset is still conservative).
+MeshBox mesh_box(std::span<const glm::vec3> positions);
+
+// True when every point of `box` mapped by `clip_from_model` (homogeneous, Vulkan clip space:
+// visible iff -w <= x <= w, -w <= y <= w, 0 <= z <= w) is outside the same plane by more than a
+// relative margin of 1e-5 that covers the GPU's float arithmetic. The test is linear in
+// homogeneous coordinates, so it is exact for points behind the eye too. NaNs and empty boxes
+// give false (drawn).
+bool outside_frustum(const MeshBox& box, const glm::dmat4& clip_from_model);
+
+}  // namespace lambert

@@ -1,0 +1,38 @@
+#include "render/vertex_order.hpp"
+
+#include <meshoptimizer.h>
+
+namespace lambert {
+
+VertexOrder optimize_vertex_order(std::span<const uint32_t> indices, std::size_t vertex_count) {
+    VertexOrder o;
+    o.indices.resize(indices.size());
+    meshopt_optimizeVertexCacheFifo(o.indices.data(), indices.data(), indices.size(), vertex_count, kVertexCacheSize);
+    o.remap.resize(vertex_count);
+    o.vertex_count = meshopt_optimizeVertexFetchRemap(o.remap.data(), o.indices.data(), o.indices.size(), vertex_count);
+    meshopt_remapIndexBuffer(o.indices.data(), o.indices.data(), o.indices.size(), o.remap.data());
+    return o;
+}
+
+Mesh optimized_copy(const Mesh& mesh) {
+    const VertexOrder order = optimize_vertex_order(mesh.indices, mesh.positions.size());
+    Mesh out;
+    out.name = mesh.name;
+    out.indices = order.indices;
+    out.positions.resize(order.vertex_count);
+    apply_vertex_order<glm::vec3>(order, mesh.positions, out.positions.data());
+    if (!mesh.normals.empty()) {
+        out.normals.resize(order.vertex_count);
+        apply_vertex_order<glm::vec3>(order, mesh.normals, out.normals.data());
+    }
+    return out;
+}
+
+double acmr(std::span<const uint32_t> indices, std::size_t vertex_count, unsigned cache_size) {
+    if (indices.empty()) return 0.0;
+    const meshopt_VertexCacheStatistics s =
+        meshopt_analyzeVertexCache(indices.data(), indices.size(), vertex_count, cache_size, 0, 0);
+    return double(s.acmr);
+}
+
+}  // namespace lambert

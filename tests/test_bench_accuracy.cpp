@@ -1,0 +1,123 @@
+// `lambert bench accuracy --quick` through the real binary, with the validation layer on: it
+// must run cleanly and write a CSV whose rows and columns are the expected ones, with finite
+// numbers that show what the bench exists to show. Times are never asserted.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+    int exit_code = -1;
+    std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& args) {
+    Result r;
+    FILE* p = popen((std::string(LAMBERT_BINARY) + " " + args + " 2>&1").c_str(), "r");
+    if (!p) return r;
+    char buf[4096];
+    std::size_t n;
+    while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+    const int status = pclose(p);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+std::vector<std::string> split(const std::string& line) {
+    std::vector<std::string> out;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
+    return out;
+}
+
+using CsvRow = std::map<std::string, std::string>;
+
+double number(const CsvRow& row, const std::string& column) { return std::strtod(row.at(column).c_str(), nullptr); }
+
+TEST(BenchAccuracy, QuickRunWritesAnHonestReport) {
+    const fs::path dir = fs::temp_directory_path() / ("lambert-bench-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    const Result r = run("bench accuracy --quick --size 160x90 --validation --out " + dir.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("validation layer"), std::string::npos) << "the layer is not on: " << r.output;
+    // Every message the layer sends is printed as "lambert: validation error|warning: ...", also
+    // those sent while the device is destroyed after the exit code was decided.
+    EXPECT_EQ(r.output.find("lambert: validation"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("validation message"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::exists(dir / "accuracy.md"));
+    EXPECT_TRUE(fs::exists(dir / "accuracy.png") || r.output.find("plot skipped") != std::string::npos) << r.output;
+
+    std::ifstream csv(dir / "accuracy.csv");
+    ASSERT_TRUE(csv) << "no accuracy.csv";
+    std::string line;
+    ASSERT_TRUE(std::getline(csv, line));
+    const std::vector<std::string> header = split(line);
+    const std::vector<std::string> expected_header = {
+        "scene", "width", "height", "config", "shading", "normals", "segments", "rings", "msaa", "triangles", "frames",
+        "frame_ms", "wall_ms", "interior_pixels", "interior_max", "interior_rms", "edge_pixels", "edge_max", "edge_rms",
+        "background_max", "share_over_1", "pareto_interior", "pareto_edge"};
+    ASSERT_EQ(header, expected_header);
+    const std::set<std::string> text_columns = {"scene", "config", "shading", "normals"};
+
+    std::map<std::string, CsvRow> rows;  // by "scene/config"
+    while (std::getline(csv, line)) {
+        const std::vector<std::string> cells = split(line);
+        ASSERT_EQ(cells.size(), header.size()) << line;
+        CsvRow row;
+        for (std::size_t i = 0; i < cells.size(); ++i) {
+            row[header[i]] = cells[i];
+            if (text_columns.count(header[i])) continue;
+            char* end = nullptr;
+            const double v = std::strtod(cells[i].c_str(), &end);
+            EXPECT_TRUE(!cells[i].empty() && *end == '\0' && std::isfinite(v) && v >= 0) << header[i] << " in " << line;
+        }
+        EXPECT_EQ(row["width"], "160");
+        EXPECT_EQ(row["height"], "90");
+        EXPECT_GT(number(row, "triangles"), 0) << line;
+        EXPECT_GT(number(row, "interior_pixels"), 0) << line;
+        EXPECT_GT(number(row, "edge_pixels"), 0) << line;
+        EXPECT_TRUE(rows.emplace(row["scene"] + "/" + row["config"], row).second) << "duplicate row " << line;
+    }
+    // Every scene in every quick configuration, nothing else.
+    std::set<std::string> expected;
+    for (const char* scene : {"ellipsoid", "mixed"})
+        for (const char* config : {"frag-d-s16-1x", "frag-d-s16-4x", "vert-d-s16-1x", "frag-d-s64-1x", "frag-d-s64-4x",
+                                   "vert-d-s64-1x", "vert-d-s64-4x", "frag-a-s64-1x", "frag-b-s64-1x", "frag-c-s64-1x"})
+            expected.insert(std::string(scene) + "/" + config);
+    std::set<std::string> got;
+    for (const auto& [key, row] : rows) got.insert(key);
+    ASSERT_EQ(got, expected);
+
+    // (a) mat3(model) is wrong on the non-uniformly scaled ellipsoid; (d) is right.
+    const CsvRow& a = rows.at("ellipsoid/frag-a-s64-1x");
+    const CsvRow& d = rows.at("ellipsoid/frag-d-s64-1x");
+    std::printf("[bench] ellipsoid interior: (a) max %s rms %s, (d) max %s rms %s\n", a.at("interior_max").c_str(),
+                a.at("interior_rms").c_str(), d.at("interior_max").c_str(), d.at("interior_rms").c_str());
+    EXPECT_GT(number(a, "interior_max"), 20);
+    EXPECT_GT(number(a, "interior_rms"), 10 * number(d, "interior_rms") + 1);
+
+    // 4x MSAA reduces the edge error against the supersampled reference, in both scenes.
+    for (const char* scene : {"ellipsoid", "mixed"}) {
+        const double one = number(rows.at(std::string(scene) + "/frag-d-s64-1x"), "edge_rms");
+        const double four = number(rows.at(std::string(scene) + "/frag-d-s64-4x"), "edge_rms");
+        std::printf("[bench] %s edge rms: 1x %.3f, 4x %.3f\n", scene, one, four);
+        EXPECT_LT(four, 0.8 * one) << scene;
+    }
+    fs::remove_all(dir);
+}
+
+}  // namespace
