@@ -4,6 +4,7 @@
 #
 #   bash cmake/install-deps.sh          what the README's commands need
 #   bash cmake/install-deps.sh fuzz     also clang and libFuzzer, for the fuzz/ build (.ci/run)
+#   bash cmake/install-deps.sh valgrind also valgrind, for the leak check of .ci/run
 set -euo pipefail
 
 packages=(
@@ -20,7 +21,8 @@ packages=(
 for group in "$@"; do
   case $group in
     fuzz) packages+=(clang-14 libclang-rt-14-dev) ;;  # libFuzzer + ASan/UBSan runtimes for clang
-    *) echo "install-deps: unknown group '$group' (known: fuzz)" >&2; exit 2 ;;
+    valgrind) packages+=(valgrind) ;;
+    *) echo "install-deps: unknown group '$group' (known: fuzz, valgrind)" >&2; exit 2 ;;
   esac
 done
 

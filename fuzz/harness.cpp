@@ -32,7 +32,8 @@ void write_file(const fs::path& path, const uint8_t* data, std::size_t size) {
 // Copies the regular files under `dir` whose extension is in `exts` (all when empty) into `to`.
 void copy_flat(const fs::path& dir, const fs::path& to, std::initializer_list<std::string_view> exts) {
     std::error_code ec;
-    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    const fs::recursive_directory_iterator end;
+    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != end; it.increment(ec)) {
         if (!it->is_regular_file()) continue;
         const std::string ext = it->path().extension().string();
         bool wanted = exts.size() == 0;

@@ -5,7 +5,7 @@
 #   fuzz/run.sh [BUILD_DIR] [SECONDS_PER_TARGET] [TARGET...]     (defaults: build-fuzz 60 scene obj gltf)
 #
 # Seeds: assets/ and tests/data/ (bad models, bad scenes, earlier findings) plus fuzz/seeds/, by
-# extension. The working corpus and any findings go to BUILD_DIR/fuzz-work/<target>/; a finding
+# extension; fuzz/<target>.dict holds the format's keywords. The working corpus and any findings go to BUILD_DIR/fuzz-work/<target>/; a finding
 # is left as BUILD_DIR/fuzz-work/<target>/finding-* and the script prints how to keep it as a
 # regression input (tests/data/fuzz-regressions/<target>/). Prints executions per target.
 set -euo pipefail
@@ -43,7 +43,7 @@ for t in "${targets[@]}"; do
   echo "-- fuzz_$t: ${seconds} s, $(find "$work/corpus" -type f | wc -l) corpus files"
   set +e
   "$bin" -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
-    -artifact_prefix="$work/finding-" "$work/corpus" > "$work/log" 2>&1
+    -dict="fuzz/$t.dict" -artifact_prefix="$work/finding-" "$work/corpus" > "$work/log" 2>&1
   rc=$?
   set -e
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log")

@@ -136,15 +136,16 @@ TEST_F(Faults, SigintStopsAtASafePointWithExit130AndNoFile) {
 TEST_F(Faults, SigintDuringTheRenderStopsAtTheNextSafePoint) {
     // 8192x4096 takes over a second on lavapipe: the signal arrives while pipelines are built or
     // the frame is rendered or encoded, and the run stops at the next safe point.
-    const Result r = run_and_signal({"render", "--size", "8192x4096", "-o", out().string()}, SIGINT, dir_ / "log",
-                                    std::chrono::milliseconds(250));
+    const Result r = run_and_signal({"render", "--validation", "--size", "8192x4096", "-o", out().string()}, SIGINT,
+                                    dir_ / "log", std::chrono::milliseconds(250));
     EXPECT_EQ(r.exit_code, 130) << r.output;
     EXPECT_EQ(entries(dir_ / "out"), 0u);
 }
 
 TEST_F(Faults, SigintBetweenFramesLeavesOnlyWholeFrames) {
-    const Result r = run_and_signal({"render", "--frames", "2000", "--size", "64x48", "-o", out().string()}, SIGINT,
-                                    dir_ / "log", std::chrono::milliseconds(400));
+    const Result r = run_and_signal(
+        {"render", "--validation", "--frames", "2000", "--size", "64x48", "-o", out().string()}, SIGINT, dir_ / "log",
+        std::chrono::milliseconds(400));
     EXPECT_EQ(r.exit_code, 130) << r.output;
     std::size_t frames = 0;
     for (const auto& e : fs::directory_iterator(dir_ / "out")) {
@@ -158,7 +159,8 @@ TEST_F(Faults, SigintBetweenFramesLeavesOnlyWholeFrames) {
 
 TEST_F(Faults, SigtermGives143AndKeepsTheOldFile) {
     { std::ofstream(out()) << "old"; }
-    const Result r = run_and_signal({"render", "--size", "1024x1024", "-o", out().string()}, SIGTERM, dir_ / "log");
+    const Result r = run_and_signal({"render", "--validation", "--size", "1024x1024", "-o", out().string()}, SIGTERM,
+                                    dir_ / "log");
     EXPECT_EQ(r.exit_code, 143) << r.output;
     EXPECT_EQ(read_all(out()), "old") << "an interrupted run must not touch an existing output";
     EXPECT_EQ(entries(dir_ / "out"), 1u);
@@ -183,7 +185,7 @@ TEST_F(Faults, CancelledPngWriteRemovesItsTemporaryFile) {
 TEST_F(Faults, ParentThatIsARegularFileFailsEvenForRoot) {
     { std::ofstream(dir_ / "out" / "file") << "x"; }
     const fs::path target = dir_ / "out" / "file" / "x.png";
-    const Result r = run("render --size 32x32 -o " + target.string());
+    const Result r = run("render --validation --size 32x32 -o " + target.string());
     EXPECT_EQ(r.exit_code, 4) << r.output;
     EXPECT_NE(r.output.find(target.string()), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("Not a directory"), std::string::npos) << r.output;
@@ -193,19 +195,20 @@ TEST_F(Faults, DeviceOrFifoTargetIsRefusedNotReplaced) {
     // /dev/full itself is not used as the target: as root, a regression would rename a PNG over
     // the device node. A FIFO takes the same path through write_png.
     ASSERT_EQ(::mkfifo(out("fifo").c_str(), 0644), 0);
-    const Result r = run("render --size 32x32 -o " + out("fifo").string());
+    const Result r = run("render --validation --size 32x32 -o " + out("fifo").string());
     EXPECT_EQ(r.exit_code, 4) << r.output;
     EXPECT_NE(r.output.find("not a regular file"), std::string::npos) << r.output;
     EXPECT_TRUE(fs::is_fifo(out("fifo")));
     EXPECT_EQ(entries(dir_ / "out"), 1u);
-    const Result d = run("render --size 32x32 -o " + (dir_ / "out").string());  // a folder
+    const Result d = run("render --validation --size 32x32 -o " + (dir_ / "out").string());  // a folder
     EXPECT_EQ(d.exit_code, 4) << d.output;
 }
 
 TEST_F(Faults, FileSizeLimitMidWriteLeavesNothing) {
-    // RLIMIT_FSIZE of 8 KiB (`ulimit -f` counts 512-byte blocks) with SIGXFSZ ignored: write()
-    // fails with EFBIG part-way through the PNG, for root too.
-    const Result r = run_sh("ulimit -f 16; trap '' XFSZ;", "render --size 256x256 -o " + out().string());
+    // RLIMIT_FSIZE of 2 or 4 KiB (`ulimit -f` counts 512- or 1024-byte blocks, by shell) with
+    // SIGXFSZ ignored: write() fails with EFBIG part-way through the 16 KB PNG, for root too.
+    const Result r =
+        run_sh("ulimit -f 4; trap '' XFSZ;", "render --validation --size 256x256 -o " + out().string());
     EXPECT_EQ(r.exit_code, 4) << r.output;
     EXPECT_NE(r.output.find("File too large"), std::string::npos) << r.output;
     EXPECT_EQ(entries(dir_ / "out"), 0u);
@@ -215,7 +218,7 @@ TEST_F(Faults, FullDiskLeavesNothing) {
     if (::mount("tmpfs", (dir_ / "out").c_str(), "tmpfs", 0, "size=64k") != 0)
         GTEST_SKIP() << "cannot mount a 64 KiB tmpfs here (needs root and CAP_SYS_ADMIN): " << std::strerror(errno);
     mounted_ = true;
-    const Result r = run("render --size 1024x1024 -o " + out().string());  // about 150 KB of PNG
+    const Result r = run("render --validation --size 1024x1024 -o " + out().string());  // about 150 KB of PNG
     EXPECT_EQ(r.exit_code, 4) << r.output;
     EXPECT_NE(r.output.find("No space left on device"), std::string::npos) << r.output;
     EXPECT_EQ(entries(dir_ / "out"), 0u);
@@ -224,7 +227,7 @@ TEST_F(Faults, FullDiskLeavesNothing) {
 TEST_F(Faults, ReadOnlyFolderForOrdinaryUsers) {
     if (::geteuid() == 0) GTEST_SKIP() << "running as root: permission bits do not stop root (see the cases above)";
     fs::permissions(dir_ / "out", fs::perms::owner_read | fs::perms::owner_exec);
-    const Result r = run("render --size 32x32 -o " + out().string());
+    const Result r = run("render --validation --size 32x32 -o " + out().string());
     EXPECT_EQ(r.exit_code, 4) << r.output;
     EXPECT_NE(r.output.find("Permission denied"), std::string::npos) << r.output;
 }
@@ -240,7 +243,7 @@ TEST_F(Faults, MissingValidationLayerIsExit5) {
 }
 
 TEST_F(Faults, SizeAboveTheDeviceLimitIsAUsageError) {
-    const Result r = run("render --size 16x1000000 -o " + out().string());
+    const Result r = run("render --validation --size 16x1000000 -o " + out().string());
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find("--size"), std::string::npos) << r.output;
     EXPECT_EQ(entries(dir_ / "out"), 0u);

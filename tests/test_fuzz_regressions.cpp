@@ -45,8 +45,8 @@ TEST_P(FuzzRegression, LoadsOrIsRefusedWithInputError) {
     std::ifstream f(in.path, std::ios::binary);
     const std::string bytes{std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
     const auto start = std::chrono::steady_clock::now();
-    const bool loaded =
-        fuzz::load_input(fuzz::format_from_name(in.format), reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+    const auto* data = reinterpret_cast<const uint8_t*>(bytes.data());
+    const bool loaded = fuzz::load_input(fuzz::format_from_name(in.format), data, bytes.size());
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("%s: %s in %.3f s\n", in.path.filename().c_str(), loaded ? "loaded" : "refused (InputError)", seconds);
     EXPECT_LT(seconds, 10.0) << "the fuzzers' -timeout";

@@ -45,7 +45,8 @@ bool any_id(const vk::MessageCounter& counter, const std::string& prefix) {
 }
 
 void print_ids(const char* what, const vk::MessageCounter& counter) {
-    for (const std::string& id : counter.ids()) std::printf("[positive control] %s: layer reported %s\n", what, id.c_str());
+    for (const std::string& id : counter.ids())
+        std::printf("[positive control] %s: layer reported %s\n", what, id.c_str());
 }
 
 // One primary command buffer in its own pool, recording on construction; end() ends it.
@@ -170,7 +171,8 @@ struct TrackingAllocator {
         static_cast<TrackingAllocator*>(self)->live.erase(p);
         std::free(p);
     }
-    static void* reallocate(void* self, void* old, std::size_t size, std::size_t alignment, VkSystemAllocationScope scope) {
+    static void* reallocate(void* self, void* old, std::size_t size, std::size_t alignment,
+                            VkSystemAllocationScope scope) {
         if (!old) return allocate(self, size, alignment, scope);
         if (size == 0) {
             release(self, old);

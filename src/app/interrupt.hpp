@@ -8,7 +8,8 @@
 //    pipelines, between frames, between PNG rows and before the final rename) and unwinds with
 //    throw_if_interrupted(); RAII then destroys every Vulkan object and write_png removes its
 //    temporary file, so an interrupted run leaves no partial output.
-//  - main() turns Interrupted into exit code 128 + signal: 130 for SIGINT, 143 for SIGTERM.
+//  - main() turns Interrupted into the shell's 128 + signal: kExitInterrupted (130) for SIGINT,
+//    kExitTerminated (143) for SIGTERM (app/exit_codes.hpp).
 //  - Each handler fires once: a second Ctrl-C gets the default action and ends the process at
 //    once (the way out when a safe point is far away; a hidden temporary file may then remain).
 // Only `render` installs the handlers; other subcommands keep the default behaviour.
@@ -32,7 +33,6 @@ class Interrupted : public std::runtime_error {
 public:
     explicit Interrupted(int signal);
     int signal() const { return signal_; }
-    int exit_code() const { return 128 + signal_; }
 
 private:
     int signal_;

@@ -1,5 +1,6 @@
 // lambert's command line: subcommands, and the one place where errors become messages and exit
 // codes.
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -45,7 +46,7 @@ int main(int argc, char** argv) {
         return kExitUsage;
     } catch (const Interrupted& e) {
         std::fprintf(stderr, "lambert: %s: stopped at a safe point, no partial file left\n", e.what());
-        return e.exit_code();
+        return e.signal() == SIGTERM ? kExitTerminated : kExitInterrupted;
     } catch (const InputError& e) {
         std::fprintf(stderr, "lambert: %s\n", e.what());
         return kExitInput;

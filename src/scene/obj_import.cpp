@@ -3,6 +3,7 @@
 #include "scene/obj_import.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -32,8 +33,22 @@ namespace {
 
 constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{1} << 30;
 
+// True when `w` starts like a number and has an exponent of more than 9 digits: tinyobjloader's
+// number parser overflows an int on those ("1e-2147483648": undefined behaviour, found by
+// fuzz_obj), so such a word is refused before it reaches the parser.
+bool huge_exponent(const std::string& w) {
+    if (w.empty() || !(std::isdigit(static_cast<unsigned char>(w[0])) || w[0] == '+' || w[0] == '-' || w[0] == '.'))
+        return false;
+    for (std::size_t e = w.find_first_of("eE"); e != std::string::npos; e = w.find_first_of("eE", e + 1)) {
+        const std::size_t from = e + 1 < w.size() && (w[e + 1] == '+' || w[e + 1] == '-') ? e + 2 : e + 1;
+        if (std::min(w.find_first_not_of("0123456789", from), w.size()) - from > 9) return true;
+    }
+    return false;
+}
+
 // Reads `mtllib` files next to the OBJ file. A missing or unreadable one is not an error: the
-// faces that use its materials get the default colour.
+// faces that use its materials get the default colour. A number that tinyobjloader cannot read
+// safely (huge_exponent) is an InputError naming the .mtl file and line.
 class MtlReader : public tinyobj::MaterialReader {
 public:
     explicit MtlReader(std::filesystem::path dir) : dir_(std::move(dir)) {}
@@ -44,7 +59,19 @@ public:
         if (!std::filesystem::is_regular_file(file, ec)) return false;
         std::ifstream in(file);
         if (!in) return false;
-        tinyobj::LoadMtl(names, materials, &in, warn, err);
+        std::stringstream text;
+        text << in.rdbuf();
+        std::string line, word;
+        for (uint32_t n = 1; std::getline(text, line); ++n) {
+            std::istringstream words(line);
+            for (bool head = true; words >> word && word[0] != '#'; head = false)
+                if (!head && huge_exponent(word))
+                    throw InputError(file.string() + ": line " + std::to_string(n) + ": '" + word +
+                                     "' has an exponent of more than 9 digits");
+        }
+        text.clear();
+        text.seekg(0);
+        tinyobj::LoadMtl(names, materials, &text, warn, err);
         return true;
     }
 
@@ -60,8 +87,8 @@ struct TextFacts {
 
 // An optional sign and decimal digits whose value fits an int.
 bool is_int(const std::string& s) {
-    const std::size_t digits = s.find_first_not_of("+-") == 1 ? 1 : 0;
-    if (s.size() == digits || s.size() - digits > 10 || s.find_first_not_of("0123456789", digits) != std::string::npos)
+    const std::size_t sign = s.find_first_not_of("+-") == 1 ? 1 : 0;  // length of one leading sign
+    if (s.size() == sign || s.size() - sign > 10 || s.find_first_not_of("0123456789", sign) != std::string::npos)
         return false;
     const long long v = std::strtoll(s.c_str(), nullptr, 10);
     return v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max();
@@ -93,6 +120,8 @@ TextFacts prepare_text(const std::string& in, std::string& out, const std::strin
         }
         const std::string head = words.empty() ? std::string() : words[0];
         const auto where = [&] { return file + ": line " + std::to_string(line) + ": "; };
+        for (std::size_t i = 1; i < words.size(); ++i)
+            if (huge_exponent(words[i])) throw InputError(where() + "'" + words[i] + "' has an exponent of more than 9 digits");
         if (head == "v" || head == "vn") {
             for (std::size_t i = 1; i < words.size() && i <= 3; ++i) {
                 char* stop = nullptr;
