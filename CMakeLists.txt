@@ -24,7 +24,10 @@ endif()
 # Every dependency comes from Debian packages (cmake/install-deps.sh installs them).
 find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
 find_package(glm CONFIG REQUIRED)
-find_package(PNG REQUIRED)
+find_package(PNG REQUIRED)                   # reading PNGs (tests, the viewer's screenshot check)
+find_package(ZLIB REQUIRED)                  # crc32 for the PNG chunks we write
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)  # libisal-dev: igzip, the PNG writer's deflate
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(Threads REQUIRED)
@@ -83,13 +86,14 @@ add_library(lambert_core STATIC
   src/render/offscreen_target.cpp
   src/render/frustum.cpp
   src/render/vertex_order.cpp
+  src/image/png_encode.cpp
   src/image/png_io.cpp
   src/image/png_queue.cpp
 )
 target_include_directories(lambert_core PUBLIC src)
 target_link_libraries(lambert_core
   PUBLIC Vulkan::Vulkan glm::glm lambert_shaders Threads::Threads
-  PRIVATE PNG::PNG nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer)
+  PRIVATE PNG::PNG ZLIB::ZLIB PkgConfig::ISAL nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer)
 target_compile_definitions(lambert_core PUBLIC
   GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
 lambert_set_warnings(lambert_core)

@@ -12,6 +12,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   libvulkan-dev glslang-tools glslang-dev spirv-tools
   libglm-dev libpng-dev libcli11-dev nlohmann-json3-dev libtinygltf-dev libtinyobjloader-dev libmeshoptimizer-dev
+  zlib1g-dev libisal-dev
   libgtest-dev libglfw3-dev
   # viewer tests: a virtual X display
   xvfb xauth

@@ -37,6 +37,7 @@ target_include_directories(test_fuzz_regressions PRIVATE ${PROJECT_SOURCE_DIR}/f
 lambert_add_gtest(test_variant_choice cpu test_variant_choice.cpp)
 lambert_add_gtest(test_procedural cpu test_procedural.cpp)
 lambert_add_gtest(test_vertex_order cpu test_vertex_order.cpp)
+lambert_add_gtest(test_png_encode cpu test_png_encode.cpp)
 
 # ---- GPU tests (lavapipe, validation layer on, zero messages required) ----
 lambert_add_gtest(test_lighting gpu test_lighting.cpp)

@@ -1,7 +1,6 @@
 #include "image/png_io.hpp"
 
 #include <cerrno>
-#include <csetjmp>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -11,6 +10,8 @@
 
 #include <png.h>
 #include <unistd.h>
+
+#include "image/png_encode.hpp"
 
 namespace lambert {
 
@@ -31,21 +32,6 @@ struct FileCloser {
 };
 using File = std::unique_ptr<std::FILE, FileCloser>;
 
-// libpng reports errors through longjmp; keep its message, and errno (libpng's own message
-// for a failed fwrite is only "Write Error"), for the exception.
-struct PngErrorState {
-    std::string message;
-    int error_number = 0;
-};
-
-void on_png_error(png_structp png, png_const_charp msg) {
-    auto* state = static_cast<PngErrorState*>(png_get_error_ptr(png));
-    state->error_number = errno;  // before anything else can change it
-    state->message = msg ? msg : "unknown libpng error";
-    png_longjmp(png, 1);
-}
-void on_png_warning(png_structp, png_const_charp) {}
-
 std::filesystem::path temporary_sibling(const std::filesystem::path& path) {
     std::random_device rd;
     std::string name = path.filename().string();
@@ -56,36 +42,13 @@ std::filesystem::path temporary_sibling(const std::filesystem::path& path) {
 
 constexpr const char* kCancelled = "cancelled";
 
-// Returns an empty string on success, kCancelled when `cancel` said stop, the libpng error
-// otherwise. No C++ objects with destructors live in this frame across setjmp.
+// Returns an empty string on success, kCancelled when `cancel` said stop, the reason otherwise.
 std::string encode(std::FILE* f, const ImageView8& image, const std::function<bool()>& cancel) {
-    PngErrorState state;
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &state, on_png_error, on_png_warning);
-    if (!png) return "out of memory";
-    png_infop info = png_create_info_struct(png);
-    if (!info || setjmp(png_jmpbuf(png))) {
-        png_destroy_write_struct(&png, &info);
-        std::string message = state.message.empty() ? "out of memory" : state.message;
-        if (std::ferror(f) && state.error_number != 0) message += std::string(": ") + std::strerror(state.error_number);
-        return message;
+    try {
+        return encode_png(f, image, cancel) == EncodeOutcome::cancelled ? kCancelled : std::string();
+    } catch (const PngEncodeError& e) {
+        return e.what();
     }
-    png_init_io(png, f);
-    png_set_compression_level(png, 1);
-    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
-    png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_write_info(png, info);
-    png_set_filler(png, 0, PNG_FILLER_AFTER);  // rows are RGBA in memory: libpng drops the A byte
-    for (uint32_t y = 0; y < image.height; ++y) {
-        if (cancel && y % 64 == 0 && cancel()) {
-            png_destroy_write_struct(&png, &info);
-            return kCancelled;
-        }
-        png_write_row(png, image.data + y * image.row_pitch);
-    }
-    png_write_end(png, nullptr);
-    png_destroy_write_struct(&png, &info);
-    return {};
 }
 
 }  // namespace

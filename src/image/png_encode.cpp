@@ -1,0 +1,150 @@
+#include "image/png_encode.hpp"
+
+#include <array>
+#include <cerrno>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <isa-l/igzip_lib.h>
+#include <zlib.h>
+
+namespace lambert {
+namespace {
+
+constexpr std::size_t kIdatBytes = std::size_t(1) << 20;   // compressed bytes per IDAT chunk, at most
+constexpr std::size_t kBlockBytes = std::size_t(1) << 18;  // filtered bytes handed to igzip per call
+constexpr uint32_t kCancelRows = 64;
+
+void put_u32(uint8_t* p, uint32_t v) {
+    p[0] = uint8_t(v >> 24);
+    p[1] = uint8_t(v >> 16);
+    p[2] = uint8_t(v >> 8);
+    p[3] = uint8_t(v);
+}
+
+// Chunks out to a FILE: length, type, data, CRC-32 of type + data (PNG spec, section 5.3).
+class ChunkWriter {
+public:
+    explicit ChunkWriter(std::FILE* f) : f_(f) {}
+    void raw(const void* data, std::size_t n) {
+        if (n != 0 && std::fwrite(data, 1, n, f_) != n)
+            throw PngEncodeError(errno != 0 ? std::strerror(errno) : "write failed");
+    }
+    void chunk(const char (&type)[5], const uint8_t* data, std::size_t n) {
+        std::array<uint8_t, 8> head{};
+        put_u32(head.data(), static_cast<uint32_t>(n));
+        std::memcpy(head.data() + 4, type, 4);
+        uLong crc = crc32_z(0, head.data() + 4, 4);
+        if (n != 0) crc = crc32_z(crc, data, n);
+        std::array<uint8_t, 4> tail{};
+        put_u32(tail.data(), static_cast<uint32_t>(crc));
+        raw(head.data(), head.size());
+        raw(data, n);
+        raw(tail.data(), tail.size());
+    }
+
+private:
+    std::FILE* f_;
+};
+
+// igzip's stream state is large (tens of KiB), so it lives on the heap with its level buffer.
+class Deflater {
+public:
+    explicit Deflater(ChunkWriter& w) : writer_(w), level_buf_(ISAL_DEF_LVL1_DEFAULT), out_(kIdatBytes) {
+        stream_ = std::make_unique<isal_zstream>();
+        isal_deflate_init(stream_.get());
+        stream_->level = 1;
+        stream_->level_buf = level_buf_.data();
+        stream_->level_buf_size = static_cast<uint32_t>(level_buf_.size());
+        stream_->gzip_flag = IGZIP_ZLIB;  // zlib header and Adler-32 trailer, as PNG requires
+        stream_->flush = NO_FLUSH;
+        reset_output();
+    }
+    // Compresses `n` bytes; `last` ends the stream and flushes everything still buffered.
+    void feed(const uint8_t* data, std::size_t n, bool last) {
+        stream_->next_in = const_cast<uint8_t*>(data);  // igzip's API is not const-correct; it only reads
+        stream_->avail_in = static_cast<uint32_t>(n);
+        stream_->end_of_stream = last ? 1 : 0;
+        do {
+            const int rc = isal_deflate(stream_.get());
+            if (rc != COMP_OK) throw PngEncodeError("igzip compression failed (isal_deflate returned " + std::to_string(rc) + ")");
+            if (stream_->avail_out == 0) emit();
+        } while (stream_->avail_in != 0 || (last && stream_->internal_state.state != ZSTATE_END));
+        if (last) emit();
+    }
+
+private:
+    void reset_output() {
+        stream_->next_out = out_.data();
+        stream_->avail_out = static_cast<uint32_t>(out_.size());
+    }
+    void emit() {
+        const std::size_t n = out_.size() - stream_->avail_out;
+        if (n != 0) writer_.chunk("IDAT", out_.data(), n);
+        reset_output();
+    }
+
+    ChunkWriter& writer_;
+    std::vector<uint8_t> level_buf_;
+    std::vector<uint8_t> out_;
+    std::unique_ptr<isal_zstream> stream_;
+};
+
+// Row y as filter byte 2 (Up) and RGB differences to row y-1 (zero above the first row). Two
+// plain loops so that the compiler vectorizes the subtraction.
+void filter_row_up(const uint8_t* rgba, uint32_t width, std::vector<uint8_t>& rgb, std::vector<uint8_t>& prev,
+                   uint8_t* out) {
+    for (uint32_t x = 0; x < width; ++x) {
+        rgb[3 * std::size_t(x) + 0] = rgba[4 * std::size_t(x) + 0];
+        rgb[3 * std::size_t(x) + 1] = rgba[4 * std::size_t(x) + 1];
+        rgb[3 * std::size_t(x) + 2] = rgba[4 * std::size_t(x) + 2];
+    }
+    out[0] = 2;
+    const std::size_t n = rgb.size();
+    const uint8_t* cur = rgb.data();
+    const uint8_t* up = prev.data();
+    for (std::size_t i = 0; i < n; ++i) out[1 + i] = static_cast<uint8_t>(cur[i] - up[i]);
+    rgb.swap(prev);
+}
+
+}  // namespace
+
+EncodeOutcome encode_png(std::FILE* out, const ImageView8& image, const std::function<bool()>& cancel) {
+    constexpr uint32_t kMax = uint32_t(std::numeric_limits<int32_t>::max());
+    if (image.width == 0 || image.height == 0 || image.width > kMax || image.height > kMax)
+        throw PngEncodeError("image size " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                             " cannot be stored in a PNG");
+    ChunkWriter writer(out);
+    static constexpr uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    writer.raw(kSignature, sizeof kSignature);
+    std::array<uint8_t, 13> ihdr{};
+    put_u32(ihdr.data(), image.width);
+    put_u32(ihdr.data() + 4, image.height);
+    ihdr[8] = 8;  // bit depth
+    ihdr[9] = 2;  // colour type: truecolour (RGB)
+    // [10] compression 0 (deflate), [11] filter method 0, [12] interlace 0 (none): all zero
+    writer.chunk("IHDR", ihdr.data(), ihdr.size());
+
+    const std::size_t row_bytes = 1 + 3 * std::size_t(image.width);
+    const uint32_t rows_per_block = static_cast<uint32_t>(std::max<std::size_t>(1, kBlockBytes / row_bytes));
+    std::vector<uint8_t> block(row_bytes * rows_per_block);
+    std::vector<uint8_t> rgb(3 * std::size_t(image.width)), prev(3 * std::size_t(image.width), 0);
+    Deflater deflater(writer);
+    uint32_t in_block = 0;
+    for (uint32_t y = 0; y < image.height; ++y) {
+        if (cancel && y % kCancelRows == 0 && cancel()) return EncodeOutcome::cancelled;
+        filter_row_up(image.data + y * image.row_pitch, image.width, rgb, prev, block.data() + in_block * row_bytes);
+        const bool last = y + 1 == image.height;
+        if (++in_block == rows_per_block || last) {
+            deflater.feed(block.data(), in_block * row_bytes, last);
+            in_block = 0;
+        }
+    }
+    writer.chunk("IEND", nullptr, 0);
+    return EncodeOutcome::complete;
+}
+
+}  // namespace lambert
