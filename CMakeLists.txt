@@ -71,6 +71,7 @@ add_library(lambert_core STATIC
   src/scene/default_scene.cpp
   src/scene/draw_list.cpp
   src/scene/mesh_tools.cpp
+  src/scene/mesh_shape.cpp
   src/scene/gltf_import.cpp
   src/scene/obj_import.cpp
   src/scene/model_import.cpp

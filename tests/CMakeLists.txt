@@ -49,6 +49,7 @@ lambert_add_gtest(test_bench_accuracy gpu test_bench_accuracy.cpp)
 # `lambert bench perf --quick` end to end at a tiny size (likewise one test, times never asserted).
 lambert_add_gtest(test_bench_perf gpu test_bench_perf.cpp)
 lambert_add_gtest(test_frustum gpu test_frustum.cpp)
+lambert_add_gtest(test_closed_culling gpu test_closed_culling.cpp)
 lambert_add_gtest(test_bad_corpus gpu test_bad_corpus.cpp)
 lambert_add_gtest(test_models gpu test_models.cpp)
 lambert_add_gtest(test_extreme gpu test_extreme.cpp)

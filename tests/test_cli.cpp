@@ -77,5 +77,23 @@ TEST_F(Cli, ExplainNamesTheVariantAndWhy) {
     EXPECT_TRUE(std::filesystem::exists(out));
 }
 
+// A glTF whose 98 double-sided draws use one closed sphere: --explain reports the back-face
+// culling of closed meshes, and --draw-back-faces turns it off (the pixels of the two runs differ
+// only at silhouette depth ties, tests/test_closed_culling.cpp).
+TEST_F(Cli, ExplainReportsClosedMeshCulling) {
+    const std::string model = std::string(LAMBERT_SOURCE_DIR) +
+                              "/assets/models/metal-rough-spheres-notex/MetalRoughSpheresNoTextures.glb";
+    const auto out = dir_ / "spheres.png";
+    auto r = run_lambert("render " + model + " --explain -o " + out.string() + " --size 96x96");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("double-sided draws: 98; meshes closed and facing outward among theirs: 1 (their back "
+                            "faces are culled"),
+              std::string::npos)
+        << r.output;
+    r = run_lambert("render " + model + " --explain --draw-back-faces -o " + out.string() + " --size 96x96");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("back faces drawn: --draw-back-faces"), std::string::npos) << r.output;
+}
+
 }  // namespace
 }  // namespace lambert

@@ -45,6 +45,7 @@ struct RenderArgs {
     bool explain = false;
     bool validation = false;
     bool flat_normals = false;
+    bool draw_back_faces = false;
     uint32_t frames = 1;
     double turn_degrees = 360.0;
     bool timings = false;
@@ -71,11 +72,20 @@ int render_frames(const RenderArgs& args, const Scene& scene, Extent extent, std
     throw_if_interrupted();
     const bool multi = args.frames > 1;
     Renderer renderer(ctx, OffscreenTarget::kFormat, multi ? 2 : 1);
+    renderer.set_closed_back_culling(!args.draw_back_faces);
     renderer.set_scene(scene, forced);
     g_stages.mark("upload + pipeline");
-    if (args.explain)
+    if (args.explain) {
         std::printf("device: %s\nvariant: %s (%s)\n", ctx.properties().deviceName, info(renderer.variant().variant).name,
                     renderer.variant().reason.c_str());
+        uint32_t two_sided = 0;
+        for (const Draw& d : scene.draws) two_sided += d.double_sided ? 1u : 0u;
+        if (two_sided != 0)
+            std::printf("double-sided draws: %u; meshes closed and facing outward among theirs: %u (%s)\n", two_sided,
+                        renderer.closed_meshes(),
+                        args.draw_back_faces ? "back faces drawn: --draw-back-faces"
+                                             : "their back faces are culled wherever the camera is outside them");
+    }
     throw_if_interrupted();
     if (multi) {
         CaptureOptions capture;
@@ -149,6 +159,9 @@ Action add_render_command(CLI::App& app) {
         ->capture_default_str()
         ->check(CLI::Range(-1e6, 1e6));
     cmd->add_flag("--flat-normals", args->flat_normals, "OBJ files without normals get flat normals (default: smooth)");
+    cmd->add_flag("--draw-back-faces", args->draw_back_faces,
+                  "Draw the back faces of double-sided closed meshes too (default: culled when the camera is outside "
+                  "them, where they cannot be seen)");
     cmd->add_flag("--timings", args->timings, "Print a start-up breakdown (load, device, upload + pipeline, first frame, PNG) to stderr");
     cmd->add_flag("--explain", args->explain, "Print the device and the pipeline variant chosen, and why");
     cmd->add_flag("--validation", args->validation, "Enable the Khronos validation layer; any message fails the run");

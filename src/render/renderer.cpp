@@ -9,6 +9,7 @@
 #include <lambert/embedded_shaders.hpp>
 #include "render/draw_constants.hpp"
 #include "render/gpu_interface.hpp"
+#include "scene/mesh_shape.hpp"
 #include "vk/check.hpp"
 #include "vk/context.hpp"
 #include "vk/pipeline.hpp"
@@ -57,6 +58,12 @@ Renderer::Renderer(const vk::Context& ctx, TargetFormat format, uint32_t frame_s
 
 Renderer::~Renderer() = default;
 
+uint32_t Renderer::closed_meshes() const {
+    uint32_t n = 0;
+    for (bool c : closed_) n += c ? 1u : 0u;
+    return n;
+}
+
 namespace {
 
 void check_light_count(const Lighting& lighting, const std::string& scene_name) {
@@ -102,11 +109,16 @@ void Renderer::set_scene(const Scene& scene, std::optional<Variant> force) {
     for (const Mesh& m : scene.meshes) meshes.push_back(std::make_unique<GpuMesh>(ctx_, m, info(choice.variant).normals));
     std::vector<MeshBox> boxes;
     for (const Mesh& m : scene.meshes) boxes.push_back(mesh_box(m.positions));
+    std::vector<bool> two_sided(scene.meshes.size(), false), closed(scene.meshes.size(), false);
+    for (const Draw& d : scene.draws) two_sided[d.mesh] = two_sided[d.mesh] || d.double_sided;
+    for (std::size_t m = 0; m < scene.meshes.size(); ++m)
+        if (two_sided[m]) closed[m] = analyse_shape(scene.meshes[m]).outward;
 
     const bool variant_changed = !pipeline_ || choice.variant != choice_.variant ||
                                  scene.lighting.lights.size() != pipeline_lights_;
     meshes_ = std::move(meshes);
     boxes_ = std::move(boxes);
+    closed_ = std::move(closed);
     draws_ = std::move(draws);
     choice_ = std::move(choice);
     lighting_ = scene.lighting;
@@ -203,17 +215,25 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
     const glm::dmat4 clip_from_world = projection(camera, double(target.extent.width) / target.extent.height) *
                                        view_rotation(camera);
     culled_ = 0;
+    back_culled_ = 0;
     for (const PreparedDraw& d : draws_.draws) {
-        if (culling_ && outside_frustum(boxes_[d.draw.mesh], clip_from_world * camera_relative(camera, d.draw.model))) {
+        const glm::dmat4 clip_from_model = clip_from_world * camera_relative(camera, d.draw.model);
+        if (culling_ && outside_frustum(boxes_[d.draw.mesh], clip_from_model)) {
             ++culled_;
             continue;
+        }
+        bool cull_back = !d.draw.double_sided;
+        if (!cull_back && closed_back_culling_ && closed_[d.draw.mesh] && d.normal.cls != TransformClass::Singular &&
+            beyond_near_plane(boxes_[d.draw.mesh], clip_from_model)) {
+            cull_back = true;
+            ++back_culled_;
         }
         const GpuMesh& mesh = *meshes_[d.draw.mesh];
         const VkBuffer buffers[2] = {mesh.positions(), mesh.normals()};
         const VkDeviceSize offsets[2] = {0, 0};
         vkCmdBindVertexBuffers(cmd, 0, normals ? 2 : 1, buffers, offsets);
         vkCmdBindIndexBuffer(cmd, mesh.indices(), 0, VK_INDEX_TYPE_UINT32);
-        vkCmdSetCullMode(cmd, d.draw.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
+        vkCmdSetCullMode(cmd, cull_back ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE);
         // Meshes wind front faces counter-clockwise; the y-flipped projection and Vulkan's
         // y-down framebuffer cancel out, so CCW stays front. A mirrored transform reverses it.
         vkCmdSetFrontFace(cmd, d.normal.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);

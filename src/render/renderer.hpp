@@ -80,6 +80,17 @@ public:
     void set_frustum_culling(bool on) { culling_ = on; }
     uint32_t culled_draws() const { return culled_; }
 
+    // Back faces of closed meshes (on by default): a double-sided draw of a mesh that
+    // analyse_shape() found closed and outward is recorded with back-face culling when its
+    // transform is not singular and its bounds lie wholly beyond the near plane — the same
+    // pixels except depth ties at the silhouette (scene/mesh_shape.hpp). Meshes are analysed
+    // at set_scene, and only those some double-sided draw uses. back_culled_draws() counts the
+    // double-sided draws the last record() drew this way.
+    void set_closed_back_culling(bool on) { closed_back_culling_ = on; }
+    uint32_t back_culled_draws() const { return back_culled_; }
+    // How many of the scene's meshes are closed and outward (only double-sided ones are analysed).
+    uint32_t closed_meshes() const;
+
 private:
     void create_pipeline();
     std::span<const uint32_t> spirv(const char* name) const;
@@ -102,8 +113,11 @@ private:
     std::map<std::string, std::vector<uint32_t>> overrides_;
     std::vector<std::unique_ptr<GpuMesh>> meshes_;
     std::vector<MeshBox> boxes_;  // model-space bounds of each mesh, computed at set_scene
+    std::vector<bool> closed_;    // analyse_shape(mesh).outward, for meshes of double-sided draws
     bool culling_ = true;
     uint32_t culled_ = 0;
+    bool closed_back_culling_ = true;
+    uint32_t back_culled_ = 0;
     DrawList draws_;
     Lighting lighting_;
     glm::dvec3 background_{0.0};

@@ -13,9 +13,15 @@ Mesh make_sphere(uint32_t segments, uint32_t rings) {
     const double pi = std::numbers::pi;
     for (uint32_t r = 0; r <= rings; ++r) {
         const double theta = pi * r / rings;  // from +Y down to -Y
+        // Exact poles and an exact seam (the last column repeats the first one's position), so
+        // that the mesh is closed when its vertices are welded by position (scene/mesh_shape.hpp):
+        // sin(pi) and sin(2 pi) are not 0 in floating point.
+        const bool pole = r == 0 || r == rings;
+        const double sin_theta = pole ? 0.0 : std::sin(theta);
+        const double cos_theta = r == 0 ? 1.0 : r == rings ? -1.0 : std::cos(theta);
         for (uint32_t s = 0; s <= segments; ++s) {
-            const double phi = 2.0 * pi * s / segments;
-            const glm::dvec3 p(std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi));
+            const double phi = 2.0 * pi * (s % segments) / segments;
+            const glm::dvec3 p(sin_theta * std::sin(phi), cos_theta, sin_theta * std::cos(phi));
             m.positions.emplace_back(p);
             m.normals.emplace_back(p);
         }
@@ -78,7 +84,7 @@ Mesh make_cylinder(uint32_t segments) {
     const double pi = std::numbers::pi;
     // Side: two rings of vertices with radial normals.
     for (uint32_t s = 0; s <= segments; ++s) {
-        const double phi = 2.0 * pi * s / segments;
+        const double phi = 2.0 * pi * (s % segments) / segments;  // exact seam
         const glm::vec3 n(float(std::sin(phi)), 0.0f, float(std::cos(phi)));
         m.positions.push_back(n + glm::vec3(0, 1, 0));
         m.normals.push_back(n);
@@ -95,7 +101,7 @@ Mesh make_cylinder(uint32_t segments) {
         m.positions.emplace_back(0.0f, y, 0.0f);
         m.normals.emplace_back(0.0f, y, 0.0f);
         for (uint32_t s = 0; s <= segments; ++s) {
-            const double phi = 2.0 * pi * s / segments;
+            const double phi = 2.0 * pi * (s % segments) / segments;  // exact seam
             m.positions.emplace_back(float(std::sin(phi)), y, float(std::cos(phi)));
             m.normals.emplace_back(0.0f, y, 0.0f);
         }
@@ -115,10 +121,11 @@ Mesh make_torus(double major, double minor, uint32_t segments, uint32_t rings) {
     m.name = "torus";
     const double pi = std::numbers::pi;
     for (uint32_t s = 0; s <= segments; ++s) {
-        const double phi = 2.0 * pi * s / segments;  // around the Y axis
+        // The last row and column repeat the first ones exactly (closed when welded by position).
+        const double phi = 2.0 * pi * (s % segments) / segments;  // around the Y axis
         const glm::dvec3 radial(std::sin(phi), 0.0, std::cos(phi));
         for (uint32_t r = 0; r <= rings; ++r) {
-            const double theta = 2.0 * pi * r / rings;  // around the tube, 0 = outermost
+            const double theta = 2.0 * pi * (r % rings) / rings;  // around the tube, 0 = outermost
             const glm::dvec3 n = std::cos(theta) * radial + std::sin(theta) * glm::dvec3(0.0, 1.0, 0.0);
             m.positions.emplace_back(major * radial + minor * n);
             m.normals.emplace_back(n);
