@@ -46,7 +46,7 @@ FrameTimer::FrameTimer(const vk::Context& ctx) : ctx_(ctx) {
     }
 }
 
-FrameTime FrameTimer::frame(FrameImages& images, Renderer& renderer, const Camera& camera) {
+FrameTime FrameTimer::frame(FrameImages& images, Renderer& renderer, const Camera& camera, bool readback) {
     VK_CHECK(vkResetCommandBuffer(cmd_, 0));
     VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
@@ -56,7 +56,7 @@ FrameTime FrameTimer::frame(FrameImages& images, Renderer& renderer, const Camer
         vkCmdWriteTimestamp2(cmd_, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, queries_.get(), 0);
     }
     images.record_render(cmd_, renderer, 0, camera);
-    images.record_readback(cmd_);
+    if (readback) images.record_readback(cmd_);
     if (queries_) vkCmdWriteTimestamp2(cmd_, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, queries_.get(), 1);
     VK_CHECK(vkEndCommandBuffer(cmd_));
 
@@ -82,11 +82,12 @@ FrameTime FrameTimer::frame(FrameImages& images, Renderer& renderer, const Camer
     return t;
 }
 
-FrameTimes FrameTimer::run(FrameImages& images, Renderer& renderer, const Camera& camera, int warmup, int frames) {
-    for (int i = 0; i < warmup; ++i) frame(images, renderer, camera);
+FrameTimes FrameTimer::run(FrameImages& images, Renderer& renderer, const Camera& camera, int warmup, int frames,
+                           bool readback) {
+    for (int i = 0; i < warmup; ++i) frame(images, renderer, camera, readback);
     FrameTimes t;
     for (int i = 0; i < frames; ++i) {
-        const FrameTime f = frame(images, renderer, camera);
+        const FrameTime f = frame(images, renderer, camera, readback);
         t.wall_ms.push_back(f.wall_ms);
         if (queries_) t.gpu_ms.push_back(f.gpu_ms);
     }

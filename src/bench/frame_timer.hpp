@@ -1,5 +1,5 @@
 // FrameTimer: renders frames of a Renderer into FrameImages, one submission each (clear, draws,
-// readback to the host buffer), waits for each, and times them two ways:
+// readback to the host buffer, unless asked not to), waits for each, and times them two ways:
 //   - GPU time: Vulkan timestamps written at the start of the command buffer and after the
 //     readback copy, when the queue family has timestampValidBits > 0 (lavapipe: 64 bits,
 //     timestampPeriod 1 ns);
@@ -37,11 +37,13 @@ public:
     bool has_timestamps() const { return static_cast<bool>(queries_); }
 
     // Renders one frame and waits for it: afterwards images.pixels() holds it. `renderer` must
-    // use images.format().
-    FrameTime frame(FrameImages& images, Renderer& renderer, const Camera& camera);
+    // use images.format(). Without `readback` the frame ends with rendering (as a peer that
+    // draws into an off-screen framebuffer does); images.pixels() is then stale.
+    FrameTime frame(FrameImages& images, Renderer& renderer, const Camera& camera, bool readback = true);
 
     // `warmup` untimed frames, then `frames` timed ones, all of the same renderer.
-    FrameTimes run(FrameImages& images, Renderer& renderer, const Camera& camera, int warmup, int frames);
+    FrameTimes run(FrameImages& images, Renderer& renderer, const Camera& camera, int warmup, int frames,
+                   bool readback = true);
 
 private:
     const vk::Context& ctx_;

@@ -73,11 +73,12 @@ struct Case {
     Renderer renderer;
     FrameImages images;
     std::vector<double> wall, gpu;
-    // One frame: record + submit + wait, including the readback copy; the GPU time of the same
-    // frame from its timestamps.
+    bool readback = true;
+    // One frame: record + submit + wait, including the readback copy unless `readback` is off;
+    // the GPU time of the same frame from its timestamps.
     void frame(FrameTimer& timer, bool keep) {
         const auto t = Clock::now();
-        const FrameTimes f = timer.run(images, renderer, scene.camera, 0, 1);
+        const FrameTimes f = timer.run(images, renderer, scene.camera, 0, 1, readback);
         const double ms = ms_since(t);
         if (!keep) return;
         wall.push_back(ms);
@@ -165,12 +166,27 @@ void run_frame_rows(const vk::Context& ctx, const PerfOptions& o, PerfResult& re
     (void)floor_gpu;
     (void)floor_wall;
 
-    // The bunny-class frame (compared with glmark2 by the peer rows, which read this row).
+    // The bunny frame, compared with glmark2 by the peer rows (which read the "bunny" row):
+    // glmark2's own mesh when it is installed (the 69,666-triangle Stanford bunny, read by our
+    // OBJ importer, fit camera: 14.7 % of a 1080p frame covered, glmark2's view 13.4 %), else a
+    // sphere of the same triangle count (32 % covered). glmark2 draws into an off-screen
+    // framebuffer and reads nothing back, so the compared row has no readback either.
     {
-        Case c(ctx, sphere_scene(o.quick ? 5000 : 70000), o);
-        const auto [f, m] = paired(ctx, floor, c, o);
-        result.rows.push_back({"bunny", "sphere " + tris_label(triangle_count(c.scene)) + at, m.wall, "floor", f.wall,
-                               ratio_of(m.wall, f.wall), "ms", "GPU " + std::to_string(m.gpu) + " ms"});
+        const std::filesystem::path bunny_obj = "/usr/share/glmark2/models/bunny.obj";
+        SceneFileOptions so;
+        so.aspect = o.size.aspect();
+        const bool have_bunny = !o.quick && std::filesystem::exists(bunny_obj);
+        Case c(ctx, have_bunny ? load_scene(bunny_obj.string(), so) : sphere_scene(o.quick ? 5000 : 70000), o);
+        const std::string name = (have_bunny ? "glmark2's bunny.obj " : "sphere ") + tris_label(triangle_count(c.scene)) + at;
+        const auto [f, with_readback] = paired(ctx, floor, c, o);
+        c.readback = false;
+        const auto [f2, m] = paired(ctx, floor, c, o);
+        result.rows.push_back({"bunny", name + ", no readback", m.wall, "floor (clear + readback)", f2.wall,
+                               ratio_of(m.wall, f2.wall), "ms", "GPU " + std::to_string(m.gpu) + " ms"});
+        result.rows.push_back({"frame", name + ", with readback", with_readback.wall, "floor", f.wall,
+                               ratio_of(with_readback.wall, f.wall), "ms", "GPU " + std::to_string(with_readback.gpu) + " ms"});
+        std::fprintf(log, "bunny frame (%s): %.2f ms without readback, %.2f ms with\n", name.c_str(), m.wall,
+                     with_readback.wall);
     }
     // Frustum culling: a grid of spheres, most outside the view.
     {
@@ -194,10 +210,21 @@ void run_frame_rows(const vk::Context& ctx, const PerfOptions& o, PerfResult& re
         so.aspect = o.size.aspect();
         Case c(ctx, load_scene(o.model.string(), so), o);
         const auto [f, m] = paired(ctx, floor, c, o);
-        result.rows.push_back({"frame", o.model.filename().string() + ", " + tris_label(triangle_count(c.scene)) + at,
-                               m.wall, "floor", f.wall, ratio_of(m.wall, f.wall), "ms",
+        const std::string name = o.model.filename().string() + ", " + tris_label(triangle_count(c.scene)) + at;
+        result.rows.push_back({"frame", name, m.wall, "floor", f.wall, ratio_of(m.wall, f.wall), "ms",
                                "GPU " + std::to_string(m.gpu) + " ms"});
         std::fprintf(log, "frame %s: %.2f ms (GPU %.2f)\n", o.model.filename().c_str(), m.wall, m.gpu);
+        // Back faces of double-sided closed meshes (Renderer::set_closed_back_culling): on
+        // (the default) against drawing both sides as the file asks.
+        Case both(ctx, c.scene, o);
+        both.renderer.set_closed_back_culling(false);
+        const auto [on, off] = paired(ctx, c, both, o);
+        result.rows.push_back({"culling", name + ", back faces of closed double-sided meshes culled", on.wall,
+                               "both sides drawn", off.wall, ratio_of(on.wall, off.wall), "ms",
+                               std::to_string(c.renderer.back_culled_draws()) + " draws culled their back faces; GPU " +
+                                   std::to_string(on.gpu) + " vs " + std::to_string(off.gpu) + " ms"});
+        std::fprintf(log, "closed-mesh back faces: %.2f ms (culled) vs %.2f ms (drawn), %u draws\n", on.wall, off.wall,
+                     c.renderer.back_culled_draws());
     }
 }
 

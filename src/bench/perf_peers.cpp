@@ -123,7 +123,7 @@ void run_peer_rows(const PerfOptions& o, PerfResult& result, std::FILE* log) {
             const double ours = bunny->value;
             result.rows.push_back({"peer", bunny->name + " vs glmark2 phong bunny (69,666 tris)", ours,
                                    "glmark2 shading=phong FrameTime", ms, ratio_of(ours, ms), "ms",
-                                   "glmark2 frame has no readback; ours includes it; goal <= 1"});
+                                   "neither frame reads back; goal <= 1"});
             std::fprintf(log, "glmark2 phong bunny: %.2f ms a frame; lambert %.2f ms\n", ms, ours);
         }
     }
