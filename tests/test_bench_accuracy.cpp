@@ -13,29 +13,16 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
+
+#include "support/cli.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-    int exit_code = -1;
-    std::string output;  // stdout and stderr
-};
+using Result = lambert::test::CliResult;
 
-Result run(const std::string& args) {
-    Result r;
-    FILE* p = popen((std::string(LAMBERT_BINARY) + " " + args + " 2>&1").c_str(), "r");
-    if (!p) return r;
-    char buf[4096];
-    std::size_t n;
-    while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-    const int status = pclose(p);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
+Result run(const std::string& args) { return lambert::test::run_lambert(args); }
 
 std::vector<std::string> split(const std::string& line) {
     std::vector<std::string> out;

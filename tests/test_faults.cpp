@@ -27,6 +27,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/cli.hpp"
+
 #include "image/png_io.hpp"
 
 namespace lambert {
@@ -39,25 +41,11 @@ std::string read_all(const fs::path& p) {
     return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
 }
 
-struct Result {
-    int exit_code = -1;  // -1: killed by a signal
-    std::string output;  // stdout and stderr
-};
+using Result = test::CliResult;
 
 // Runs `sh -c "<prefix> exec lambert <args>"`, so that a test can set environment variables,
 // limits or signal dispositions in `prefix`.
-Result run_sh(const std::string& prefix, const std::string& args) {
-    const std::string cmd = prefix + " exec " + LAMBERT_BINARY + " " + args + " 2>&1";
-    Result r;
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return r;
-    char buf[4096];
-    std::size_t n;
-    while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-    const int status = pclose(p);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
+Result run_sh(const std::string& prefix, const std::string& args) { return test::run_lambert(args, prefix + " exec"); }
 
 Result run(const std::string& args) { return run_sh("", args); }
 
