@@ -168,7 +168,7 @@ void run_frame_rows(const vk::Context& ctx, const PerfOptions& o, PerfResult& re
 
     // The bunny frame, compared with glmark2 by the peer rows (which read the "bunny" row):
     // glmark2's own mesh when it is installed (the 69,666-triangle Stanford bunny, read by our
-    // OBJ importer, fit camera: 14.7 % of a 1080p frame covered, glmark2's view 13.4 %), else a
+    // OBJ importer, fit camera: 14.7 % of a 1080p frame covered, glmark2's view 13.9 %), else a
     // sphere of the same triangle count (32 % covered). glmark2 draws into an off-screen
     // framebuffer and reads nothing back, so the compared row has no readback either.
     {
@@ -245,25 +245,39 @@ void run_capture_rows(const vk::Context& ctx, const PerfOptions& o, PerfResult& 
     renderer.set_scene(scene);
     renderer.set_frustum_culling(o.culling);
     // Render only: the same turntable, every frame rendered and read back, nothing encoded.
+    // Encode only: the last frame's pixels, encoded n times on one thread. Then the capture
+    // path itself. The three run round-robin, three rounds, medians: the machine's noise then
+    // falls on all of them alike.
     OffscreenTarget target(ctx, o.size);
     target.render(renderer, scene.camera);  // warm-up (first-frame JIT)
-    auto t = Clock::now();
-    double cpu = process_cpu_ms();
-    for (uint32_t k = 0; k < n; ++k) target.render(renderer, turntable(scene.camera, 2.0 * std::numbers::pi * k / n));
-    const double render_fps = n / (ms_since(t) / 1000.0);
-    const double render_cpu = (process_cpu_ms() - cpu) / n;  // all threads: ours and lavapipe's
-    // Encode only: the last frame's pixels, encoded n times on this thread.
-    const RgbaImage image = RgbaImage::copy_of(target.wait(0));
-    t = Clock::now();
-    cpu = process_cpu_ms();
-    for (uint32_t k = 0; k < n; ++k) write_png(dir / "encode-only.png", image.view());
-    const double encode_fps = n / (ms_since(t) / 1000.0);
-    const double encode_cpu = (process_cpu_ms() - cpu) / n;
-    // The capture path itself.
-    cpu = process_cpu_ms();
-    const double seconds = o.capture(ctx, renderer, scene.camera, o.size, dir / "frame.png", n);
-    const double capture_fps = n / seconds;
-    const double capture_cpu = (process_cpu_ms() - cpu) / n;
+    const int rounds = o.quick ? 1 : 3;
+    std::vector<double> render_fps_v, render_cpu_v, encode_fps_v, encode_cpu_v, capture_fps_v, capture_cpu_v;
+    for (int round = 0; round < rounds; ++round) {
+        auto t = Clock::now();
+        double cpu = process_cpu_ms();
+        for (uint32_t k = 0; k < n; ++k) target.render(renderer, turntable(scene.camera, 2.0 * std::numbers::pi * k / n));
+        render_fps_v.push_back(n / (ms_since(t) / 1000.0));
+        render_cpu_v.push_back((process_cpu_ms() - cpu) / n);  // all threads: ours and lavapipe's
+        const RgbaImage image = RgbaImage::copy_of(target.wait(0));
+        t = Clock::now();
+        cpu = process_cpu_ms();
+        for (uint32_t k = 0; k < n; ++k) write_png(dir / "encode-only.png", image.view());
+        encode_fps_v.push_back(n / (ms_since(t) / 1000.0));
+        encode_cpu_v.push_back((process_cpu_ms() - cpu) / n);
+        cpu = process_cpu_ms();
+        const double seconds = o.capture(ctx, renderer, scene.camera, o.size, dir / "frame.png", n);
+        capture_fps_v.push_back(n / seconds);
+        capture_cpu_v.push_back((process_cpu_ms() - cpu) / n);
+    }
+    const double render_fps = median(render_fps_v), render_cpu = median(render_cpu_v);
+    const double encode_fps = median(encode_fps_v), encode_cpu = median(encode_cpu_v);
+    const double capture_fps = median(capture_fps_v), capture_cpu = median(capture_cpu_v);
+    std::string per_round;  // capture / slower stage of the same round
+    for (std::size_t r = 0; r < capture_fps_v.size(); ++r) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%s%.2f", r ? ", " : "", capture_fps_v[r] / std::min(render_fps_v[r], encode_fps_v[r]));
+        per_round += buf;
+    }
     // Both stages are CPU work: overlapped, they cannot beat (cores this process can get) /
     // (render + encode CPU ms a frame). Other processes on a shared machine take cores away.
     const double cores = available_cores(300.0);
@@ -271,7 +285,7 @@ void run_capture_rows(const vk::Context& ctx, const PerfOptions& o, PerfResult& 
     const double slower = std::min(render_fps, encode_fps);
     result.rows.push_back({"capture", label + ": render --frames N", capture_fps,
                            render_fps <= encode_fps ? "render-only (slower)" : "encode-only (slower)", slower,
-                           ratio_of(capture_fps, slower), "frames/s", "goal >= 0.9"});
+                           ratio_of(capture_fps, slower), "frames/s", "goal >= 0.9; per round " + per_round});
     result.rows.push_back({"capture", label + ": render --frames N vs CPU bound", capture_fps,
                            "cores available (" + std::to_string(cores) + ") / (render + encode CPU ms a frame)",
                            cpu_bound_fps,
@@ -281,8 +295,9 @@ void run_capture_rows(const vk::Context& ctx, const PerfOptions& o, PerfResult& 
                            "render + readback; " + std::to_string(render_cpu) + " CPU ms a frame (all threads)"});
     result.rows.push_back({"capture", label + ": encode-only", encode_fps, "", NAN, NAN, "frames/s",
                            "write_png, one thread; " + std::to_string(encode_cpu) + " CPU ms a frame"});
-    std::fprintf(log, "capture: %.1f frames/s (%.1f CPU ms a frame); render-only %.1f (%.1f CPU ms), encode-only %.1f (%.1f CPU ms); CPU bound %.1f frames/s on the %.2f cores available\n",
-                 capture_fps, capture_cpu, render_fps, render_cpu, encode_fps, encode_cpu, cpu_bound_fps, cores);
+    std::fprintf(log, "capture: %.1f frames/s (%.1f CPU ms a frame); render-only %.1f (%.1f CPU ms), encode-only %.1f (%.1f CPU ms); CPU bound %.1f frames/s on the %.2f cores available; capture / slower stage per round: %s\n",
+                 capture_fps, capture_cpu, render_fps, render_cpu, encode_fps, encode_cpu, cpu_bound_fps, cores,
+                 per_round.c_str());
 }
 
 }  // namespace lambert::bench

@@ -1,5 +1,7 @@
 #include "bench/perf_peers.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <regex>
 #include <string>
@@ -102,7 +104,8 @@ void run_peer_rows(const PerfOptions& o, PerfResult& result, std::FILE* log) {
     XvfbServer x(size_arg(o.size) + "x24");
     const std::string display = want_x ? x.display() : "";
 
-    // glmark2's phong-shaded bunny (69,666 triangles) against lambert's bunny-class frame.
+    // glmark2's phong-shaded bunny against lambert's frame of the same bunny.obj. The shading
+    // scene's default model is the cat (14,348 triangles): model=bunny (69,666) must be named.
     const PerfRow* bunny = nullptr;
     for (const PerfRow& r : result.rows)
         if (r.group == "bunny") bunny = &r;
@@ -112,19 +115,28 @@ void run_peer_rows(const PerfOptions& o, PerfResult& result, std::FILE* log) {
                                                         : display.empty()        ? "no Xvfb"
                                                                                  : "no bunny row") + ")");
     } else {
-        const ProcessResult g = run_process({"glmark2", "--off-screen", "-b", "shading:shading=phong:duration=5", "-s",
-                                             std::to_string(o.size.width) + "x" + std::to_string(o.size.height)},
-                                            {"DISPLAY=" + display});
-        const double ms = glmark2_frame_ms(g.output);
-        if (std::isnan(ms)) {
-            result.skipped.push_back("glmark2: no FrameTime in its output (exit " + std::to_string(g.exit_code) + "): " +
-                                     g.output.substr(0, 400));
+        // Three runs of 3 s, median: a separate process cannot alternate frames with ours.
+        std::vector<double> frames;
+        std::string failure;
+        for (int run = 0; run < 3; ++run) {
+            const ProcessResult g = run_process({"glmark2", "--off-screen", "-b", "shading:shading=phong:model=bunny:duration=3",
+                                                 "-s", std::to_string(o.size.width) + "x" + std::to_string(o.size.height)},
+                                                {"DISPLAY=" + display});
+            const double ms = glmark2_frame_ms(g.output);
+            if (std::isnan(ms)) failure = "exit " + std::to_string(g.exit_code) + ": " + g.output.substr(0, 400);
+            else frames.push_back(ms);
+        }
+        if (frames.empty()) {
+            result.skipped.push_back("glmark2: no FrameTime in its output (" + failure + ")");
         } else {
+            const double ms = median(frames);
+            const auto [lo, hi] = std::minmax_element(frames.begin(), frames.end());
             const double ours = bunny->value;
-            result.rows.push_back({"peer", bunny->name + " vs glmark2 phong bunny (69,666 tris)", ours,
-                                   "glmark2 shading=phong FrameTime", ms, ratio_of(ours, ms), "ms",
-                                   "neither frame reads back; goal <= 1"});
-            std::fprintf(log, "glmark2 phong bunny: %.2f ms a frame; lambert %.2f ms\n", ms, ours);
+            result.rows.push_back({"peer", bunny->name + " vs glmark2 phong bunny (the same 69,666 tris)", ours,
+                                   "glmark2 shading=phong model=bunny FrameTime", ms, ratio_of(ours, ms), "ms",
+                                   "neither frame reads back; glmark2 median of " + std::to_string(frames.size()) +
+                                       " runs (" + std::to_string(*lo) + " to " + std::to_string(*hi) + " ms); goal <= 1"});
+            std::fprintf(log, "glmark2 phong bunny: %.2f ms a frame (%.2f to %.2f); lambert %.2f ms\n", ms, *lo, *hi, ours);
         }
     }
 

@@ -1,0 +1,282 @@
+// Model import, glTF and GLB: geometry, hierarchy, materials, limits.
+// CPU only: import_model is called directly on the copies under assets/models and tests/data.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "scene/input_error.hpp"
+#include "support/import_util.hpp"
+
+using namespace lambert;
+using namespace lambert::test;
+
+// ---- glTF / GLB ----
+
+TEST(Import, TriangleCountsOfEveryModel) {
+    const std::map<std::string, std::size_t> expected = {
+        {"box/Box.gltf", 12},
+        {"box/Box.glb", 12},
+        {"box-interleaved/BoxInterleaved.gltf", 12},
+        {"box-interleaved/BoxInterleaved.glb", 12},
+        {"suzanne/Suzanne.gltf", 3936},
+        {"simple-meshes/SimpleMeshes.gltf", 2},
+        {"simple-sparse-accessor/SimpleSparseAccessor.gltf", 12},
+        {"triangle-without-indices/TriangleWithoutIndices.gltf", 1},
+        {"two-sided-plane/TwoSidedPlane.gltf", 2},
+        {"mesh-primitive-mode/Mesh_PrimitiveMode_04.gltf", 2},
+        {"mesh-primitive-mode/Mesh_PrimitiveMode_05.gltf", 2},
+        {"mesh-primitive-mode/Mesh_PrimitiveMode_06.gltf", 2},
+        {"mesh-primitive-mode/Mesh_PrimitiveMode_11.gltf", 2},
+        {"mesh-primitive-mode/Mesh_PrimitiveMode_12.gltf", 2},
+        {"mesh-primitive-mode/Mesh_PrimitiveMode_13.gltf", 2},
+        {"mesh-primitive-mode/Mesh_PrimitiveMode_14.gltf", 2},
+        {"mesh-primitive-mode/Mesh_PrimitiveMode_15.gltf", 2},
+        {"spot-obj/spot.obj", 5856},
+        {"obj-edge/cube.obj", 12},
+        {"obj-edge/trimesh_cube.OBJ", 12},
+        {"obj-edge/trimesh_negative_indices.obj", 12},
+        {"obj-edge/concave_polygon.obj", 64},
+        {"obj-edge/cornell_box.obj", 36},
+        {"obj-edge/smoothing-group-two-squares.obj", 3},
+        {"obj-edge/catmark_torus_creases0.obj", 64},
+        {"obj-edge/leading-decimal-dot-issue-201.obj", 1},
+        {"obj-edge/leading-zero-in-exponent-notation-issue-210.obj", 1},
+        {"obj-edge/number_formats.obj", 1},
+        {"obj-edge/multiple_spaces.obj", 1},
+        {"obj-edge/trimesh_polygonfaces.obj", 3},
+    };
+    for (const auto& [rel, count] : expected) {
+        SCOPED_TRACE(rel);
+        const Scene s = load(model_path(rel));
+        EXPECT_EQ(triangles(s), count);
+        expect_well_formed(s);
+    }
+}
+
+TEST(Import, MeshUsedByTwoNodesIsStoredOnce) {
+    const Scene s = load(model_path("simple-meshes/SimpleMeshes.gltf"));
+    ASSERT_EQ(s.draws.size(), 2u);
+    EXPECT_EQ(s.meshes.size(), 1u);
+    EXPECT_EQ(s.draws[0].mesh, s.draws[1].mesh);
+    EXPECT_NE(s.draws[0].model, s.draws[1].model);  // the second node is translated
+}
+
+TEST(Import, NodeTransformsComposeWithTheStack) {
+    Scene s;
+    ModelStack stack;
+    stack.translate({1, 2, 3});
+    const glm::dmat4 before = stack.top();
+    import_model(model_path("box/Box.gltf"), stack, s, std::nullopt, {});
+    EXPECT_EQ(stack.depth(), 0u);
+    EXPECT_EQ(stack.top(), before);
+    ASSERT_EQ(s.draws.size(), 1u);
+    // Box.gltf: root node matrix = rotation of -90 degrees about X (Y-up to Z-up), child has the mesh.
+    const glm::dmat4 node(1, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1);
+    const glm::dmat4 want = before * node;
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) EXPECT_NEAR(s.draws[0].model[c][r], want[c][r], 1e-12);
+}
+
+TEST(Import, GlbAndInterleavedGiveTheSameBox) {
+    const auto box = fingerprint(world_triangles(load(model_path("box/Box.gltf"))), true);
+    EXPECT_EQ(fingerprint(world_triangles(load(model_path("box/Box.glb"))), true), box);
+    EXPECT_EQ(fingerprint(world_triangles(load(model_path("box-interleaved/BoxInterleaved.gltf"))), false),
+              fingerprint(world_triangles(load(model_path("box-interleaved/BoxInterleaved.glb"))), false));
+    // BoxInterleaved is Box with POSITION and NORMAL interleaved in one byteStride view.
+    EXPECT_EQ(fingerprint(world_triangles(load(model_path("box-interleaved/BoxInterleaved.gltf"))), true), box);
+}
+
+TEST(Import, NonIndexedTriangle) {
+    const Scene s = load(model_path("triangle-without-indices/TriangleWithoutIndices.gltf"));
+    ASSERT_EQ(s.meshes.size(), 1u);
+    EXPECT_EQ(s.meshes[0].positions.size(), 3u);
+    EXPECT_EQ(s.meshes[0].indices, (std::vector<uint32_t>{0, 1, 2}));
+}
+
+TEST(Import, SparseAccessorValuesAreApplied) {
+    const Scene s = load(model_path("simple-sparse-accessor/SimpleSparseAccessor.gltf"));
+    ASSERT_EQ(s.meshes.size(), 1u);
+    // Decode the file's own buffer: 14 base positions at byte 72, 3 sparse u16 indices at 240,
+    // their replacement VEC3 values at 248. Flat normals un-index the mesh, so look positions up.
+    const std::string bin = read_text(model_path("simple-sparse-accessor/SimpleSparseAccessor.bin"));
+    ASSERT_EQ(bin.size(), 284u);
+    std::vector<glm::vec3> want(14);
+    std::memcpy(want.data(), bin.data() + 72, 14 * sizeof(glm::vec3));
+    uint16_t idx[3];
+    std::memcpy(idx, bin.data() + 240, sizeof idx);
+    glm::vec3 val[3];
+    std::memcpy(val, bin.data() + 248, sizeof val);
+    for (int k = 0; k < 3; ++k) {
+        ASSERT_LT(idx[k], 14);
+        EXPECT_NE(want[idx[k]], val[k]);  // the substitution changes something
+        want[idx[k]] = val[k];
+    }
+    const auto& got = s.meshes[0].positions;
+    for (const glm::vec3& w : want) EXPECT_NE(std::find(got.begin(), got.end(), w), got.end()) << w.x << ',' << w.y;
+    for (const glm::vec3& g : got) EXPECT_NE(std::find(want.begin(), want.end(), g), want.end()) << g.x << ',' << g.y;
+}
+
+// Missing normals: every triangle gets its own vertices with the face normal, pointing to the
+// side from which the triangle runs counter-clockwise.
+void expect_flat(const Scene& s) {
+    const auto tris = world_triangles(s);
+    ASSERT_FALSE(tris.empty());
+    for (const Tri& t : tris) {
+        const glm::dvec3 face = area_normal(t.p[0], t.p[1], t.p[2]);
+        if (glm::length(face) < 1e-9) continue;
+        for (const glm::dvec3& n : t.n) {
+            EXPECT_NEAR(glm::dot(n, t.p[1] - t.p[0]), 0.0, 1e-5);
+            EXPECT_NEAR(glm::dot(n, t.p[2] - t.p[0]), 0.0, 1e-5);
+            EXPECT_GT(glm::dot(n, face), 0.0);
+        }
+    }
+}
+
+TEST(Import, FlatNormalsArePerpendicularToTheirTriangles) {
+    expect_flat(load(model_path("simple-meshes/SimpleMeshes.gltf")));
+    expect_flat(load(model_path("triangle-without-indices/TriangleWithoutIndices.gltf")));
+    ImportOptions flat;
+    flat.obj_flat_normals = true;
+    const Scene spot = load(model_path("spot-obj/spot.obj"), std::nullopt, flat);
+    EXPECT_EQ(spot.meshes[0].positions.size(), 3 * triangles(spot));
+    expect_flat(spot);
+}
+
+TEST(Import, ObjWithoutNormalsIsSmoothByDefault) {
+    const Scene s = load(model_path("spot-obj/spot.obj"));
+    ASSERT_EQ(s.meshes.size(), 1u);
+    EXPECT_LT(s.meshes[0].positions.size(), triangles(s));  // vertices are shared
+    std::size_t agree = 0;
+    const auto tris = world_triangles(s);
+    for (const Tri& t : tris)
+        for (const glm::dvec3& n : t.n) agree += glm::dot(n, area_normal(t.p[0], t.p[1], t.p[2])) > 0.0;
+    EXPECT_GT(agree, tris.size() * 3 * 97 / 100);  // smooth normals lean towards the faces
+}
+
+TEST(Import, StripsAndFansMatchTheTrianglesVersion) {
+    const auto reference = world_triangles(load(model_path("mesh-primitive-mode/Mesh_PrimitiveMode_06.gltf")));
+    ASSERT_EQ(reference.size(), 2u);
+    const glm::dvec3 facing = glm::normalize(area_normal(reference[0].p[0], reference[0].p[1], reference[0].p[2]));
+    for (const char* file : {"04", "05", "11", "12", "13", "14", "15"}) {
+        SCOPED_TRACE(file);
+        const auto tris = world_triangles(load(model_path(std::string("mesh-primitive-mode/Mesh_PrimitiveMode_") + file + ".gltf")));
+        ASSERT_EQ(tris.size(), reference.size());
+        EXPECT_NEAR(total_area(tris), total_area(reference), 1e-6);
+        for (const Tri& t : tris) EXPECT_GT(glm::dot(area_normal(t.p[0], t.p[1], t.p[2]), facing), 0.0);  // same winding
+    }
+}
+
+TEST(Import, PointAndLineModesAreRefused) {
+    for (const char* file : {"00", "01", "02", "03", "07", "08", "09", "10"}) {
+        const std::string name = std::string("Mesh_PrimitiveMode_") + file + ".gltf";
+        SCOPED_TRACE(name);
+        try {
+            load(model_path("mesh-primitive-mode/" + name));
+            ADD_FAILURE() << "no InputError";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find("is not supported: lambert draws triangles only"), std::string::npos) << e.what();
+        }
+    }
+}
+
+TEST(Import, MaterialColourDoubleSidedAndOverride) {
+    const Scene box = load(model_path("box/Box.gltf"));
+    EXPECT_NEAR(box.draws[0].color.r, 0.8, 1e-6);
+    EXPECT_EQ(box.draws[0].color.g, 0.0);
+    EXPECT_FALSE(box.draws[0].double_sided);
+    EXPECT_TRUE(load(model_path("two-sided-plane/TwoSidedPlane.gltf")).draws[0].double_sided);
+    const glm::dvec3 teal(0.1, 0.6, 0.5);
+    for (const char* rel : {"box/Box.gltf", "obj-edge/cube.obj"})
+        for (const Draw& d : load(model_path(rel), teal).draws) EXPECT_EQ(d.color, teal);
+}
+
+// A one-triangle glTF with its buffer in a data URI; `nodes` and `extra` are spliced in.
+std::string tiny_gltf(const std::string& nodes, const std::string& extra = "") {
+    // 3 float positions (0,0,0) (1,0,0) (0,1,0), base64.
+    const std::string b64 = "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA";
+    return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":)" + nodes +
+           R"(,"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"}],)"
+           R"("bufferViews":[{"buffer":0,"byteLength":36}],"buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,)" +
+           b64 + "\"}]" + extra + "}";
+}
+
+TEST(Import, DirectionalLightPointsAlongTheNodesPlusZ) {
+    TempDir dir;
+    // Node 0 turns 90 degrees about X: its +Z axis becomes -Y.
+    const std::string nodes = R"([{"rotation":[0.7071067811865476,0,0,0.7071067811865476],"children":[1],)"
+                              R"("extensions":{"KHR_lights_punctual":{"light":0}}},{"mesh":0}])";
+    const std::string lights = R"(,"extensionsUsed":["KHR_lights_punctual"],"extensions":{"KHR_lights_punctual":{"lights":[)"
+                               R"({"type":"directional","color":[1,0.5,0.25],"intensity":2},{"type":"point"}]}})";
+    const Scene s = load(dir.write("light.gltf", tiny_gltf(nodes, lights)));
+    ASSERT_EQ(s.lighting.lights.size(), 1u);
+    EXPECT_NEAR(s.lighting.lights[0].direction.x, 0.0, 1e-12);
+    EXPECT_NEAR(s.lighting.lights[0].direction.y, -1.0, 1e-12);
+    EXPECT_NEAR(s.lighting.lights[0].direction.z, 0.0, 1e-12);
+    EXPECT_EQ(s.lighting.lights[0].diffuse, glm::dvec3(2.0, 1.0, 0.5));
+}
+
+TEST(Import, DeepHierarchyIsLimited) {
+    TempDir dir;
+    const auto chain = [](int n) {
+        std::string s = "[";
+        for (int i = 0; i < n; ++i) s += (i ? "," : "") + (i + 1 < n ? R"({"children":[)" + std::to_string(i + 1) + "]}" : std::string(R"({"mesh":0})"));
+        return s + "]";
+    };
+    EXPECT_EQ(triangles(load(dir.write("ok.gltf", tiny_gltf(chain(900))))), 1u);
+    try {
+        load(dir.write("deep.gltf", tiny_gltf(chain(5000))));
+        ADD_FAILURE() << "no InputError";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("deeper than"), std::string::npos) << e.what();
+    }
+}
+
+TEST(Import, GeometryChangingRequiredExtensionIsRefused) {
+    TempDir dir;
+    const std::string ext = R"(,"extensionsUsed":["KHR_draco_mesh_compression"],"extensionsRequired":["KHR_draco_mesh_compression"])";
+    try {
+        load(dir.write("draco.gltf", tiny_gltf(R"([{"mesh":0}])", ext)));
+        ADD_FAILURE() << "no InputError";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("KHR_draco_mesh_compression"), std::string::npos) << e.what();
+    }
+}
+
+TEST(Import, DeeplyNestedJsonIsRefused) {
+    TempDir dir;
+    const std::string nest = std::string(100000, '[') + std::string(100000, ']');
+    EXPECT_THROW(load(dir.write("nest.gltf", tiny_gltf(R"([{"mesh":0}])", R"(,"extras":)" + nest))), InputError);
+}
+
+TEST(Import, FailureLeavesSceneAndStackUnchanged) {
+    Scene s;
+    ModelStack stack;
+    import_model(model_path("box/Box.gltf"), stack, s, std::nullopt, {});
+    stack.push();
+    stack.scale({2, 2, 2});
+    const glm::dmat4 top = stack.top();
+    EXPECT_THROW(import_model(bad_dir() / "gltf/IndexOutOfRange.gltf", stack, s, std::nullopt, {}), InputError);
+    EXPECT_THROW(import_model(bad_dir() / "obj/assimp_malformed_oob_indices.obj", stack, s, std::nullopt, {}), InputError);
+    EXPECT_EQ(stack.depth(), 1u);
+    EXPECT_EQ(stack.top(), top);
+    EXPECT_EQ(s.meshes.size(), 1u);
+    EXPECT_EQ(s.draws.size(), 1u);
+}
+
+TEST(Import, UnknownExtensionAndMissingFile) {
+    EXPECT_THROW(load(model_path("box/LICENSE.md")), InputError);
+    try {
+        load(model_path("box/does-not-exist.glb"));
+        ADD_FAILURE();
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("does-not-exist.glb"), std::string::npos);
+    }
+}
+
