@@ -71,7 +71,7 @@ int render_frames(const RenderArgs& args, const Scene& scene, Extent extent, std
     }
     throw_if_interrupted();
     const bool multi = args.frames > 1;
-    Renderer renderer(ctx, OffscreenTarget::kFormat, multi ? 2 : 1);
+    Renderer renderer(ctx, OffscreenTarget::kFormat, multi ? kCaptureSlots : 1);
     renderer.set_closed_back_culling(!args.draw_back_faces);
     renderer.set_scene(scene, forced);
     g_stages.mark("upload + pipeline");

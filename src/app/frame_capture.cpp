@@ -37,7 +37,7 @@ void draw_progress(uint32_t done, uint32_t total) {
 
 CaptureStats capture_frames(const vk::Context& ctx, Renderer& renderer, const Camera& camera, Extent extent,
                             const std::filesystem::path& pattern, const CaptureOptions& options) {
-    constexpr uint32_t kSlots = 2;
+    constexpr uint32_t kSlots = kCaptureSlots;
     const auto start = std::chrono::steady_clock::now();
     OffscreenTarget target(ctx, extent, kSlots);
     const uint32_t n = options.frames;
@@ -46,17 +46,19 @@ CaptureStats capture_frames(const vk::Context& ctx, Renderer& renderer, const Ca
     };
 
     // The encoder reads the slot's mapped pixels directly (no copy), so a slot is submitted
-    // again only after the encoder finished the frame it held: frame k reuses frame k-2's slot.
-    PngQueue encoder(1);
+    // again only after the encoder finished the frame it held: frame k + 1 reuses the slot of
+    // frame k + 1 - kSlots. With three slots the encoder may fall a frame behind without
+    // holding up the renderer.
+    PngQueue encoder(kSlots - 1);
     target.submit(0, renderer, camera_of(0));
     for (uint32_t k = 0; k < n; ++k) {
         throw_if_interrupted();  // Ctrl-C stops between frames; frames written so far are whole
         const ImageView8 pixels = target.wait(k % kSlots);
         if (k + 1 < n) {
-            // Slot (k+1)%2 holds frame k-1: it is free once frames 0..k-1 are encoded. (Waiting
-            // for k-1 jobs only, as before, let frame k+1's readback overwrite frame k-1's pixels
-            // while the encoder could still be reading them.)
-            if (k >= 1) encoder.wait_completed(k);
+            // Slot (k+1) % kSlots holds frame k+1-kSlots: free once frames 0..k+1-kSlots are
+            // encoded, i.e. k+2-kSlots jobs completed. (Waiting for one job fewer, as a first
+            // version did, let a readback overwrite pixels the encoder could still be reading.)
+            if (k + 1 >= kSlots) encoder.wait_completed(k + 2 - kSlots);
             target.submit((k + 1) % kSlots, renderer, camera_of(k + 1));
         }
         encoder.push(pixels, numbered_path(pattern, k, n));

@@ -27,8 +27,12 @@ struct CaptureStats {
     double seconds = 0.0;
 };
 
-// Renders and writes every frame. The renderer must have at least 2 frame slots. Memory is
-// bounded: two frames in flight, at most one waiting for the encoder. Output is deterministic.
+// Frames in flight in a capture: the renderer passed to capture_frames must have at least this
+// many frame slots.
+inline constexpr uint32_t kCaptureSlots = 3;
+
+// Renders and writes every frame. Memory is bounded: kCaptureSlots frames' images (the one
+// rendering, the ones being or waiting to be encoded). Output is deterministic.
 // Throws like write_png on an output error (frames already written stay, none is partial).
 CaptureStats capture_frames(const vk::Context& ctx, Renderer& renderer, const Camera& camera, Extent extent,
                             const std::filesystem::path& pattern, const CaptureOptions& options);

@@ -12,6 +12,7 @@
 
 #include "bench/accuracy_scenes.hpp"
 #include "bench/frame_timer.hpp"
+#include "app/frame_capture.hpp"
 #include "bench/perf_scenes.hpp"
 #include "image/png_io.hpp"
 #include "render/offscreen_target.hpp"
@@ -241,7 +242,7 @@ void run_capture_rows(const vk::Context& ctx, const PerfOptions& o, PerfResult& 
     std::filesystem::create_directories(dir);
     const std::string label = "default scene, " + std::to_string(n) + " frames at " + size_text(o.size);
 
-    Renderer renderer(ctx, OffscreenTarget::kFormat, 2);
+    Renderer renderer(ctx, OffscreenTarget::kFormat, kCaptureSlots);
     renderer.set_scene(scene);
     renderer.set_frustum_culling(o.culling);
     // Render only: the same turntable, every frame rendered and read back, nothing encoded.
