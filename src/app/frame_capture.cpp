@@ -1,5 +1,6 @@
 #include "app/frame_capture.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <numbers>
@@ -45,21 +46,23 @@ CaptureStats capture_frames(const vk::Context& ctx, Renderer& renderer, const Ca
         return turntable(camera, options.turn_degrees * std::numbers::pi / 180.0 * k / n);
     };
 
-    // The encoder reads the slot's mapped pixels directly (no copy), so a slot is submitted
-    // again only after the encoder finished the frame it held: frame k + 1 reuses the slot of
-    // frame k + 1 - kSlots. With three slots the encoder may fall a frame behind without
-    // holding up the renderer.
+    // Two frames are submitted ahead of the one being waited for, so the device starts frame
+    // k + 1 the moment frame k is done, without a round trip through this thread. The encoder
+    // reads a slot's mapped pixels directly (no copy), so a slot is submitted again only after
+    // the encoder finished the frame it held: frame k + 2 reuses the slot of frame k - 1
+    // (kCaptureSlots = 3), which the encoder had a whole frame's rendering time to write.
+    constexpr uint32_t kAhead = kSlots - 1;
     PngQueue encoder(kSlots - 1);
-    target.submit(0, renderer, camera_of(0));
+    for (uint32_t j = 0; j < std::min(kAhead, n); ++j) target.submit(j % kSlots, renderer, camera_of(j));
     for (uint32_t k = 0; k < n; ++k) {
         throw_if_interrupted();  // Ctrl-C stops between frames; frames written so far are whole
         const ImageView8 pixels = target.wait(k % kSlots);
-        if (k + 1 < n) {
-            // Slot (k+1) % kSlots holds frame k+1-kSlots: free once frames 0..k+1-kSlots are
-            // encoded, i.e. k+2-kSlots jobs completed. (Waiting for one job fewer, as a first
+        if (const uint32_t next = k + kAhead; next < n) {
+            // Slot next % kSlots holds frame next - kSlots: free once frames 0..next-kSlots are
+            // encoded, i.e. next-kSlots+1 jobs completed. (Waiting for one job fewer, as a first
             // version did, let a readback overwrite pixels the encoder could still be reading.)
-            if (k + 1 >= kSlots) encoder.wait_completed(k + 2 - kSlots);
-            target.submit((k + 1) % kSlots, renderer, camera_of(k + 1));
+            if (next >= kSlots) encoder.wait_completed(next - kSlots + 1);
+            target.submit(next % kSlots, renderer, camera_of(next));
         }
         encoder.push(pixels, numbered_path(pattern, k, n));
         if (options.progress) draw_progress(k, n);
