@@ -4,6 +4,11 @@
 #
 #   fuzz/run.sh [BUILD_DIR] [SECONDS_PER_TARGET] [TARGET...]     (defaults: build-fuzz 60 scene obj gltf)
 #
+# With LAMBERT_FUZZ_RUNS=N (and LAMBERT_FUZZ_SEED, default 1) each target instead runs exactly N
+# inputs from a fixed seed: the same commit then explores the same inputs on every machine, so a
+# finding reproduces and CI cannot fail at random on an old bug that a lucky run happens to hit.
+# SECONDS_PER_TARGET then only bounds the time. .ci/run uses this; exploratory runs use time.
+#
 # Seeds: assets/ and tests/data/ (bad models, bad scenes, earlier findings) plus fuzz/seeds/, by
 # extension; fuzz/<target>.dict holds the format's keywords. The working corpus and any findings go to BUILD_DIR/fuzz-work/<target>/; a finding
 # is left as BUILD_DIR/fuzz-work/<target>/finding-* and the script prints how to keep it as a
@@ -40,9 +45,11 @@ for t in "${targets[@]}"; do
   } | while IFS= read -r -d '' f; do cp -n "$f" "$work/corpus/${f//\//_}"; done
   set +f
 
-  echo "-- fuzz_$t: ${seconds} s, $(find "$work/corpus" -type f | wc -l) corpus files"
+  echo "-- fuzz_$t: ${LAMBERT_FUZZ_RUNS:+${LAMBERT_FUZZ_RUNS} runs from seed ${LAMBERT_FUZZ_SEED:-1}, at most }${seconds} s, $(find "$work/corpus" -type f | wc -l) corpus files"
   set +e
-  "$bin" -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
+  budget=(-max_total_time="$seconds")
+  [[ -n ${LAMBERT_FUZZ_RUNS:-} ]] && budget+=(-runs="$LAMBERT_FUZZ_RUNS" -seed="${LAMBERT_FUZZ_SEED:-1}")
+  "$bin" "${budget[@]}" -max_len=65536 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
     -dict="fuzz/$t.dict" -artifact_prefix="$work/finding-" "$work/corpus" > "$work/log" 2>&1
   rc=$?
   set -e

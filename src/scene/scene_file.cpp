@@ -325,7 +325,11 @@ void Loader::instance_file(const JsonReader& mesh, std::optional<glm::dvec3> col
 
     auto it = file_cache_.find(key);
     if (it == file_cache_.end()) {
-        if (!std::filesystem::exists(p)) mesh.at("file").fail("no such file: " + p.string());
+        std::error_code ec;  // the throwing overload would escape as filesystem_error (e.g. a name too long)
+        const auto status = std::filesystem::status(p, ec);
+        if (ec && ec != std::errc::no_such_file_or_directory)
+            mesh.at("file").fail("cannot use " + p.string() + ": " + ec.message());
+        if (!std::filesystem::exists(status)) mesh.at("file").fail("no such file: " + p.string());
         CachedModel cached;
         ModelStack identity;
         cached.fragment.lighting.lights.clear();
