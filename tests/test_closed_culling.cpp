@@ -61,6 +61,42 @@ TEST(MeshShapeTest, InsideOutOrHollowIsNotOutward) {
     EXPECT_FALSE(h.outward);
 }
 
+// Two shells that touch at one welded corner: an outward cube and a smaller inside-out one.
+// Joined through the shared vertex they would sum to a positive volume; components are joined
+// across edges only, so the inside-out one is seen.
+TEST(MeshShapeTest, ShellsTouchingAtAVertexAreSeparateComponents) {
+    const glm::dmat4 corner = glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(1.5)), glm::dvec3(0.5));
+    const MeshShape s = analyse_shape(merged(make_cube(), reversed(make_cube()), corner));
+    EXPECT_TRUE(s.closed);
+    EXPECT_FALSE(s.outward);
+    const MeshShape both_out = analyse_shape(merged(make_cube(), make_cube(), corner));
+    EXPECT_TRUE(both_out.outward);
+    EXPECT_EQ(both_out.components, 2u);
+}
+
+// A double cone whose two apexes each have 100,000 edges: the analysis must stay fast (it once
+// scanned a whole row for every edge, quadratic in the valence: minutes at this size).
+TEST(MeshShapeTest, HighValenceFanIsAnalysed) {
+    constexpr uint32_t kRing = 100000;
+    Mesh m;
+    for (uint32_t i = 0; i < kRing; ++i) {
+        const double phi = 2.0 * std::acos(-1.0) * i / kRing;
+        m.positions.emplace_back(float(std::cos(phi)), float(std::sin(phi)), 0.0f);
+    }
+    m.positions.emplace_back(0.0f, 0.0f, 1.0f);   // top apex
+    m.positions.emplace_back(0.0f, 0.0f, -1.0f);  // bottom apex
+    m.normals.assign(m.positions.size(), glm::vec3(0, 0, 1));
+    for (uint32_t i = 0; i < kRing; ++i) {
+        const uint32_t j = (i + 1) % kRing;
+        m.indices.insert(m.indices.end(), {i, j, kRing});       // counter-clockwise seen from above
+        m.indices.insert(m.indices.end(), {j, i, kRing + 1});   // and from below
+    }
+    const MeshShape s = analyse_shape(m);
+    EXPECT_TRUE(s.closed);
+    EXPECT_TRUE(s.outward);
+    EXPECT_EQ(s.components, 1u);
+}
+
 TEST(MeshShapeTest, OpenDuplicatedOrFlatIsRefused) {
     Mesh open = make_sphere(32, 16);
     open.indices.resize(open.indices.size() - 3);  // one triangle missing: a hole

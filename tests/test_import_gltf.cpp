@@ -280,3 +280,18 @@ TEST(Import, UnknownExtensionAndMissingFile) {
     }
 }
 
+
+// glTF node matrices must be affine; a projective last row is refused (it would break the normal
+// matrix, the mirrored-winding test and the closed-mesh near-plane test, which read the 3x3).
+TEST(Import, ProjectiveNodeMatrixIsRefused) {
+    TempDir dir;
+    const std::string affine = R"([{"mesh":0,"matrix":[1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,5,1]}])";
+    EXPECT_EQ(triangles(load(dir.write("affine.gltf", tiny_gltf(affine)))), 1u);
+    const std::string projective = R"([{"mesh":0,"matrix":[1,0,0,0, 0,1,0,0, 0,0,1,1, 0,0,5,1]}])";
+    try {
+        load(dir.write("projective.gltf", tiny_gltf(projective)));
+        ADD_FAILURE() << "no InputError";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("node 0: matrix is not affine"), std::string::npos) << e.what();
+    }
+}

@@ -30,6 +30,7 @@ class ChunkWriter {
 public:
     explicit ChunkWriter(std::FILE* f) : f_(f) {}
     void raw(const void* data, std::size_t n) {
+        errno = 0;  // a short write that sets no errno must not report an older one
         if (n != 0 && std::fwrite(data, 1, n, f_) != n)
             throw PngEncodeError(errno != 0 ? std::strerror(errno) : "write failed");
     }
@@ -65,6 +66,17 @@ public:
     }
     // Compresses `n` bytes; `last` ends the stream and flushes everything still buffered.
     void feed(const uint8_t* data, std::size_t n, bool last) {
+        constexpr std::size_t kPiece = std::size_t(1) << 30;  // igzip counts input in 32 bits
+        while (n > kPiece) {
+            feed_piece(data, kPiece, false);
+            data += kPiece;
+            n -= kPiece;
+        }
+        feed_piece(data, n, last);
+    }
+
+private:
+    void feed_piece(const uint8_t* data, std::size_t n, bool last) {
         stream_->next_in = const_cast<uint8_t*>(data);  // igzip's API is not const-correct; it only reads
         stream_->avail_in = static_cast<uint32_t>(n);
         stream_->end_of_stream = last ? 1 : 0;
@@ -75,8 +87,6 @@ public:
         } while (stream_->avail_in != 0 || (last && stream_->internal_state.state != ZSTATE_END));
         if (last) emit();
     }
-
-private:
     void reset_output() {
         stream_->next_out = out_.data();
         stream_->avail_out = static_cast<uint32_t>(out_.size());

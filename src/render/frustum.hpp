@@ -27,8 +27,9 @@ MeshBox mesh_box(std::span<const glm::vec3> positions);
 bool outside_frustum(const MeshBox& box, const glm::dmat4& clip_from_model);
 
 // True when every point of `box` is beyond the near plane (clip z > 0) by the same relative
-// margin: the near plane then clips none of it, and the eye (clip w = 0, so z = 0 there too)
-// is outside it. With a closed mesh inside the box this is what lets the renderer cull back
+// margin: the near plane then clips none of it, and the eye is outside it (the eye's clip z is
+// -n f / (f - n) < 0, and clip z is affine over the box, so positive at its corners means
+// positive everywhere in it). With a closed mesh inside the box this is what lets the renderer cull back
 // faces of a double-sided draw (scene/mesh_shape.hpp). NaNs and empty boxes give false.
 bool beyond_near_plane(const MeshBox& box, const glm::dmat4& clip_from_model);
 

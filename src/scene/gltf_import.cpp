@@ -415,6 +415,12 @@ void GltfReader::apply_transform(const tinygltf::Node& node, int index) {
         fail(ctx + ": transform is not finite");
     if (!node.matrix.empty()) {
         if (node.matrix.size() != 16) fail(ctx + ": matrix must have 16 numbers");
+        // glTF node matrices are affine (the specification: "must be decomposable to TRS"). A
+        // projective last row would break the normal matrix, the mirrored-winding test and
+        // the near-plane test of closed-mesh culling, which all read the upper 3x3.
+        const auto& m = node.matrix;  // column-major: the last row is elements 3, 7, 11, 15
+        if (m[3] != 0.0 || m[7] != 0.0 || m[11] != 0.0 || m[15] != 1.0)
+            fail(ctx + ": matrix is not affine (its last row must be 0 0 0 1)");
         stack_.multiply(glm::make_mat4(node.matrix.data()));  // column-major, like glm
         return;
     }

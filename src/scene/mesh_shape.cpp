@@ -34,13 +34,26 @@ OutEdges out_edges(const std::vector<uint32_t>& tris, std::size_t vertex_count) 
             e.triangle[fill[a]] = static_cast<uint32_t>(t);
             ++fill[a];
         }
+    // Each row sorted by target vertex, so that a lookup is a binary search (a fan's centre
+    // can have thousands of edges: a linear scan per edge would be quadratic in that).
+    std::vector<std::pair<uint32_t, uint32_t>> row;
+    for (std::size_t a = 0; a < vertex_count; ++a) {
+        row.clear();
+        for (uint32_t i = e.start[a]; i < e.start[a + 1]; ++i) row.emplace_back(e.to[i], e.triangle[i]);
+        std::sort(row.begin(), row.end());
+        for (std::size_t j = 0; j < row.size(); ++j) {
+            e.to[e.start[a] + j] = row[j].first;
+            e.triangle[e.start[a] + j] = row[j].second;
+        }
+    }
     return e;
 }
 
-uint32_t count_in_row(const OutEdges& e, uint32_t a, uint32_t b) {
-    uint32_t n = 0;
-    for (uint32_t i = e.start[a]; i < e.start[a + 1]; ++i) n += e.to[i] == b ? 1u : 0u;
-    return n;
+// The edges a -> b in row a: [first, last) of a sorted row.
+std::pair<uint32_t, uint32_t> find_in_row(const OutEdges& e, uint32_t a, uint32_t b) {
+    const auto begin = e.to.begin() + e.start[a], end = e.to.begin() + e.start[a + 1];
+    const auto [lo, hi] = std::equal_range(begin, end, b);
+    return {static_cast<uint32_t>(lo - e.to.begin()), static_cast<uint32_t>(hi - e.to.begin())};
 }
 
 uint32_t find_root(std::vector<uint32_t>& parent, uint32_t v) {
@@ -74,39 +87,41 @@ MeshShape analyse_shape(const Mesh& mesh) {
     const OutEdges edges = out_edges(tris, mesh.positions.size());
 
     // Closed and consistently wound: every directed edge is unique and has exactly one twin.
+    // Triangles joined across twin edges form the components: shells that merely touch at a
+    // vertex stay apart, so an inside-out shell cannot hide behind an outward one's volume.
+    const std::size_t tri_n = tris.size() / 3;
+    std::vector<uint32_t> parent(tri_n);
+    std::iota(parent.begin(), parent.end(), 0u);
     for (uint32_t a = 0; a < mesh.positions.size(); ++a)
         for (uint32_t i = edges.start[a]; i < edges.start[a + 1]; ++i) {
             const uint32_t b = edges.to[i];
-            if (count_in_row(edges, a, b) != 1 || count_in_row(edges, b, a) != 1) return shape;
+            const auto [same_lo, same_hi] = find_in_row(edges, a, b);
+            const auto [twin_lo, twin_hi] = find_in_row(edges, b, a);
+            if (same_hi - same_lo != 1 || twin_hi - twin_lo != 1) return shape;
+            parent[find_root(parent, edges.triangle[i])] = find_root(parent, edges.triangle[twin_lo]);
         }
     shape.closed = true;
 
     auto p = [&](uint32_t v) { return glm::dvec3(mesh.positions[v]); };
     constexpr double kTolerance = 1e-6;
 
-    // Components, and each one's signed volume (divergence theorem, relative to its first
-    // vertex to keep the sums small): positive when the front faces point outward.
-    std::vector<uint32_t> parent(mesh.positions.size());
-    std::iota(parent.begin(), parent.end(), 0u);
-    for (std::size_t k = 0; k < tris.size(); k += 3) {
-        const uint32_t r0 = find_root(parent, tris[k]);
-        parent[find_root(parent, tris[k + 1])] = r0;
-        parent[find_root(parent, tris[k + 2])] = r0;
-    }
-    std::vector<double> volume(mesh.positions.size(), 0.0);
-    std::vector<double> radius(mesh.positions.size(), 0.0);  // from the first vertex
-    for (std::size_t k = 0; k < tris.size(); k += 3) {
-        const uint32_t r = find_root(parent, tris[k]);
-        const glm::dvec3 o = p(r);
-        const glm::dvec3 a = p(tris[k]) - o, b = p(tris[k + 1]) - o, c = p(tris[k + 2]) - o;
+    // Each component's signed volume (divergence theorem, relative to a vertex of its root
+    // triangle to keep the sums small): positive when the front faces point outward.
+    std::vector<double> volume(tri_n, 0.0);
+    std::vector<double> radius(tri_n, 0.0);
+    for (uint32_t t = 0; t < tri_n; ++t) {
+        const uint32_t r = find_root(parent, t);
+        const glm::dvec3 o = p(tris[3 * std::size_t(r)]);
+        const glm::dvec3 a = p(tris[3 * std::size_t(t)]) - o, b = p(tris[3 * std::size_t(t) + 1]) - o,
+                         c = p(tris[3 * std::size_t(t) + 2]) - o;
         volume[r] += glm::dot(a, glm::cross(b, c));
         radius[r] = std::max({radius[r], glm::length(a), glm::length(b), glm::length(c)});
     }
-    for (uint32_t v = 0; v < mesh.positions.size(); ++v)
-        if (parent[v] == v && radius[v] > 0.0) {
+    for (uint32_t t = 0; t < tri_n; ++t)
+        if (parent[t] == t) {
             ++shape.components;
             // Six times the volume against the radius cubed: flat (zero-volume) shells fail.
-            if (!(volume[v] > kTolerance * radius[v] * radius[v] * radius[v])) return shape;
+            if (!(volume[t] > kTolerance * radius[t] * radius[t] * radius[t])) return shape;
         }
     shape.outward = shape.components > 0;
     return shape;

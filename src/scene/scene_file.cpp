@@ -327,7 +327,7 @@ void Loader::instance_file(const JsonReader& mesh, std::optional<glm::dvec3> col
     if (it == file_cache_.end()) {
         std::error_code ec;  // the throwing overload would escape as filesystem_error (e.g. a name too long)
         const auto status = std::filesystem::status(p, ec);
-        if (ec && ec != std::errc::no_such_file_or_directory)
+        if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory)
             mesh.at("file").fail("cannot use " + p.string() + ": " + ec.message());
         if (!std::filesystem::exists(status)) mesh.at("file").fail("no such file: " + p.string());
         CachedModel cached;
