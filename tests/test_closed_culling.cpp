@@ -160,13 +160,9 @@ Scene sphere_scene(Mesh mesh, const glm::dmat4& model, glm::dvec3 eye, glm::dvec
 class ClosedCullingGpuTest : public test::GpuTest {
 protected:
     RgbaImage draw(const Scene& scene, bool closed_culling, uint32_t* back_culled) {
-        Renderer renderer(context(), OffscreenTarget::kFormat);
-        renderer.set_scene(scene);
-        renderer.set_closed_back_culling(closed_culling);
-        OffscreenTarget target(context(), kSize);
-        RgbaImage image = RgbaImage::copy_of(target.render(renderer, scene.camera));
-        *back_culled = renderer.back_culled_draws();
-        return image;
+        return render_with(
+            scene, kSize, [&](Renderer& r) { r.set_closed_back_culling(closed_culling); },
+            [&](const Renderer& r) { *back_culled = r.back_culled_draws(); });
     }
     // Renders with the optimization on and off; expects it applied (or not) as said.
     std::pair<RgbaImage, RgbaImage> on_off(const Scene& s, bool expect_applied) {

@@ -71,13 +71,9 @@ class FrustumGpuTest : public test::GpuTest {
 protected:
     // Renders `scene` with culling on or off; returns the pixels and the culled-draw count.
     RgbaImage draw(const Scene& scene, bool culling, uint32_t* culled) {
-        Renderer renderer(context(), OffscreenTarget::kFormat);
-        renderer.set_scene(scene);
-        renderer.set_frustum_culling(culling);
-        OffscreenTarget target(context(), kExtent);
-        RgbaImage image = RgbaImage::copy_of(target.render(renderer, scene.camera));
-        *culled = renderer.culled_draws();
-        return image;
+        return render_with(
+            scene, kExtent, [&](Renderer& r) { r.set_frustum_culling(culling); },
+            [&](const Renderer& r) { *culled = r.culled_draws(); });
     }
 };
 

@@ -19,7 +19,9 @@
 
 #include <gtest/gtest.h>
 
+#include "render/frame_images.hpp"
 #include "vk/check.hpp"
+#include "vk/commands.hpp"
 #include "vk/context.hpp"
 #include "vk/memory.hpp"
 
@@ -52,29 +54,18 @@ void print_ids(const char* what, const vk::MessageCounter& counter) {
 // One primary command buffer in its own pool, recording on construction; end() ends it.
 class Recording {
 public:
-    explicit Recording(const vk::Context& ctx) : device_(ctx.device()) {
-        VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-        pi.queueFamilyIndex = ctx.queue_family();
-        VK_CHECK(vkCreateCommandPool(device_, &pi, nullptr, &pool_));
-        VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-        ai.commandPool = pool_;
-        ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-        ai.commandBufferCount = 1;
-        VK_CHECK(vkAllocateCommandBuffers(device_, &ai, &cmd_));
+    explicit Recording(const vk::Context& ctx)
+        : pool_(vk::create_command_pool(ctx)), cmd_(vk::allocate_command_buffer(ctx, pool_.get())) {
         VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
         bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
         VK_CHECK(vkBeginCommandBuffer(cmd_, &bi));
     }
-    ~Recording() { vkDestroyCommandPool(device_, pool_, nullptr); }
-    Recording(const Recording&) = delete;
-    Recording& operator=(const Recording&) = delete;
 
     VkCommandBuffer cmd() const { return cmd_; }
     void end() { VK_CHECK(vkEndCommandBuffer(cmd_)); }
 
 private:
-    VkDevice device_;
-    VkCommandPool pool_ = VK_NULL_HANDLE;
+    vk::UniqueCommandPool pool_;
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;
 };
 
@@ -132,19 +123,9 @@ TEST(ValidationControl, SynchronizationValidationReportsAWriteAfterWriteHazard) 
         const vk::Buffer buffer = readback_buffer(*ctx);
         Recording rec(*ctx);
         // A correct transition first, so that core validation has nothing to say.
-        VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-        b.srcStageMask = VK_PIPELINE_STAGE_2_NONE;
-        b.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-        b.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
-        b.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-        b.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-        b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-        b.image = image.handle();
-        b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-        VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-        dep.imageMemoryBarrierCount = 1;
-        dep.pImageMemoryBarriers = &b;
-        vkCmdPipelineBarrier2(rec.cmd(), &dep);
+        image_barrier(rec.cmd(), image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_NONE, 0,
+                      VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
         copy_to_buffer(rec.cmd(), image, buffer);
         ASSERT_EQ(counter->total(), 0u) << "the first copy is valid";
         copy_to_buffer(rec.cmd(), image, buffer);  // the same bytes again, no barrier: a hazard

@@ -6,27 +6,16 @@
 #include <limits>
 
 #include "vk/check.hpp"
+#include "vk/commands.hpp"
 #include "vk/context.hpp"
 
 namespace lambert::bench {
 
 FrameTimer::FrameTimer(const vk::Context& ctx) : ctx_(ctx) {
     const VkDevice dev = ctx.device();
-    VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    pi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-    pi.queueFamilyIndex = ctx.queue_family();
-    VkCommandPool pool = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateCommandPool(dev, &pi, nullptr, &pool));
-    pool_ = vk::UniqueCommandPool(dev, pool);
-    VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    ai.commandPool = pool;
-    ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    ai.commandBufferCount = 1;
-    VK_CHECK(vkAllocateCommandBuffers(dev, &ai, &cmd_));
-    VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    VkFence fence = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateFence(dev, &fi, nullptr, &fence));
-    fence_ = vk::UniqueFence(dev, fence);
+    pool_ = vk::create_command_pool(ctx);
+    cmd_ = vk::allocate_command_buffer(ctx, pool_.get());
+    fence_ = vk::create_fence(ctx);
 
     uint32_t count = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(ctx.physical_device(), &count, nullptr);

@@ -44,4 +44,15 @@ RgbaImage GpuTest::render(const Scene& scene, Extent extent, std::optional<Varia
     return RgbaImage::copy_of(target.render(renderer, scene.camera));
 }
 
+RgbaImage GpuTest::render_with(const Scene& scene, Extent extent, const std::function<void(Renderer&)>& configure,
+                               const std::function<void(const Renderer&)>& inspect) {
+    Renderer renderer(*ctx_, OffscreenTarget::kFormat);
+    renderer.set_scene(scene);
+    if (configure) configure(renderer);
+    OffscreenTarget target(*ctx_, extent);
+    RgbaImage image = RgbaImage::copy_of(target.render(renderer, scene.camera));
+    if (inspect) inspect(renderer);
+    return image;
+}
+
 }  // namespace lambert::test
