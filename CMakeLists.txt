@@ -67,6 +67,10 @@ add_library(lambert_core STATIC
   src/vk/context.cpp
   src/vk/memory.cpp
   src/vk/pipeline.cpp
+  src/io/open_beneath.cpp
+  src/scene/input_error.cpp
+  src/scene/input_files.cpp
+  src/scene/limits.cpp
   src/scene/procedural.cpp
   src/scene/default_scene.cpp
   src/scene/draw_list.cpp

@@ -27,6 +27,10 @@ add_library(lambert_loaders STATIC
   ${PROJECT_SOURCE_DIR}/src/math/model_stack.cpp
   ${PROJECT_SOURCE_DIR}/src/math/normal_matrix.cpp
   ${PROJECT_SOURCE_DIR}/src/math/camera.cpp
+  ${PROJECT_SOURCE_DIR}/src/io/open_beneath.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/input_error.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/input_files.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/limits.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/procedural.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/mesh_tools.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/gltf_import.cpp

@@ -12,6 +12,7 @@
 #include "scene/draw_list.hpp"
 #include "scene/input_error.hpp"
 #include "scene/scene_file.hpp"
+#include "scene/scene_source.hpp"
 
 namespace lambert {
 namespace {
@@ -86,7 +87,7 @@ TEST_P(BadSceneFile, IsRefusedWithFilePathAndReason) {
     const BadCase c = GetParam();
     const auto path = kBad / c.file;
     try {
-        load_scene_file(path, {});
+        load_scene(path.string(), {});  // the entry point of every source: load, then validate
         FAIL() << c.file << " was accepted";
     } catch (const InputError& e) {
         const std::string msg = e.what();

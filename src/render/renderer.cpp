@@ -9,6 +9,7 @@
 #include <lambert/embedded_shaders.hpp>
 #include "render/draw_constants.hpp"
 #include "render/gpu_interface.hpp"
+#include "scene/limits.hpp"
 #include "scene/mesh_shape.hpp"
 #include "vk/check.hpp"
 #include "vk/context.hpp"
@@ -66,10 +67,14 @@ uint32_t Renderer::closed_meshes() const {
 
 namespace {
 
+static_assert(kMaxLights == LAMBERT_MAX_LIGHTS, "scene/limits.hpp and shaders/interface.glsl must agree");
+
+// validate() (scene/limits.hpp) refuses such scenes as input errors; reaching this is a bug.
 void check_light_count(const Lighting& lighting, const std::string& scene_name) {
     if (lighting.lights.size() > LAMBERT_MAX_LIGHTS)
-        throw std::invalid_argument("scene '" + scene_name + "' has " + std::to_string(lighting.lights.size()) +
-                                    " lights; lambert supports at most " + std::to_string(LAMBERT_MAX_LIGHTS));
+        throw std::logic_error("scene '" + scene_name + "' has " + std::to_string(lighting.lights.size()) +
+                               " lights; the pipelines hold at most " + std::to_string(LAMBERT_MAX_LIGHTS) +
+                               " (validate() should have refused it)");
 }
 
 }  // namespace

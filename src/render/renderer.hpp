@@ -54,12 +54,13 @@ public:
     // set_scene and set_spirv_overrides replace GPU objects: no frame may be in flight.
     // Prepares `scene` for drawing: derives the variant (or takes `force`), uploads the mesh
     // streams it needs and builds its pipeline. The Scene is not referenced afterwards.
-    // Throws std::invalid_argument for a scene the renderer cannot draw (e.g. > 8 lights).
+    // The scene must have passed validate() (scene/limits.hpp); more lights than the pipelines
+    // hold is a std::logic_error.
     void set_scene(const Scene& scene, std::optional<Variant> force = std::nullopt);
     const VariantChoice& variant() const { return choice_; }
 
     // Replaces the lighting of the current scene (the viewer's toggles and light moves).
-    // Throws std::invalid_argument for more than LAMBERT_MAX_LIGHTS lights.
+    // More than LAMBERT_MAX_LIGHTS lights is a std::logic_error (validate() refuses them).
     void set_lighting(const Lighting& lighting);
     const Lighting& lighting() const { return lighting_; }
 

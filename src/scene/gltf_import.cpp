@@ -13,11 +13,15 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <optional>
+#include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <nlohmann/json.hpp>
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wconversion"
@@ -35,7 +39,6 @@ namespace lambert {
 
 namespace {
 
-constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{1} << 31;  // tinygltf takes 32-bit sizes
 constexpr int kMaxNodeDepth = 1000;                // deeper hierarchies are refused (no recursion blow-up)
 constexpr std::size_t kMaxUnbackedElements = std::size_t{1} << 22;  // accessor without bufferView
 // Components (count x VEC3/SCALAR size) read from accessors, summed over the whole file: a small
@@ -48,17 +51,44 @@ constexpr std::size_t kMaxComponentsPerFile = std::size_t{1} << 25;
 bool ignore_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
     return true;  // textures play no part in the lighting model
 }
-bool fs_exists(const std::string& path, void*) {
-    std::error_code ec;
-    return std::filesystem::is_regular_file(path, ec);
+// tinygltf looks an external buffer or image up as JoinPath(basedir, uri), then as
+// JoinPath(".", uri). lambert passes a base folder name no real path has, so that the callbacks
+// see the uri itself and open it beneath the model's folder through InputFiles; the second,
+// working-directory lookup is refused. Images are never opened: textures play no part in the
+// lighting model, and a 200 MB texture must not be read for nothing.
+const std::string kBaseMark = "\x01model-folder";
+
+struct FsContext {
+    InputFiles& files;
+    const InputFile& gltf;
+    std::set<std::string> image_only;  // uris, decoded as tinygltf does, of images but no buffer
+    std::string refusal;               // the first InputError of a read, reported as it is
+};
+
+// The uri tinygltf asked for, or nullopt for a lookup outside the model's folder.
+std::optional<std::string> reference_of(const std::string& path) {
+    if (path.size() <= kBaseMark.size() + 1 || path.compare(0, kBaseMark.size(), kBaseMark) != 0 ||
+        path[kBaseMark.size()] != '/')
+        return std::nullopt;
+    return path.substr(kBaseMark.size() + 1);
+}
+
+bool fs_exists(const std::string& path, void* user) {
+    const auto* ctx = static_cast<const FsContext*>(user);
+    const std::optional<std::string> ref = reference_of(path);
+    return ref && !ctx->image_only.count(*ref);  // existence is settled when it is opened
 }
 std::string fs_expand(const std::string& path, void*) { return path; }  // no shell-style expansion
-bool fs_read(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+bool fs_read(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+    auto* ctx = static_cast<FsContext*>(user);
+    const std::optional<std::string> ref = reference_of(path);
     try {
-        const std::string bytes = read_model_file(path, kMaxFileBytes);
-        out->assign(bytes.begin(), bytes.end());
+        if (!ref) throw InputError(ctx->gltf.name + ": a buffer is looked up outside the model's folder");
+        const InputFile& f = ctx->files.open_reference(ctx->gltf, *ref, "buffer uri", kMaxGltfBytes);
+        out->assign(f.bytes->begin(), f.bytes->end());
         return true;
     } catch (const InputError& e) {
+        if (ctx->refusal.empty()) ctx->refusal = e.what();
         if (err) *err += std::string(e.what()) + "\n";
         return false;
     }
@@ -119,13 +149,53 @@ void check_json_depth(const char* json, std::size_t size, const std::string& fil
     }
 }
 
+// tinygltf's decoding of a uri before it looks the file up ('+' is a space, %XX a byte).
+std::string uri_decode(const std::string& uri) {
+    auto hex = [](char c) -> int {
+        if (c >= '0' && c <= '9') return c - '0';
+        if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+        if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+        return 0;  // as tinygltf: a bad digit counts as 0
+    };
+    std::string out;
+    for (std::size_t i = 0; i < uri.size(); ++i) {
+        if (uri[i] == '+') {
+            out += ' ';
+        } else if (uri[i] == '%' && i + 2 < uri.size()) {
+            out += static_cast<char>((hex(uri[i + 1]) << 4) | hex(uri[i + 2]));
+            i += 2;
+        } else {
+            out += uri[i];
+        }
+    }
+    return out;
+}
+
+// The external uris of `images` that no buffer shares, so that the file lookups can skip them.
+// Only a best effort: a uri this misses is read like a buffer (confined and within the budget).
+std::set<std::string> image_only_uris(const char* json, std::size_t size) {
+    std::set<std::string> images, buffers;
+    if (std::string_view(json, size).find("\"images\"") == std::string_view::npos) return images;
+    const nlohmann::json doc = nlohmann::json::parse(json, json + size, nullptr, /*allow_exceptions=*/false);
+    auto collect = [&doc](const char* key, std::set<std::string>& into) {
+        if (!doc.is_object() || !doc.contains(key) || !doc[key].is_array()) return;
+        for (const auto& item : doc[key])
+            if (item.is_object() && item.contains("uri") && item["uri"].is_string())
+                into.insert(uri_decode(item["uri"].get<std::string>()));
+    };
+    collect("images", images);
+    collect("buffers", buffers);
+    for (const std::string& b : buffers) images.erase(b);
+    return images;
+}
+
 // ---- the reader ----
 
 class GltfReader {
 public:
     GltfReader(const std::string& file, const tinygltf::Model& model, ModelStack& stack, Scene& out,
-               std::optional<glm::dvec3> color)
-        : file_(file), m_(model), stack_(stack), out_(out), color_(color) {}
+               std::optional<glm::dvec3> color, std::size_t max_draws)
+        : file_(file), m_(model), stack_(stack), out_(out), color_(color), max_draws_(max_draws) {}
 
     void run();
 
@@ -149,6 +219,7 @@ private:
     ModelStack& stack_;
     Scene& out_;
     std::optional<glm::dvec3> color_;
+    std::size_t max_draws_;
     // (POSITION, NORMAL, indices accessors, mode) -> out_.meshes index, or -1 (no triangles).
     // Primitives that differ only in material, in one glTF mesh or several, share one Mesh.
     std::map<std::array<int, 4>, int64_t> geometry_;
@@ -265,8 +336,8 @@ std::vector<double> GltfReader::read_accessor(int index, const std::string& role
         for (std::size_t k = 0; k < n; ++k) {
             const double target = component(ip + k * isize, ict, false);
             if (!(target < static_cast<double>(a.count)))
-                fail(sctx + " index " + std::to_string(k) + " is " + std::to_string(static_cast<uint64_t>(target)) +
-                     ", out of range for count " + std::to_string(a.count));
+                fail(sctx + " index " + std::to_string(k) + " is out of range for count " + std::to_string(a.count));
+            // (the value itself is not quoted: it comes from a buffer, whose bytes stay private)
             const std::size_t t = static_cast<std::size_t>(target);
             for (std::size_t c = 0; c < ncomp; ++c) values[t * ncomp + c] = component(vp + k * elem + c * csize, a.componentType, a.normalized);
         }
@@ -482,6 +553,9 @@ void GltfReader::visit(int index, int depth) {
         for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
             const std::optional<uint32_t> id = primitive_mesh(node.mesh, p);
             if (!id) continue;  // no triangles to draw
+            if (out_.draws.size() >= max_draws_)  // before the draws are made: 3,000 nodes x 3,000 primitives is small
+                fail("the file makes more than " + std::to_string(max_draws_) +
+                     " draws (node x primitive instances); at most that many are allowed");
             Draw d = primitive_draw(mesh.primitives[p]);
             d.mesh = *id;
             d.model = stack_.top();
@@ -519,29 +593,33 @@ void GltfReader::run() {
 
 }  // namespace
 
-void import_gltf(const std::filesystem::path& path, ModelStack& stack, Scene& out, std::optional<glm::dvec3> color) {
-    const std::string file = path.string();
-    const std::string bytes = read_model_file(path, kMaxFileBytes);
+void import_gltf(InputFiles& files, const InputFile& file, ModelStack& stack, Scene& out, std::optional<glm::dvec3> color,
+                 std::size_t max_draws) {
+    const std::string& name = file.name;
+    const std::string& bytes = *file.bytes;
     const bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
+    const char* json = bytes.data();
+    std::size_t json_size = bytes.size();
     if (binary) {
-        check_glb(bytes, file);
-        check_json_depth(bytes.data() + 20, read_u32(bytes, 12), file);
-    } else {
-        check_json_depth(bytes.data(), bytes.size(), file);
+        check_glb(bytes, name);
+        json = bytes.data() + 20;
+        json_size = read_u32(bytes, 12);
     }
+    check_json_depth(json, json_size, name);
 
+    FsContext fs{files, file, image_only_uris(json, json_size), {}};
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(&ignore_image, nullptr);
-    loader.SetFsCallbacks(tinygltf::FsCallbacks{&fs_exists, &fs_expand, &fs_read, &fs_write, nullptr});
+    loader.SetFsCallbacks(tinygltf::FsCallbacks{&fs_exists, &fs_expand, &fs_read, &fs_write, &fs});
     tinygltf::Model model;
-    std::string err, warn;  // warnings (e.g. a missing texture image) do not stop the import
-    const std::string base = path.parent_path().string();
+    std::string err, warn;  // warnings (e.g. a texture image not read) do not stop the import
     const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
     const auto size = static_cast<unsigned int>(bytes.size());
-    const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, size, base)
-                           : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), size, base);
-    if (!ok) throw InputError(file + ": " + one_line(err, "tinygltf reported an unspecified error"));
-    GltfReader(file, model, stack, out, color).run();
+    const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, size, kBaseMark)
+                           : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), size, kBaseMark);
+    if (!fs.refusal.empty()) throw InputError(fs.refusal);  // confinement or budget: its own words
+    if (!ok) throw InputError(name + ": " + one_line(err, "tinygltf reported an unspecified error"));
+    GltfReader(name, model, stack, out, color, max_draws).run();
 }
 
 }  // namespace lambert

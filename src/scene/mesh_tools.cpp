@@ -196,8 +196,9 @@ void validate_mesh(Mesh& mesh, const std::string& context) {
                          " triangle indices is not a multiple of 3");
     for (std::size_t i = 0; i < mesh.indices.size(); ++i)
         if (mesh.indices[i] >= mesh.positions.size())
-            throw InputError(context + ": triangle index " + std::to_string(i) + " = " + std::to_string(mesh.indices[i]) +
-                             " is out of range (" + std::to_string(mesh.positions.size()) + " vertices)");
+            // The value is not quoted: it may come from a buffer, whose bytes stay private.
+            throw InputError(context + ": triangle index " + std::to_string(i) + " is out of range (" +
+                             std::to_string(mesh.positions.size()) + " vertices)");
     if (mesh.normals.empty()) return;
     if (mesh.normals.size() != mesh.positions.size())
         throw InputError(context + ": " + std::to_string(mesh.normals.size()) + " normals for " +

@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
 #include <limits>
-#include <system_error>
 
 #include "scene/gltf_import.hpp"
 #include "scene/input_error.hpp"
@@ -12,32 +10,23 @@
 
 namespace lambert {
 
-std::string read_model_file(const std::filesystem::path& path, std::uintmax_t max_bytes) {
-    std::error_code ec;
-    const auto status = std::filesystem::status(path, ec);
-    if (ec || !std::filesystem::exists(status)) throw InputError(path.string() + ": no such file");
-    if (!std::filesystem::is_regular_file(status)) throw InputError(path.string() + ": not a regular file");
-    const std::uintmax_t size = std::filesystem::file_size(path, ec);
-    if (ec) throw InputError(path.string() + ": cannot read the file size: " + ec.message());
-    if (size > max_bytes)
-        throw InputError(path.string() + ": " + std::to_string(size) + " bytes is larger than the " +
-                         std::to_string(max_bytes) + " bytes a model file may have");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path.string() + ": cannot open the file for reading");
-    std::string bytes(static_cast<std::size_t>(size), '\0');
-    in.read(bytes.data(), static_cast<std::streamsize>(size));
-    if (in.gcount() != static_cast<std::streamsize>(size)) throw InputError(path.string() + ": read error");
-    return bytes;
-}
-
 std::string one_line(std::string s, const char* fallback) {
     while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
-    for (std::size_t at; (at = s.find('\n')) != std::string::npos;) s.replace(at, 1, "; ");
-    return s.empty() ? fallback : s;
+    // A parser's message may quote the input (tinygltf echoes a malformed data URI whole): only
+    // its start is kept, and the work is linear in what is kept.
+    const std::size_t total = s.size();
+    std::string out;
+    for (const char c : std::string_view(s).substr(0, 2 * kMaxQuotedBytes)) {
+        if (c == '\n') out += "; ";
+        else if (c != '\r') out += c;
+    }
+    out = quote_input(out, out.size());
+    if (total > 2 * kMaxQuotedBytes) out += "... (" + std::to_string(total - 2 * kMaxQuotedBytes) + " more bytes)";
+    return out.empty() ? fallback : out;
 }
 
-void import_model(const std::filesystem::path& path, ModelStack& stack, Scene& scene,
-                  std::optional<glm::dvec3> color, const ImportOptions& options) {
+void import_model(InputFiles& files, const InputFile& file, const std::filesystem::path& path, ModelStack& stack,
+                  Scene& scene, std::optional<glm::dvec3> color, const ImportOptions& options) {
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
 
@@ -47,18 +36,18 @@ void import_model(const std::filesystem::path& path, ModelStack& stack, Scene& s
     part.lighting.lights.clear();
     const std::size_t depth = stack.depth();
     if (ext == ".gltf" || ext == ".glb") {
-        import_gltf(path, stack, part, color);
+        import_gltf(files, file, stack, part, color, options.max_draws);
     } else if (ext == ".obj") {
-        import_obj(path, part, stack.top(), color, options.obj_flat_normals);
+        import_obj(files, file, part, stack.top(), color, options);
     } else {
-        throw InputError(path.string() + ": unknown model format '" + ext + "' (expected .gltf, .glb or .obj)");
+        throw InputError(file.name + ": unknown model format '" + quote_input(ext) + "' (expected .gltf, .glb or .obj)");
     }
     if (stack.depth() != depth) throw std::logic_error("import_model: importer left the ModelStack unbalanced");
-    if (part.draws.empty()) throw InputError(path.string() + ": nothing to draw (no triangles)");
+    if (part.draws.empty()) throw InputError(file.name + ": nothing to draw (no triangles)");
 
     const std::size_t base = scene.meshes.size();
     if (base + part.meshes.size() > std::numeric_limits<uint32_t>::max())
-        throw InputError(path.string() + ": too many meshes in the scene");
+        throw InputError(file.name + ": too many meshes in the scene");
     scene.meshes.reserve(base + part.meshes.size());
     scene.draws.reserve(scene.draws.size() + part.draws.size());
     scene.lighting.lights.reserve(scene.lighting.lights.size() + part.lighting.lights.size());
@@ -68,6 +57,19 @@ void import_model(const std::filesystem::path& path, ModelStack& stack, Scene& s
     scene.draws.insert(scene.draws.end(), part.draws.begin(), part.draws.end());
     scene.lighting.lights.insert(scene.lighting.lights.end(), part.lighting.lights.begin(),
                                  part.lighting.lights.end());
+}
+
+}  // namespace lambert
+
+namespace lambert {
+
+void import_model(const std::filesystem::path& path, ModelStack& stack, Scene& scene,
+                  std::optional<glm::dvec3> color, const ImportOptions& options) {
+    InputFiles files;
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const InputFile& file = files.open(path, ext == ".obj" ? kMaxObjBytes : kMaxGltfBytes);
+    import_model(files, file, path, stack, scene, color, options);
 }
 
 }  // namespace lambert

@@ -24,16 +24,19 @@
 #include <glm/vec3.hpp>
 
 #include "math/model_stack.hpp"
+#include "scene/input_files.hpp"
 #include "scene/scene.hpp"
 
 namespace lambert {
 
 struct ImportOptions {
     bool obj_flat_normals = false;  // OBJ without normals: smooth (default) or flat
+    std::size_t max_draws = std::size_t{1} << 16;  // refused while importing, before the work
 };
 
-// Loads a .gltf/.glb (tinygltf) or .obj (tinyobjloader) file, chosen by extension
-// (case-insensitive). Appends the file's meshes to scene.meshes and one Draw per mesh primitive
+// Loads the model `file`, opened through `files` (which opens what it names under the trust
+// model of input_files.hpp): .gltf/.glb (tinygltf) or .obj (tinyobjloader), chosen by the
+// extension of `path`, the name the file was opened as (case-insensitive). Appends the file's meshes to scene.meshes and one Draw per mesh primitive
 // instance to scene.draws, with model = stack.top() * (the file's node transforms), walking the
 // file's node hierarchy with the given ModelStack push/pop (the stack is left as it was).
 // `color` (if set) overrides the file's colours. glTF KHR_lights_punctual directional lights are
@@ -41,15 +44,21 @@ struct ImportOptions {
 // the node's +Z axis; diffuse = color * intensity).
 // Throws InputError naming the file and the reason (and field/line where known) for anything
 // unusable; on a throw, `scene` and `stack` are unchanged (strong guarantee).
+// More draws than options.max_draws is an InputError, raised before they are built.
+void import_model(InputFiles& files, const InputFile& file, const std::filesystem::path& path, ModelStack& stack,
+                  Scene& scene, std::optional<glm::dvec3> color, const ImportOptions& options);
+
+// The same for a model at `path`, opened with the default InputLimits (tests, fuzzing).
 void import_model(const std::filesystem::path& path, ModelStack& stack, Scene& scene,
                   std::optional<glm::dvec3> color, const ImportOptions& options);
 
-// The whole content of a model file. Throws InputError("<path>: ...") when it is not a readable
-// regular file or is larger than max_bytes. Shared by the importers.
-std::string read_model_file(const std::filesystem::path& path, std::uintmax_t max_bytes);
+// The largest model file of each format (the whole input has InputLimits::max_bytes besides).
+inline constexpr std::uint64_t kMaxGltfBytes = std::uint64_t{1} << 31;  // tinygltf takes 32-bit sizes
+inline constexpr std::uint64_t kMaxObjBytes = std::uint64_t{1} << 30;
+inline constexpr std::uint64_t kMaxMtlBytes = std::uint64_t{1} << 24;   // 16 MiB of materials
 
-// A parser's message as one line: trailing newlines dropped, inner ones turned into "; ";
-// `fallback` when nothing is left.
+// A parser's message as one line: trailing newlines dropped, inner ones turned into "; ", at
+// most 2 * kMaxQuotedBytes of it kept (see quote_input()); `fallback` when nothing is left.
 std::string one_line(std::string message, const char* fallback);
 
 }  // namespace lambert

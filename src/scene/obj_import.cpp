@@ -6,11 +6,12 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <limits>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -31,8 +32,6 @@ namespace lambert {
 
 namespace {
 
-constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{1} << 30;
-
 // True when `w` starts like a number and has an exponent of more than 9 digits: tinyobjloader's
 // number parser overflows an int on those ("1e-2147483648": undefined behaviour, found by
 // fuzz_obj), so such a word is refused before it reaches the parser.
@@ -46,43 +45,47 @@ bool huge_exponent(const std::string& w) {
     return false;
 }
 
-// Reads `mtllib` files next to the OBJ file. A missing or unreadable one is not an error: the
-// faces that use its materials get the default colour. A number that tinyobjloader cannot read
-// safely (huge_exponent) is an InputError naming the .mtl file and line.
+// Reads `mtllib` files beneath the OBJ file's folder, through InputFiles. A missing one is not
+// an error: the faces that use its materials get the default colour. One that resolves outside
+// the folder, is not a regular file or is too large is an InputError, as is a number that
+// tinyobjloader cannot read safely (huge_exponent), named by the .mtl file and line. A file
+// named twice (under any spelling) is parsed once.
 class MtlReader : public tinyobj::MaterialReader {
 public:
-    explicit MtlReader(std::filesystem::path dir) : dir_(std::move(dir)) {}
+    MtlReader(InputFiles& files, const InputFile& obj) : files_(files), obj_(obj) {}
     bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
                     std::map<std::string, int>* names, std::string* warn, std::string* err) override {
-        const std::filesystem::path file = dir_ / name;
-        std::error_code ec;
-        if (!std::filesystem::is_regular_file(file, ec)) return false;
-        std::ifstream in(file);
-        if (!in) return false;
-        std::stringstream text;
-        text << in.rdbuf();
-        std::string line, word;
-        for (uint32_t n = 1; std::getline(text, line); ++n) {
-            std::istringstream words(line);
+        const InputFile* mtl = files_.open_reference_if_present(obj_, name, "mtllib", kMaxMtlBytes);
+        if (!mtl) return false;
+        if (!parsed_.insert(mtl->id).second) return true;  // its materials are there already
+        const std::string& text = *mtl->bytes;
+        std::string word;
+        uint32_t n = 1;
+        for (std::size_t at = 0; at < text.size(); ++n) {
+            const std::size_t end = std::min(text.find('\n', at), text.size());
+            std::istringstream words(text.substr(at, end - at));
             for (bool head = true; words >> word && word[0] != '#'; head = false)
                 if (!head && huge_exponent(word))
-                    throw InputError(file.string() + ": line " + std::to_string(n) + ": '" + word +
+                    throw InputError(mtl->name + ": line " + std::to_string(n) + ": '" + quote_input(word) +
                                      "' has an exponent of more than 9 digits");
+            at = end + 1;
         }
-        text.clear();
-        text.seekg(0);
-        tinyobj::LoadMtl(names, materials, &text, warn, err);
+        std::istringstream in(text);
+        tinyobj::LoadMtl(names, materials, &in, warn, err);
         return true;
     }
 
 private:
-    std::filesystem::path dir_;
+    InputFiles& files_;
+    const InputFile& obj_;
+    std::set<std::pair<uint64_t, uint64_t>> parsed_;
 };
 
 // What the importer needs to know about the text besides what tinyobjloader reports.
 struct TextFacts {
     bool smoothing_groups = false;  // any `s` statement
     bool lines_or_points = false;   // any `l` or `p` statement
+    std::size_t objects = 0;        // objects and groups (`o`, `g`) with faces: each is a draw at least
 };
 
 // An optional sign and decimal digits whose value fits an int.
@@ -99,11 +102,12 @@ bool is_int(const std::string& s) {
 // face slots ("1//", "1/2/") are dropped, since it reads them as the invalid index 0; `v`/`vn`
 // numbers must be finite (it turns "nan" into 0); a face may have at most 255 vertices (it
 // counts them in a byte).
-TextFacts prepare_text(const std::string& in, std::string& out, const std::string& file) {
+TextFacts prepare_text(std::string_view in, std::string& out, const std::string& file) {
     TextFacts facts;
     out.clear();
     out.reserve(in.size() + 1);
     std::vector<std::string> words;
+    bool faces_since_group = false;
     uint32_t line = 0;
     for (std::size_t at = 0; at < in.size();) {
         ++line;
@@ -121,23 +125,27 @@ TextFacts prepare_text(const std::string& in, std::string& out, const std::strin
         const std::string head = words.empty() ? std::string() : words[0];
         const auto where = [&] { return file + ": line " + std::to_string(line) + ": "; };
         for (std::size_t i = 1; i < words.size(); ++i)
-            if (huge_exponent(words[i])) throw InputError(where() + "'" + words[i] + "' has an exponent of more than 9 digits");
+            if (huge_exponent(words[i])) throw InputError(where() + "'" + quote_input(words[i]) + "' has an exponent of more than 9 digits");
         if (head == "v" || head == "vn") {
             for (std::size_t i = 1; i < words.size() && i <= 3; ++i) {
                 char* stop = nullptr;
                 const double x = std::strtod(words[i].c_str(), &stop);
-                if (stop == words[i].c_str()) throw InputError(where() + "'" + words[i] + "' is not a number");
+                if (stop == words[i].c_str()) throw InputError(where() + "'" + quote_input(words[i]) + "' is not a number");
                 if (!std::isfinite(x) || std::abs(x) > std::numeric_limits<float>::max())
-                    throw InputError(where() + "'" + words[i] + "' is not a finite number");
+                    throw InputError(where() + "'" + quote_input(words[i]) + "' is not a finite number");
             }
         } else if (head == "s") {
             facts.smoothing_groups = true;
+        } else if (head == "o" || head == "g") {
+            if (faces_since_group) ++facts.objects;  // tinyobjloader starts a shape here
+            faces_since_group = false;
         } else if (head == "l" || head == "p") {
             facts.lines_or_points = true;
         } else if (head == "f") {
             if (words.size() - 1 > 255)
                 throw InputError(where() + "a face with " + std::to_string(words.size() - 1) +
                                  " vertices; at most 255 are supported");
+            faces_since_group = true;
             out += 'f';
             for (std::size_t i = 1; i < words.size(); ++i) {
                 std::string& w = words[i];
@@ -148,7 +156,7 @@ TextFacts prepare_text(const std::string& in, std::string& out, const std::strin
                     const std::size_t slash = std::min(w.find('/', p), w.size());
                     const std::string part = w.substr(p, slash - p);
                     if (!part.empty() && !is_int(part))
-                        throw InputError(where() + "face index '" + part + "' is not an integer in the range of int");
+                        throw InputError(where() + "face index '" + quote_input(part) + "' is not an integer in the range of int");
                     p = slash + 1;
                 }
                 out += ' ';
@@ -162,6 +170,7 @@ TextFacts prepare_text(const std::string& in, std::string& out, const std::strin
         out += '\n';
         at = next;
     }
+    if (faces_since_group) ++facts.objects;
     return facts;
 }
 
@@ -283,25 +292,29 @@ void ObjBuilder::add_shape(const tinyobj::shape_t& shape, std::vector<Bucket>& o
 
 }  // namespace
 
-void import_obj(const std::filesystem::path& path, Scene& out, const glm::dmat4& model,
-                std::optional<glm::dvec3> color, bool flat_normals) {
-    const std::string file = path.string();
-    std::string text = read_model_file(path, kMaxFileBytes);
+void import_obj(InputFiles& files, const InputFile& obj, Scene& out, const glm::dmat4& model,
+                std::optional<glm::dvec3> color, const ImportOptions& options) {
+    const std::string& file = obj.name;
+    std::string_view text = *obj.bytes;
     if (text.size() >= 2 && ((text[0] == '\xFE' && text[1] == '\xFF') || (text[0] == '\xFF' && text[1] == '\xFE')))
         throw InputError(file + ": the file is UTF-16 encoded; OBJ files must be ASCII or UTF-8");
     if (text.find('\0') != std::string::npos)
         throw InputError(file + ": the file contains NUL bytes; it is not an OBJ text file");
-    if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);  // UTF-8 byte order mark
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 byte order mark
     std::string prepared;
     const TextFacts facts = prepare_text(text, prepared, file);
-    text.clear();
+    // Refused before tinyobjloader builds a shape per object (10^6 one-face objects would
+    // otherwise take gigabytes before any check).
+    if (facts.objects > options.max_draws)
+        throw InputError(file + ": " + std::to_string(facts.objects) + " objects or groups with faces; at most " +
+                         std::to_string(options.max_draws) + " draws are allowed");
 
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
     std::vector<tinyobj::material_t> materials;
     std::string warn, err;
     std::istringstream in(prepared);
-    MtlReader mtl(path.parent_path());
+    MtlReader mtl(files, obj);
     if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, &mtl, /*triangulate=*/false,
                           /*default_vcols_fallback=*/false))
         throw InputError(file + ": " + one_line(err, "tinyobjloader reported an unspecified error"));
@@ -315,8 +328,11 @@ void import_obj(const std::filesystem::path& path, Scene& out, const glm::dmat4&
             throw InputError(file + ": normal " + std::to_string(i / 3 + 1) + " is not finite (NaN or infinity)");
 
     std::vector<Bucket> buckets;
-    ObjBuilder builder(file, attrib, facts, flat_normals);
+    ObjBuilder builder(file, attrib, facts, options.obj_flat_normals);
     for (const tinyobj::shape_t& shape : shapes) builder.add_shape(shape, buckets);
+    if (buckets.size() > options.max_draws)
+        throw InputError(file + ": " + std::to_string(buckets.size()) + " (object, material) pairs; at most " +
+                         std::to_string(options.max_draws) + " draws are allowed");
     if (buckets.empty())
         throw InputError(file + (facts.lines_or_points ? ": no faces (only points or lines; lambert draws triangles only)"
                                                        : ": no faces"));
@@ -343,7 +359,7 @@ void import_obj(const std::filesystem::path& path, Scene& out, const glm::dmat4&
             }
         }
         if (color) d.color = *color;
-        if (b.mesh.name.empty()) b.mesh.name = path.stem().string();
+        if (b.mesh.name.empty()) b.mesh.name = std::filesystem::path(file).stem().string();
         d.mesh = static_cast<uint32_t>(out.meshes.size());
         out.meshes.push_back(std::move(b.mesh));
         out.draws.push_back(d);

@@ -8,6 +8,8 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "scene/input_files.hpp"
+#include "scene/model_import.hpp"
 #include "scene/scene.hpp"
 
 namespace lambert {
@@ -19,11 +21,13 @@ namespace lambert {
 // `vn` normals are used as they are (normalized); a face with a missing or dangling normal
 // reference gets computed normals instead. Colour: the material's Kd, the default Draw colour
 // without one (a missing .mtl or unknown usemtl is not an error), or `color` when set.
-// Faces with fewer than 3 vertices are dropped; `l` and `p` elements are ignored.
+// Faces with fewer than 3 vertices are dropped; `l` and `p` elements are ignored. mtllib files
+// are opened through `files`, beneath the OBJ file's folder.
 // Throws InputError("<path>: ...") for anything unusable: parse errors (with the line), UTF-16
 // or binary text, out-of-range vertex indices, NaN/infinite coordinates, faces of more than 255
-// vertices (tinyobjloader's limit), a file with no faces.
-void import_obj(const std::filesystem::path& path, Scene& out, const glm::dmat4& model,
-                std::optional<glm::dvec3> color, bool flat_normals);
+// vertices (tinyobjloader's limit), a file with no faces, more objects with faces than
+// options.max_draws (checked before tinyobjloader parses), an mtllib outside the folder.
+void import_obj(InputFiles& files, const InputFile& obj, Scene& out, const glm::dmat4& model,
+                std::optional<glm::dvec3> color, const ImportOptions& options);
 
 }  // namespace lambert

@@ -1,5 +1,6 @@
 #include "scene/scene_file.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -11,8 +12,8 @@
 #include <glm/trigonometric.hpp>
 
 #include "math/model_stack.hpp"
-#include "render/gpu_interface.hpp"
 #include "scene/bounds.hpp"
+#include "scene/input_files.hpp"
 #include "scene/json_reader.hpp"
 #include "scene/procedural.hpp"
 
@@ -26,7 +27,6 @@ constexpr uint32_t kMaxSegments = 4096;
 // groups instanced inside groups multiply (20 levels of two uses each are a million nodes), and
 // a few bytes of "segments" ask for millions of vertices.
 constexpr std::size_t kMaxNodeVisits = std::size_t{1} << 16;   // nodes walked, each group use counted
-constexpr std::size_t kMaxDraws = std::size_t{1} << 16;        // draws, model-file primitives included
 constexpr uint64_t kMaxProceduralVertices = uint64_t{1} << 22; // summed over distinct procedural meshes
 constexpr double kDefaultGrey = 0.8;
 
@@ -38,7 +38,7 @@ struct CachedModel {
 class Loader {
 public:
     Loader(const std::filesystem::path& path, const SceneFileOptions& options)
-        : path_(path), file_(path.string()), dir_(path.parent_path()), options_(options) {}
+        : path_(path), file_(path.string()), options_(options), files_(options.limits.files) {}
 
     Scene load();
 
@@ -54,14 +54,15 @@ private:
 
     std::filesystem::path path_;
     std::string file_;
-    std::filesystem::path dir_;
     SceneFileOptions options_;
+    InputFiles files_;                    // the scene file and every file it names: one budget
+    const InputFile* scene_file_ = nullptr;
     const nlohmann::json* groups_ = nullptr;
     Scene scene_;
     ModelStack stack_;
     std::map<std::string, glm::dvec3> materials_;
     std::map<std::string, uint32_t> procedural_cache_;
-    std::map<std::string, CachedModel> file_cache_;
+    std::map<std::pair<std::pair<uint64_t, uint64_t>, bool>, CachedModel> file_cache_;  // (file id, flat normals)
     std::set<std::string> active_groups_;
     std::size_t depth_ = 0;
     std::size_t nodes_visited_ = 0;
@@ -70,10 +71,10 @@ private:
 };
 
 Scene Loader::load() {
-    const std::string text = read_model_file(path_, kMaxSceneBytes);
+    scene_file_ = &files_.open(path_, kMaxSceneBytes);
     nlohmann::json doc;
     try {
-        doc = nlohmann::json::parse(text);
+        doc = nlohmann::json::parse(*scene_file_->bytes);
     } catch (const nlohmann::json::exception& e) {  // syntax (with line and column) or number overflow
         throw InputError(file_ + ": not valid JSON: " + e.what());
     }
@@ -94,9 +95,6 @@ Scene Loader::load() {
     const JsonReader nodes = root.at("nodes");
     for (std::size_t i = 0; i < nodes.array_size(); ++i) walk(nodes.element(i), std::nullopt);
     if (scene_.draws.empty()) root.fail("the scene draws nothing (no node has a mesh)");
-    if (scene_.lighting.lights.size() > LAMBERT_MAX_LIGHTS)
-        root.fail("the scene has " + std::to_string(scene_.lighting.lights.size()) + " lights; at most " +
-                  std::to_string(LAMBERT_MAX_LIGHTS) + " are supported");
 
     bool fit = true;
     glm::dvec3 fit_direction(0.0, 0.35, 1.0);
@@ -250,7 +248,8 @@ void Loader::draw_mesh(const JsonReader& mesh, const JsonReader& node, std::opti
     }
     const std::string type = mesh.is_string() ? mesh.string() : mesh.at("type").string();
     const uint32_t index = procedural(mesh, type);
-    if (scene_.draws.size() + 1 > kMaxDraws) mesh.fail("the scene has more than " + std::to_string(kMaxDraws) + " draws");
+    const std::size_t max_draws = options_.limits.max_draws;
+    if (scene_.draws.size() + 1 > max_draws) mesh.fail("the scene has more than " + std::to_string(max_draws) + " draws");
     scene_.draws.push_back({index, stack_.top(), color.value_or(glm::dvec3(kDefaultGrey)), double_sided});
 }
 
@@ -316,29 +315,29 @@ uint32_t Loader::procedural(const JsonReader& mesh, const std::string& type) {
 
 void Loader::instance_file(const JsonReader& mesh, std::optional<glm::dvec3> color) {
     mesh.allow_keys({"file", "flat_normals"});
-    const std::string rel = mesh.at("file").string();
-    if (rel.empty()) mesh.at("file").fail("must not be empty");
-    const std::filesystem::path p = std::filesystem::path(rel).is_absolute() ? std::filesystem::path(rel) : dir_ / rel;
+    const JsonReader name = mesh.at("file");
+    const std::string rel = name.string();
+    if (rel.empty()) name.fail("must not be empty");
     ImportOptions import = options_.import;
+    import.max_draws = options_.limits.max_draws;
     if (mesh.has("flat_normals")) import.obj_flat_normals = mesh.at("flat_normals").boolean();
-    const std::string key = p.lexically_normal().string() + (import.obj_flat_normals ? "#flat" : "#smooth");
+    std::string ext = std::filesystem::path(rel).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    // Beneath the scene file's folder (input_files.hpp); opened and read once per distinct file.
+    const InputFile& model_file =
+        files_.open_reference(*scene_file_, rel, name.path(), ext == ".obj" ? kMaxObjBytes : kMaxGltfBytes);
 
-    auto it = file_cache_.find(key);
+    auto it = file_cache_.find({model_file.id, import.obj_flat_normals});
     if (it == file_cache_.end()) {
-        std::error_code ec;  // the throwing overload would escape as filesystem_error (e.g. a name too long)
-        const auto status = std::filesystem::status(p, ec);
-        if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory)
-            mesh.at("file").fail("cannot use " + p.string() + ": " + ec.message());
-        if (!std::filesystem::exists(status)) mesh.at("file").fail("no such file: " + p.string());
         CachedModel cached;
         ModelStack identity;
         cached.fragment.lighting.lights.clear();
-        import_model(p, identity, cached.fragment, std::nullopt, import);
-        it = file_cache_.emplace(key, std::move(cached)).first;
+        import_model(files_, model_file, rel, identity, cached.fragment, std::nullopt, import);
+        it = file_cache_.emplace(std::make_pair(model_file.id, import.obj_flat_normals), std::move(cached)).first;
     }
     CachedModel& model = it->second;
-    if (scene_.draws.size() + model.fragment.draws.size() > kMaxDraws)
-        mesh.fail("the scene has more than " + std::to_string(kMaxDraws) + " draws");
+    if (scene_.draws.size() + model.fragment.draws.size() > options_.limits.max_draws)
+        mesh.fail("the scene has more than " + std::to_string(options_.limits.max_draws) + " draws");
     if (!model.base) {
         model.base = static_cast<uint32_t>(scene_.meshes.size());
         for (const Mesh& m : model.fragment.meshes) scene_.meshes.push_back(m);

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "scene/limits.hpp"
 #include "scene/model_import.hpp"
 #include "scene/scene.hpp"
 
@@ -14,10 +15,13 @@ namespace lambert {
 struct SceneFileOptions {
     ImportOptions import;
     double aspect = 16.0 / 9.0;  // of the image, for "fit" cameras
+    SceneLimits limits;          // draws (checked while building), files (confinement, bytes read)
 };
 
 // Throws InputError naming the file, the JSON path (or line and column for syntax errors) and
-// the reason for anything unusable, including a scene that draws nothing.
+// the reason for anything unusable, including a scene that draws nothing. Mesh files resolve
+// beneath the scene file's folder (input_files.hpp). The whole scene is not validate()d here:
+// load_scene (scene_source.hpp) does that for every source.
 Scene load_scene_file(const std::filesystem::path& path, const SceneFileOptions& options);
 
 }  // namespace lambert

@@ -8,6 +8,7 @@
 #include "scene/bounds.hpp"
 #include "scene/default_scene.hpp"
 #include "scene/input_error.hpp"
+#include "scene/limits.hpp"
 
 namespace lambert {
 namespace {
@@ -23,7 +24,12 @@ Scene model_scene(const std::filesystem::path& path, const SceneFileOptions& opt
     scene.name = path.filename().string();
     scene.lighting.lights.clear();
     ModelStack stack;
-    import_model(path, stack, scene, std::nullopt, options.import);
+    InputFiles files(options.limits.files);
+    ImportOptions import = options.import;
+    import.max_draws = options.limits.max_draws;
+    const std::string ext = lower_extension(path);
+    const InputFile& file = files.open(path, ext == ".obj" ? kMaxObjBytes : kMaxGltfBytes);
+    import_model(files, file, path, stack, scene, std::nullopt, import);
     scene.lighting.ambient = glm::dvec3(0.15);
     if (scene.lighting.lights.empty())
         scene.lighting.lights.push_back({glm::dvec3(-0.4, 0.7, 0.6), glm::dvec3(0.85)});
@@ -34,9 +40,7 @@ Scene model_scene(const std::filesystem::path& path, const SceneFileOptions& opt
     return scene;
 }
 
-}  // namespace
-
-Scene load_scene(const std::string& spec, const SceneFileOptions& options) {
+Scene load_source(const std::string& spec, const SceneFileOptions& options) {
     if (spec == "default") return make_default_scene();
     if (spec == "clear") {
         Scene s = make_default_scene();
@@ -47,7 +51,15 @@ Scene load_scene(const std::string& spec, const SceneFileOptions& options) {
     const std::string ext = lower_extension(path);
     if (ext == ".json") return load_scene_file(path, options);
     if (ext == ".gltf" || ext == ".glb" || ext == ".obj") return model_scene(path, options);
-    throw InputError(spec + ": not a built-in scene (default, clear), a scene file (.json) or a model (.gltf, .glb, .obj)");
+    throw InputError(quote_input(spec) + ": not a built-in scene (default, clear), a scene file (.json) or a model (.gltf, .glb, .obj)");
+}
+
+}  // namespace
+
+Scene load_scene(const std::string& spec, const SceneFileOptions& options) {
+    Scene scene = load_source(spec, options);
+    validate(scene, options.limits, quote_input(spec));
+    return scene;
 }
 
 }  // namespace lambert
