@@ -67,6 +67,7 @@ add_library(lambert_core STATIC
   src/vk/context.cpp
   src/vk/memory.cpp
   src/vk/pipeline.cpp
+  src/io/atomic_file.cpp
   src/io/open_beneath.cpp
   src/scene/input_error.cpp
   src/scene/input_files.cpp

@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -12,6 +11,7 @@
 #include <unistd.h>
 
 #include "image/png_encode.hpp"
+#include "io/atomic_file.hpp"
 
 namespace lambert {
 
@@ -32,14 +32,6 @@ struct FileCloser {
 };
 using File = std::unique_ptr<std::FILE, FileCloser>;
 
-std::filesystem::path temporary_sibling(const std::filesystem::path& path) {
-    std::random_device rd;
-    std::string name = path.filename().string();
-    name.insert(0, 1, '.');  // hidden while incomplete
-    name.append(".tmp-").append(std::to_string(::getpid())).append("-").append(std::to_string(rd()));
-    return path.parent_path() / name;
-}
-
 constexpr const char* kCancelled = "cancelled";
 
 // Returns an empty string on success, kCancelled when `cancel` said stop, the reason otherwise.
@@ -55,32 +47,21 @@ std::string encode(std::FILE* f, const ImageView8& image, const std::function<bo
 
 void write_png(const std::filesystem::path& path, const ImageView8& image, const std::function<bool()>& cancel) {
     if (image.width == 0 || image.height == 0) throw ImageFileError(path.string() + ": cannot write an empty image");
-    std::error_code status_error;
-    const auto status = std::filesystem::status(path, status_error);  // follows symbolic links
-    if (!status_error && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
-        throw ImageFileError("cannot write " + path.string() +
-                             ": it exists and is not a regular file (a device, FIFO or folder); lambert only "
-                             "creates or replaces regular files");
-    const std::filesystem::path tmp = temporary_sibling(path);
-    std::FILE* raw = std::fopen(tmp.c_str(), "wb");
-    if (!raw)
-        throw ImageFileError("cannot write " + path.string() + ": " + std::strerror(errno));
-    File f(raw);
-    std::string error = encode(f.get(), image, cancel);
-    if (error.empty() && std::fflush(f.get()) != 0) error = std::strerror(errno);
-    if (error.empty() && ::fsync(::fileno(f.get())) != 0 && errno != EINVAL) error = std::strerror(errno);
-    if (std::fclose(f.release()) != 0 && error.empty()) error = std::strerror(errno);
-    if (error.empty() && cancel && cancel()) error = kCancelled;
-    if (error.empty()) {
-        std::error_code ec;
-        std::filesystem::rename(tmp, path, ec);
-        if (!ec) return;
-        error = ec.message();
+    try {
+        AtomicFile out(path);  // removed on every way out of this function unless committed
+        std::FILE* raw = ::fdopen(::dup(out.fd()), "wb");
+        if (!raw) throw ImageFileError("cannot write " + path.string() + ": " + std::strerror(errno));
+        File f(raw);
+        std::string error = encode(f.get(), image, cancel);
+        if (error.empty() && std::fflush(f.get()) != 0) error = std::strerror(errno);
+        if (std::fclose(f.release()) != 0 && error.empty()) error = std::strerror(errno);
+        if (error.empty() && cancel && cancel()) error = kCancelled;
+        if (error == kCancelled) throw WriteCancelled("writing " + path.string() + " was cancelled; nothing was written");
+        if (!error.empty()) throw ImageFileError("cannot write " + path.string() + ": " + error);
+        out.commit();
+    } catch (const OutputFileError& e) {
+        throw ImageFileError(e.what());
     }
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    if (error == kCancelled) throw WriteCancelled("writing " + path.string() + " was cancelled; nothing was written");
-    throw ImageFileError("cannot write " + path.string() + ": " + error);
 }
 
 RgbaImage read_png(const std::filesystem::path& path) {

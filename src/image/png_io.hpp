@@ -22,9 +22,9 @@ public:
 };
 
 // Writes an 8-bit RGB PNG (alpha dropped: lambert's frames are opaque) with fast settings
-// (Up filter, igzip level 1; see png_encode.hpp). Atomic: the data goes to a temporary file in
-// the same folder that is renamed over `path` only when complete, so a failure never leaves a
-// partial file.
+// (Up filter, igzip level 1; see png_encode.hpp). Atomic (io/atomic_file.hpp): the data goes to
+// an unnamed file in the same folder that takes the name `path` only when complete, so a
+// failure never leaves a partial file; a replaced file keeps its permission bits.
 // `path` may be a new name or an existing regular file; any other existing file (a device such
 // as /dev/full, a FIFO, a folder) is refused before anything is written, because the rename
 // would replace the device node or FIFO itself.
