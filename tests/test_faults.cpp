@@ -1,6 +1,6 @@
 // Faults and limits through the real command line: each one ends with a clear message, its own
-// non-zero exit code (README, "Exit codes") and no partial output. Also: the same command twice
-// gives byte-identical PNGs.
+// non-zero exit code (docs/cli.md, "Exit codes") and no partial output. Also: the same command
+// twice gives byte-identical PNGs.
 //
 // CI runs as root, where permission bits do not stop writes; the cases below fail for root too
 // (a regular file as parent folder, a FIFO as target, a file-size limit, a full tmpfs). The

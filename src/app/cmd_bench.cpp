@@ -1,4 +1,5 @@
-// `lambert bench <benchmark>`: a parent command whose subcommands are benchmarks. Today:
+// `lambert bench <benchmark>`: a parent command whose subcommands are benchmarks: `perf`
+// (src/bench/perf_command.cpp, registered below) and
 //   lambert bench accuracy [--size WxH]... [--frames N] [--quick] [--out DIR] [--images DIR] [--validation] [--device TEXT]
 // which renders the bench scenes in many configurations, times them and compares each frame with
 // an analytic reference (src/bench/), writing accuracy.csv, accuracy.md and accuracy.png to DIR.
@@ -113,7 +114,7 @@ int run_accuracy(const AccuracyArgs& args) {
 }  // namespace
 
 Action add_bench_command(CLI::App& app) {
-    CLI::App* bench = app.add_subcommand("bench", "Benchmarks (see `lambert bench --help`)");
+    CLI::App* bench = app.add_subcommand("bench", "Benchmarks: accuracy and perf (see docs/performance.md and docs/accuracy-guide.md)");
     bench->require_subcommand(1);
 
     auto acc = std::make_shared<AccuracyArgs>();

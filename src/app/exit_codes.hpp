@@ -1,4 +1,4 @@
-// Process exit codes (documented in the README).
+// Process exit codes (in brief in README.md, in full in docs/cli.md).
 #pragma once
 
 namespace lambert {

@@ -1,7 +1,7 @@
 // The PNG byte stream of a frame: 8-bit RGB (alpha dropped: lambert's frames are opaque),
 // filter type 2 (Up) on every row, one zlib stream compressed by ISA-L's igzip at level 1, cut
 // into IDAT chunks of at most 1 MiB. libpng has no way to take pre-compressed data, and its
-// zlib path costs ~9x igzip's time at 1080p (README, "Performance"), so the container is
+// zlib path costs ~9x igzip's time at 1080p (docs/performance.md), so the container is
 // written here; reading stays with libpng (png_io.hpp), which checks every CRC and the
 // Adler-32 on the way in.
 #pragma once

@@ -1,7 +1,7 @@
-// Scene files: JSON documents that drive the lecture's ModelStack (format in the README and
-// assets/scenes/). Every node pushes the stack, applies its transform list in order (each entry
-// post-multiplies, so the last entry acts first on the vertices), draws its mesh, visits its
-// children, and pops.
+// Scene files: JSON documents that drive the lecture's ModelStack (format in
+// docs/scene-format.md, examples in assets/scenes/). Every node pushes the stack, applies its
+// transform list in order (each entry post-multiplies, so the last entry acts first on the
+// vertices), draws its mesh, visits its children, and pops.
 #pragma once
 
 #include <filesystem>
