@@ -153,6 +153,7 @@ add_executable(lambert
   src/app/size_option.cpp
   src/app/frame_capture.cpp
   src/app/interrupt.cpp
+  src/app/limit_options.cpp
   src/bench/perf_command.cpp
 )
 target_link_libraries(lambert PRIVATE lambert_core lambert_shaderc lambert_bench CLI11::CLI11)

@@ -14,6 +14,7 @@
 #include "app/exit_codes.hpp"
 #include "app/frame_capture.hpp"
 #include "app/interrupt.hpp"
+#include "app/limit_options.hpp"
 #include "app/size_option.hpp"
 #include "app/stage_timer.hpp"
 #include "image/png_io.hpp"
@@ -49,6 +50,8 @@ struct RenderArgs {
     uint32_t frames = 1;
     double turn_degrees = 360.0;
     bool timings = false;
+    double timeout_seconds = 0.0;  // 0: none
+    SceneLimits limits;
 };
 
 StageTimer g_stages;  // --timings (app/stage_timer.hpp)
@@ -124,7 +127,9 @@ int run_render(const RenderArgs& args) {
     SceneFileOptions scene_options;
     scene_options.aspect = extent->aspect();
     scene_options.import.obj_flat_normals = args.flat_normals;
-    install_interrupt_handlers();  // from here on Ctrl-C stops at the next safe point (app/interrupt.hpp)
+    scene_options.limits = args.limits;
+    install_interrupt_handlers();  // from here on Ctrl-C stops promptly, leaving no partial file (app/interrupt.hpp)
+    if (args.timeout_seconds > 0.0) set_deadline(args.timeout_seconds);
     if (args.timings) g_stages.enable();
     const Scene scene = load_scene(args.scene, scene_options);
     g_stages.mark("parse + load");
@@ -166,6 +171,10 @@ Action add_render_command(CLI::App& app) {
     cmd->add_flag("--explain", args->explain, "Print the device and the pipeline variant chosen, and why");
     cmd->add_flag("--validation", args->validation, "Enable the Khronos validation layer; any message fails the run");
     cmd->add_option("--device", args->device, "Use the first device whose name contains this text");
+    cmd->add_option("--timeout", args->timeout_seconds,
+                    "Give up after this many seconds (exit 124, no partial file); 0: no limit")
+        ->check(CLI::Range(0.0, 1e9));
+    add_limit_options(*cmd, args->limits);
     return [args] { return run_render(*args); };
 }
 

@@ -7,6 +7,7 @@
 
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
+#include "app/limit_options.hpp"
 #include "app/size_option.hpp"
 #include "viewer/viewer.hpp"
 
@@ -57,6 +58,7 @@ Action add_view_command(CLI::App& app) {
     cmd->add_option("--reload-after", args->options.reload_after,
                     "Scripted run: reload the scene and shaders after this many frames");
     cmd->add_flag("--frame-times", args->options.print_frame_times, "Print the median frame time at exit");
+    add_limit_options(*cmd, args->options.limits);
     return [args] { return run_view(*args); };
 }
 

@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
         return kExitUsage;
     } catch (const Interrupted& e) {
         std::fprintf(stderr, "lambert: %s: stopped at a safe point, no partial file left\n", e.what());
-        return e.signal() == SIGTERM ? kExitTerminated : kExitInterrupted;
+        return interrupt_exit_code(e.signal());
     } catch (const InputError& e) {
         std::fprintf(stderr, "lambert: %s\n", e.what());
         return kExitInput;

@@ -109,6 +109,7 @@ Viewer::Viewer(const ViewerOptions& o)
       renderer_(ctx_, FrameImages::kFormat, kFramesInFlight) {
     SceneFileOptions so;
     so.aspect = o.size.aspect();
+    so.limits = o.limits;
     scene_ = load_scene(o.scene, so);
     renderer_.set_scene(scene_, o.variant);
     orbit_ = OrbitCamera(scene_.camera);
@@ -213,6 +214,7 @@ void Viewer::reload() {
         try {
             SceneFileOptions so;
             so.aspect = swapchain_.extent().width / double(std::max(1u, swapchain_.extent().height));
+            so.limits = options_.limits;
             Scene fresh = load_scene(options_.scene, so);
             renderer_.set_scene(fresh, options_.variant);
             scene_ = std::move(fresh);

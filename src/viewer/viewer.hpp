@@ -9,6 +9,7 @@
 
 #include "math/camera.hpp"
 #include "render/variant.hpp"
+#include "scene/limits.hpp"
 
 namespace lambert {
 
@@ -28,6 +29,7 @@ struct ViewerOptions {
     // Scripted reload: act as if the reload key was pressed after this many frames (0: never).
     uint32_t reload_after = 0;
     bool print_frame_times = false;   // the median frame time at exit, on stdout
+    SceneLimits limits;               // for the scene and every reload
 };
 
 // Returns an ExitCode. Throws like `lambert render` on set-up errors.
