@@ -16,7 +16,7 @@ function(lambert_add_gtest name label)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-add_library(lambert_test_support STATIC support/gpu_fixture.cpp support/cli.cpp)
+add_library(lambert_test_support STATIC support/gpu_fixture.cpp support/cli.cpp support/process.cpp)
 target_include_directories(lambert_test_support PUBLIC .)
 target_compile_definitions(lambert_test_support PRIVATE LAMBERT_BINARY="$<TARGET_FILE:lambert>")
 target_link_libraries(lambert_test_support PUBLIC lambert_core GTest::gtest)
@@ -61,6 +61,8 @@ lambert_add_gtest(test_capture gpu test_capture.cpp ${PROJECT_SOURCE_DIR}/src/ap
 lambert_add_gtest(test_validation_control gpu test_validation_control.cpp)
 # Faults and limits through the CLI (Ctrl-C, unwritable outputs, huge inputs) and determinism.
 lambert_add_gtest(test_faults gpu test_faults.cpp)
+# Untrusted models: confinement of the files they name, no leaks through messages.
+lambert_add_gtest(test_confinement gpu test_confinement.cpp)
 
 # ---- viewer tests: under a virtual X server (xvfb-run picks a free display) ----
 if(LAMBERT_VIEWER)

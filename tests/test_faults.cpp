@@ -28,6 +28,7 @@
 #include <gtest/gtest.h>
 
 #include "support/cli.hpp"
+#include "support/process.hpp"
 
 #include "image/png_io.hpp"
 
@@ -49,43 +50,15 @@ Result run_sh(const std::string& prefix, const std::string& args) { return test:
 
 Result run(const std::string& args) { return run_sh("", args); }
 
-// True once the process has a handler installed for `sig` (SigCgt in /proc/PID/status).
-bool catches(pid_t pid, int sig) {
-    std::ifstream status("/proc/" + std::to_string(pid) + "/status");
-    for (std::string line; std::getline(status, line);)
-        if (line.rfind("SigCgt:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) >> (sig - 1)) & 1;
-    return false;
-}
-
 // Starts lambert with `args`, sends `sig` `delay` after lambert has installed its handler, and
 // returns the exit code and output.
-Result run_and_signal(const std::vector<std::string>& args, int sig, const fs::path& log,
+Result run_and_signal(const std::vector<std::string>& args, int sig,
                       std::chrono::milliseconds delay = std::chrono::milliseconds(0)) {
-    const pid_t pid = fork();
-    if (pid == 0) {
-        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        ::dup2(fd, 1);
-        ::dup2(fd, 2);
-        std::vector<char*> argv{const_cast<char*>(LAMBERT_BINARY)};
-        for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-        argv.push_back(nullptr);
-        ::execv(LAMBERT_BINARY, argv.data());
-        ::_exit(127);
-    }
-    Result r;
-    if (pid < 0) return r;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    while (!catches(pid, sig) && std::chrono::steady_clock::now() < deadline) {
-        if (waitpid(pid, nullptr, WNOHANG) == pid) return r;  // exited before the handler: fails below
-        std::this_thread::sleep_for(std::chrono::microseconds(200));
-    }
-    std::this_thread::sleep_for(delay);
-    ::kill(pid, sig);
-    int status = 0;
-    waitpid(pid, &status, 0);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.output = read_all(log);
-    return r;
+    test::ProcessOptions options;
+    options.signal = sig;
+    options.signal_delay = delay;
+    const test::ProcessResult p = test::run_process(args, options);
+    return {p.exit_code, p.output};
 }
 
 std::size_t entries(const fs::path& dir) {
@@ -114,8 +87,7 @@ protected:
 // ---- Ctrl-C and SIGTERM ----
 
 TEST_F(Faults, SigintStopsAtASafePointWithExit130AndNoFile) {
-    const Result r = run_and_signal({"render", "--validation", "--size", "1024x1024", "-o", out().string()}, SIGINT,
-                                    dir_ / "log");
+    const Result r = run_and_signal({"render", "--validation", "--size", "1024x1024", "-o", out().string()}, SIGINT);
     EXPECT_EQ(r.exit_code, 130) << r.output;
     EXPECT_NE(r.output.find("interrupted by SIGINT"), std::string::npos) << r.output;
     EXPECT_EQ(entries(dir_ / "out"), 0u) << "neither the PNG nor its temporary file may remain";
@@ -125,14 +97,14 @@ TEST_F(Faults, SigintDuringTheRenderStopsAtTheNextSafePoint) {
     // 8192x4096 takes over a second on lavapipe: the signal arrives while pipelines are built or
     // the frame is rendered or encoded, and the run stops at the next safe point.
     const Result r = run_and_signal({"render", "--validation", "--size", "8192x4096", "-o", out().string()}, SIGINT,
-                                    dir_ / "log", std::chrono::milliseconds(250));
+                                    std::chrono::milliseconds(250));
     EXPECT_EQ(r.exit_code, 130) << r.output;
     EXPECT_EQ(entries(dir_ / "out"), 0u);
 }
 
 TEST_F(Faults, SigintBetweenFramesLeavesOnlyWholeFrames) {
     const Result r = run_and_signal(
-        {"render", "--validation", "--frames", "2000", "--size", "64x48", "-o", out().string()}, SIGINT, dir_ / "log",
+        {"render", "--validation", "--frames", "2000", "--size", "64x48", "-o", out().string()}, SIGINT,
         std::chrono::milliseconds(400));
     EXPECT_EQ(r.exit_code, 130) << r.output;
     std::size_t frames = 0;
@@ -147,8 +119,7 @@ TEST_F(Faults, SigintBetweenFramesLeavesOnlyWholeFrames) {
 
 TEST_F(Faults, SigtermGives143AndKeepsTheOldFile) {
     { std::ofstream(out()) << "old"; }
-    const Result r = run_and_signal({"render", "--validation", "--size", "1024x1024", "-o", out().string()}, SIGTERM,
-                                    dir_ / "log");
+    const Result r = run_and_signal({"render", "--validation", "--size", "1024x1024", "-o", out().string()}, SIGTERM);
     EXPECT_EQ(r.exit_code, 143) << r.output;
     EXPECT_EQ(read_all(out()), "old") << "an interrupted run must not touch an existing output";
     EXPECT_EQ(entries(dir_ / "out"), 1u);

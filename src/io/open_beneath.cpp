@@ -54,11 +54,11 @@ UniqueFd open_checked(int dir_fd, const std::string& name, int flags) {
     UniqueFd fd(::openat(dir_fd, name.c_str(), flags));
     if (!fd) return {};
     const std::string dir = real_path(dir_fd), file = real_path(fd.get());
-    // Fail closed: without /proc the check cannot be made, and the file is not used.
+    // Fail closed: without /proc the check cannot be made, and the file is not used. The folder
+    // itself ("." or "sub/..") counts as beneath.
     const bool beneath = !dir.empty() && !file.empty() &&
-                         (dir == "/" ? file.size() > 1 : file.size() > dir.size() + 1 &&
-                                                             file.compare(0, dir.size(), dir) == 0 &&
-                                                             file[dir.size()] == '/');
+                         (file == dir || dir == "/" ||
+                          (file.size() > dir.size() + 1 && file.compare(0, dir.size(), dir) == 0 && file[dir.size()] == '/'));
     if (!beneath) {
         errno = EXDEV;
         return {};
@@ -70,7 +70,7 @@ UniqueFd open_checked(int dir_fd, const std::string& name, int flags) {
 
 bool have_openat2() {
     static const bool available = [] {
-        const int fd = sys_openat2(AT_FDCWD, "/", O_PATH | O_DIRECTORY | O_CLOEXEC);
+        const int fd = sys_openat2(AT_FDCWD, ".", O_PATH | O_DIRECTORY | O_CLOEXEC);  // relative: "/" is refused
         if (fd >= 0) ::close(fd);
         return fd >= 0;
     }();
