@@ -61,10 +61,10 @@ TEST_F(GpuTest, AmbientVariantMatchesRigidAndFullWithoutLights) {
 }
 
 TEST_F(GpuTest, AmbientVariantUploadsNoNormals) {
-    const Mesh cube = make_cube();
-    const GpuMesh without(context(), cube, false);
+    const std::vector<Mesh> cube{make_cube()};
+    const GpuMeshes without(context(), cube, false);
     EXPECT_EQ(without.normals(), VK_NULL_HANDLE);
-    const GpuMesh with(context(), cube, true);
+    const GpuMeshes with(context(), cube, true);
     EXPECT_NE(with.normals(), VK_NULL_HANDLE);
 }
 

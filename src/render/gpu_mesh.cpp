@@ -1,8 +1,9 @@
 #include "render/gpu_mesh.hpp"
 
 #include <cstring>
-#include <span>
+#include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "render/vertex_order.hpp"
 #include "vk/context.hpp"
@@ -10,18 +11,7 @@
 namespace lambert {
 namespace {
 
-// A host-written buffer filled by `fill(destination)` straight in mapped memory (no staging copy).
-template <typename T, typename Fill>
-vk::Buffer upload(const vk::Context& ctx, std::size_t count, VkBufferUsageFlags usage, Fill fill) {
-    vk::Buffer b(ctx, sizeof(T) * count, usage, vk::HostAccess::Write);
-    fill(static_cast<T*>(b.mapped()));
-    b.flush();
-    return b;
-}
-
-}  // namespace
-
-GpuMesh::GpuMesh(const vk::Context& ctx, const Mesh& mesh, bool with_normals) {
+void check_mesh(const Mesh& mesh, bool with_normals) {
     if (mesh.positions.empty() || mesh.indices.empty())
         throw std::invalid_argument("mesh '" + mesh.name + "' has no triangles");
     if (with_normals && mesh.normals.size() != mesh.positions.size())
@@ -31,21 +21,45 @@ GpuMesh::GpuMesh(const vk::Context& ctx, const Mesh& mesh, bool with_normals) {
     for (const uint32_t i : mesh.indices)
         if (i >= mesh.positions.size())
             throw std::invalid_argument("mesh '" + mesh.name + "' has an index past its last vertex");
-    // Triangles in vertex-cache order, vertices in first-use order (render/vertex_order.hpp):
-    // the same triangles with the same winding, fewer vertex shader runs.
-    const VertexOrder order = optimize_vertex_order(mesh.indices, mesh.positions.size());
+}
+
+}  // namespace
+
+GpuMeshes::GpuMeshes(const vk::Context& ctx, std::span<const Mesh> meshes, bool with_normals) {
+    uint64_t vertices = 0, indices = 0;
+    for (const Mesh& m : meshes) {
+        check_mesh(m, with_normals);
+        vertices += m.positions.size();  // an upper bound: unused vertices are dropped below
+        indices += m.indices.size();
+    }
+    if (vertices > uint64_t{std::numeric_limits<int32_t>::max()} || indices > uint64_t{std::numeric_limits<uint32_t>::max()})
+        throw std::invalid_argument("the scene has " + std::to_string(vertices) + " vertices and " +
+                                    std::to_string(indices) + " indices; one draw list holds at most 2^31 - 1 and 2^32 - 1");
+    if (meshes.empty()) return;
     const VkBufferUsageFlags vb = VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
-    positions_ = upload<glm::vec3>(ctx, order.vertex_count, vb, [&](glm::vec3* dst) {
-        apply_vertex_order<glm::vec3>(order, mesh.positions, dst);
-    });
-    if (with_normals)
-        normals_ = upload<glm::vec3>(ctx, order.vertex_count, vb, [&](glm::vec3* dst) {
-            apply_vertex_order<glm::vec3>(order, mesh.normals, dst);
-        });
-    indices_ = upload<uint32_t>(ctx, order.indices.size(), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, [&](uint32_t* dst) {
-        std::memcpy(dst, order.indices.data(), sizeof(uint32_t) * order.indices.size());
-    });
-    index_count_ = static_cast<uint32_t>(order.indices.size());
+    positions_ = vk::Buffer(ctx, sizeof(glm::vec3) * vertices, vb, vk::HostAccess::Write);
+    if (with_normals) normals_ = vk::Buffer(ctx, sizeof(glm::vec3) * vertices, vb, vk::HostAccess::Write);
+    indices_ = vk::Buffer(ctx, sizeof(uint32_t) * indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, vk::HostAccess::Write);
+
+    auto* pos = static_cast<glm::vec3*>(positions_.mapped());
+    auto* nrm = with_normals ? static_cast<glm::vec3*>(normals_.mapped()) : nullptr;
+    auto* idx = static_cast<uint32_t*>(indices_.mapped());
+    uint32_t vertex_at = 0, index_at = 0;
+    ranges_.reserve(meshes.size());
+    for (const Mesh& m : meshes) {
+        // Triangles in vertex-cache order, vertices in first-use order (render/vertex_order.hpp):
+        // the same triangles with the same winding, fewer vertex shader runs.
+        const VertexOrder order = optimize_vertex_order(m.indices, m.positions.size());
+        apply_vertex_order<glm::vec3>(order, m.positions, pos + vertex_at);
+        if (nrm) apply_vertex_order<glm::vec3>(order, m.normals, nrm + vertex_at);
+        std::memcpy(idx + index_at, order.indices.data(), sizeof(uint32_t) * order.indices.size());
+        ranges_.push_back({index_at, static_cast<uint32_t>(order.indices.size()), static_cast<int32_t>(vertex_at)});
+        vertex_at += static_cast<uint32_t>(order.vertex_count);
+        index_at += static_cast<uint32_t>(order.indices.size());
+    }
+    positions_.flush();
+    if (nrm) normals_.flush();
+    indices_.flush();
 }
 
 }  // namespace lambert

@@ -1,8 +1,12 @@
-// GpuMesh: one Mesh in GPU buffers, one stream per attribute, uint32 indices. Only the streams
-// the variant reads are uploaded.
+// GpuMeshes: every Mesh of a scene in three shared GPU buffers (positions, normals, uint32
+// indices), each mesh a range of them. Three allocations however many meshes a scene has: a
+// model of 65,000 small objects costs its data, not 195,000 buffers of a page or more each.
+// Only the streams the variant reads are uploaded.
 #pragma once
 
 #include <cstdint>
+#include <span>
+#include <vector>
 
 #include "scene/scene.hpp"
 #include "vk/memory.hpp"
@@ -11,21 +15,31 @@ namespace lambert {
 
 namespace vk { class Context; }
 
-class GpuMesh {
+// Where one mesh lies in the shared buffers: vkCmdDrawIndexed(index_count, 1, first_index,
+// vertex_offset, 0) draws it.
+struct MeshRange {
+    uint32_t first_index = 0;
+    uint32_t index_count = 0;
+    int32_t vertex_offset = 0;
+};
+
+class GpuMeshes {
 public:
-    // Throws std::invalid_argument when `with_normals` and the mesh has no normals.
-    GpuMesh(const vk::Context& ctx, const Mesh& mesh, bool with_normals);
+    // Throws std::invalid_argument when a mesh has no triangles, a bad index, or (with
+    // `with_normals`) no normal per vertex, and when the scene has more than 2^31 - 1 vertices
+    // or 2^32 - 1 indices in all.
+    GpuMeshes(const vk::Context& ctx, std::span<const Mesh> meshes, bool with_normals);
 
     VkBuffer positions() const { return positions_.handle(); }
     VkBuffer normals() const { return normals_.handle(); }  // VK_NULL_HANDLE when not uploaded
     VkBuffer indices() const { return indices_.handle(); }
-    uint32_t index_count() const { return index_count_; }
+    const MeshRange& range(std::size_t mesh) const { return ranges_[mesh]; }
 
 private:
     vk::Buffer positions_;
     vk::Buffer normals_;
     vk::Buffer indices_;
-    uint32_t index_count_ = 0;
+    std::vector<MeshRange> ranges_;
 };
 
 }  // namespace lambert

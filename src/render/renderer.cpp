@@ -110,8 +110,7 @@ void Renderer::set_scene(const Scene& scene, std::optional<Variant> force) {
     if (force && *force != choice.variant)
         choice = {*force, std::string("forced by the caller (would be ") + info(choice.variant).name + ")"};
 
-    std::vector<std::unique_ptr<GpuMesh>> meshes;
-    for (const Mesh& m : scene.meshes) meshes.push_back(std::make_unique<GpuMesh>(ctx_, m, info(choice.variant).normals));
+    auto meshes = std::make_unique<GpuMeshes>(ctx_, scene.meshes, info(choice.variant).normals);
     std::vector<MeshBox> boxes;
     for (const Mesh& m : scene.meshes) boxes.push_back(mesh_box(m.positions));
     std::vector<bool> two_sided(scene.meshes.size(), false), closed(scene.meshes.size(), false);
@@ -216,7 +215,13 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &sets_[slot], 0, nullptr);
 
-    const bool normals = info(choice_.variant).normals;
+    if (!draws_.draws.empty()) {  // every mesh lives in the same three buffers: bound once
+        const bool normals = info(choice_.variant).normals;
+        const VkBuffer buffers[2] = {meshes_->positions(), meshes_->normals()};
+        const VkDeviceSize offsets[2] = {0, 0};
+        vkCmdBindVertexBuffers(cmd, 0, normals ? 2 : 1, buffers, offsets);
+        vkCmdBindIndexBuffer(cmd, meshes_->indices(), 0, VK_INDEX_TYPE_UINT32);
+    }
     const glm::dmat4 clip_from_world = projection(camera, double(target.extent.width) / target.extent.height) *
                                        view_rotation(camera);
     culled_ = 0;
@@ -233,17 +238,13 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
             cull_back = true;
             ++back_culled_;
         }
-        const GpuMesh& mesh = *meshes_[d.draw.mesh];
-        const VkBuffer buffers[2] = {mesh.positions(), mesh.normals()};
-        const VkDeviceSize offsets[2] = {0, 0};
-        vkCmdBindVertexBuffers(cmd, 0, normals ? 2 : 1, buffers, offsets);
-        vkCmdBindIndexBuffer(cmd, mesh.indices(), 0, VK_INDEX_TYPE_UINT32);
+        const MeshRange& mesh = meshes_->range(d.draw.mesh);
         vkCmdSetCullMode(cmd, cull_back ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE);
         // Meshes wind front faces counter-clockwise; the y-flipped projection and Vulkan's
         // y-down framebuffer cancel out, so CCW stays front. A mirrored transform reverses it.
         vkCmdSetFrontFace(cmd, d.normal.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
         to_shader(cmd, layout_.get(), choice_.variant, make_draw_constants(d, camera, choice_.variant));
-        vkCmdDrawIndexed(cmd, mesh.index_count(), 1, 0, 0, 0);
+        vkCmdDrawIndexed(cmd, mesh.index_count, 1, mesh.first_index, mesh.vertex_offset, 0);
     }
     vkCmdEndRendering(cmd);
 }

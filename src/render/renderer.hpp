@@ -112,7 +112,7 @@ private:
     uint32_t pipeline_lights_ = 0;
     std::vector<std::pair<vk::UniquePipeline, vk::UniquePipelineLayout>> retired_;
     std::map<std::string, std::vector<uint32_t>> overrides_;
-    std::vector<std::unique_ptr<GpuMesh>> meshes_;
+    std::unique_ptr<GpuMeshes> meshes_;
     std::vector<MeshBox> boxes_;  // model-space bounds of each mesh, computed at set_scene
     std::vector<bool> closed_;    // analyse_shape(mesh).outward, for meshes of double-sided draws
     bool culling_ = true;
