@@ -63,6 +63,8 @@ lambert_add_gtest(test_validation_control gpu test_validation_control.cpp)
 lambert_add_gtest(test_faults gpu test_faults.cpp)
 # Untrusted models: confinement of the files they name, no leaks through messages.
 lambert_add_gtest(test_confinement gpu test_confinement.cpp)
+# ... and budgets: amplification refused before the work, peak memory measured.
+lambert_add_gtest(test_budgets gpu test_budgets.cpp)
 
 # ---- viewer tests: under a virtual X server (xvfb-run picks a free display) ----
 if(LAMBERT_VIEWER)
