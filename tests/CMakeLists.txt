@@ -65,6 +65,8 @@ lambert_add_gtest(test_faults gpu test_faults.cpp)
 lambert_add_gtest(test_confinement gpu test_confinement.cpp)
 # ... and budgets: amplification refused before the work, peak memory measured.
 lambert_add_gtest(test_budgets gpu test_budgets.cpp)
+# ... and runs: prompt exit on signals and --timeout, a FIFO race, atomic outputs.
+lambert_add_gtest(test_hostile_runs gpu test_hostile_runs.cpp)
 
 # ---- viewer tests: under a virtual X server (xvfb-run picks a free display) ----
 if(LAMBERT_VIEWER)
