@@ -39,6 +39,8 @@ add_library(lambert_loaders STATIC
   ${PROJECT_SOURCE_DIR}/src/scene/json_reader.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/bounds.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/scene_file.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/scene_source.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/default_scene.cpp
 )
 target_include_directories(lambert_loaders PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(lambert_loaders PUBLIC glm::glm nlohmann_json::nlohmann_json lambert_parsers)

@@ -1,4 +1,4 @@
-// libFuzzer target: scene files (lambert::load_scene_file).
+// libFuzzer target: scene files (lambert::load_scene, as the CLI loads them).
 // An input must load or be refused with InputError; anything else (a crash, a sanitizer report,
 // another exception, a timeout, more memory than the run allows) is a finding. See fuzz/README.md.
 #include <cstddef>

@@ -13,6 +13,7 @@
 #include "scene/input_error.hpp"
 #include "scene/model_import.hpp"
 #include "scene/scene_file.hpp"
+#include "scene/scene_source.hpp"
 
 #ifndef LAMBERT_SOURCE_DIR
 #error "LAMBERT_SOURCE_DIR must name the source tree (for the sidecar files)"
@@ -80,7 +81,7 @@ bool load_input(Format format, const uint8_t* data, std::size_t size) {
             case Format::Scene: {
                 const fs::path file = dir / "in.json";
                 write_file(file, data, size);
-                (void)load_scene_file(file, SceneFileOptions{});
+                (void)load_scene(file.string(), SceneFileOptions{});  // load, then validate, as the CLI does
                 return true;
             }
             case Format::Obj: {
@@ -91,17 +92,13 @@ bool load_input(Format format, const uint8_t* data, std::size_t size) {
                 write_file(dir / "in.obj", data, obj_size);
                 if (at != std::string_view::npos)
                     write_file(dir / "fuzz.mtl", data + at + kMarker.size(), size - at - kMarker.size());
-                Scene scene;
-                ModelStack stack;
-                import_model(dir / "in.obj", stack, scene, std::nullopt, ImportOptions{});
+                (void)load_scene((dir / "in.obj").string(), SceneFileOptions{});
                 return true;
             }
             case Format::Gltf: {
                 const fs::path file = dir / "in.gltf";
                 write_file(file, data, size);
-                Scene scene;
-                ModelStack stack;
-                import_model(file, stack, scene, std::nullopt, ImportOptions{});
+                (void)load_scene(file.string(), SceneFileOptions{});
                 return true;
             }
         }

@@ -12,8 +12,8 @@ namespace lambert::fuzz {
 
 enum class Format {
     Scene,  // a scene file, through load_scene_file (written as in.json)
-    Obj,    // a Wavefront OBJ, through import_model (written as in.obj)
-    Gltf,   // glTF or GLB (told apart by the "glTF" magic, as the loader does), through import_model
+    Obj,    // a Wavefront OBJ, through load_scene as the CLI loads it (written as in.obj)
+    Gltf,   // glTF or GLB (told apart by the "glTF" magic, as the loader does), through load_scene
 };
 
 // Format from a name: "scene", "obj" or "gltf"; throws std::invalid_argument otherwise.

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs each libFuzzer target for a bounded time, seeded with the repository's inputs, and fails on
-# any finding (crash, sanitizer report, leak, timeout over 10 s, more than 2 GiB of memory).
+# any finding (crash, sanitizer report, leak, a unit over 2 s, more than 2 GiB of memory).
 #
 #   fuzz/run.sh [BUILD_DIR] [SECONDS_PER_TARGET] [TARGET...]     (defaults: build-fuzz 60 scene obj gltf)
 #
@@ -49,7 +49,7 @@ for t in "${targets[@]}"; do
   set +e
   budget=(-max_total_time="$seconds")
   [[ -n ${LAMBERT_FUZZ_RUNS:-} ]] && budget+=(-runs="$LAMBERT_FUZZ_RUNS" -seed="${LAMBERT_FUZZ_SEED:-1}")
-  "$bin" "${budget[@]}" -max_len=65536 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
+  "$bin" "${budget[@]}" -max_len=65536 -rss_limit_mb=2048 -timeout=2 -print_final_stats=1 \
     -dict="fuzz/$t.dict" -artifact_prefix="$work/finding-" "$work/corpus" > "$work/log" 2>&1
   rc=$?
   set -e

@@ -40,7 +40,10 @@ namespace lambert {
 namespace {
 
 constexpr int kMaxNodeDepth = 1000;                // deeper hierarchies are refused (no recursion blow-up)
-constexpr std::size_t kMaxUnbackedElements = std::size_t{1} << 22;  // accessor without bufferView
+// Elements of accessors without a bufferView (zeros plus sparse values), summed over the file:
+// they cost no bytes of the file, so without a tight bound of their own a 12 KB file could ask
+// for tens of millions of zero vertices.
+constexpr std::size_t kMaxUnbackedElementsPerFile = std::size_t{1} << 20;
 // Components (count x VEC3/SCALAR size) read from accessors, summed over the whole file: a small
 // file can make many primitives read the same large or unbacked accessor, so the per-accessor
 // caps alone do not bound memory and time. 2^25 is e.g. 5 million triangles with normals.
@@ -202,7 +205,8 @@ public:
 private:
     [[noreturn]] void fail(const std::string& what) const { throw InputError(file_ + ": " + what); }
 
-    std::vector<double> read_accessor(int index, const std::string& role, int type);
+    // Decoded once per accessor however many primitives read it (and counted once).
+    const std::vector<double>& read_accessor(int index, const std::string& role, int type);
     const unsigned char* view_bytes(int view, std::size_t offset, std::size_t count, std::size_t elem,
                                     std::size_t& stride, const std::string& ctx) const;
     // Index into out_.meshes of the converted primitive (built once per distinct geometry and
@@ -224,6 +228,8 @@ private:
     // Primitives that differ only in material, in one glTF mesh or several, share one Mesh.
     std::map<std::array<int, 4>, int64_t> geometry_;
     std::size_t components_read_ = 0;  // against kMaxComponentsPerFile
+    std::size_t unbacked_read_ = 0;    // against kMaxUnbackedElementsPerFile
+    std::map<int, std::vector<double>> decoded_;  // accessor index -> values
 };
 
 // Push on construction, pop on destruction: keeps the ModelStack balanced through throws.
@@ -291,7 +297,7 @@ std::size_t component_size(int ct) {
 
 // Accessor `index` read for `role` (e.g. "POSITION"), which needs element type `type` (VEC3 or
 // SCALAR): count * components values with the sparse substitution applied, all finite.
-std::vector<double> GltfReader::read_accessor(int index, const std::string& role, int type) {
+const std::vector<double>& GltfReader::read_accessor(int index, const std::string& role, int type) {
     const std::string ctx = "accessor " + std::to_string(index) + " (" + role + ")";
     if (index < 0 || static_cast<std::size_t>(index) >= m_.accessors.size()) fail(ctx + " does not exist");
     const tinygltf::Accessor& a = m_.accessors[static_cast<std::size_t>(index)];
@@ -303,9 +309,12 @@ std::vector<double> GltfReader::read_accessor(int index, const std::string& role
         fail(ctx + ": normalized is not allowed for this componentType");
     const std::size_t ncomp = static_cast<std::size_t>(tinygltf::GetNumComponentsInType(static_cast<uint32_t>(type)));
     const std::size_t elem = csize * ncomp;
-    // A buffer-backed count is bounded by the buffer below; an unbacked one (zeros + sparse) by this cap.
-    if (a.count > (a.bufferView < 0 ? kMaxUnbackedElements : std::size_t{std::numeric_limits<uint32_t>::max()}))
-        fail(ctx + ": count " + std::to_string(a.count) + " is too large");
+    if (const auto hit = decoded_.find(index); hit != decoded_.end()) return hit->second;  // checked above
+    // A buffer-backed count is bounded by the buffer below; unbacked ones (zeros + sparse) by this cap.
+    if (a.count > std::size_t{std::numeric_limits<uint32_t>::max()}) fail(ctx + ": count " + std::to_string(a.count) + " is too large");
+    if (a.bufferView < 0 && (unbacked_read_ += a.count) > kMaxUnbackedElementsPerFile)
+        fail(ctx + ": count " + std::to_string(a.count) + " without a bufferView: the file's accessors without one hold more than " +
+             std::to_string(kMaxUnbackedElementsPerFile) + " elements in total");
 
     // The buffer bounds first: a count that the file's bytes cannot back (e.g. "count": 4000000000
     // on a small buffer) is refused before anything of that size is allocated.
@@ -345,7 +354,7 @@ std::vector<double> GltfReader::read_accessor(int index, const std::string& role
     for (std::size_t i = 0; i < values.size(); ++i)
         if (!std::isfinite(values[i]) || std::abs(values[i]) > std::numeric_limits<float>::max())
             fail(ctx + ": element " + std::to_string(i / ncomp) + " component " + std::to_string(i % ncomp) + " is not finite");
-    return values;
+    return decoded_.emplace(index, std::move(values)).first->second;
 }
 
 const char* mode_name(int mode) {
@@ -374,7 +383,7 @@ std::optional<uint32_t> GltfReader::primitive_mesh(int mesh_index, std::size_t p
     Mesh mesh;
     mesh.name = gm.name.empty() ? "mesh " + std::to_string(mesh_index) : gm.name;
     if (gm.primitives.size() > 1) mesh.name += " #" + std::to_string(p);
-    const std::vector<double> xyz = read_accessor(pos->second, "POSITION of " + ctx, TINYGLTF_TYPE_VEC3);
+    const std::vector<double>& xyz = read_accessor(pos->second, "POSITION of " + ctx, TINYGLTF_TYPE_VEC3);
     for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) mesh.positions.emplace_back(xyz[i], xyz[i + 1], xyz[i + 2]);
 
     std::vector<uint32_t> order;  // vertex order before mode conversion
@@ -394,13 +403,13 @@ std::optional<uint32_t> GltfReader::primitive_mesh(int mesh_index, std::size_t p
         mesh.indices = prim.mode == TINYGLTF_MODE_TRIANGLE_STRIP ? strip_to_list(order) : fan_to_list(order);
     }
     if (nrm != prim.attributes.end()) {
-        const std::vector<double> n = read_accessor(nrm->second, "NORMAL of " + ctx, TINYGLTF_TYPE_VEC3);
+        const std::vector<double>& n = read_accessor(nrm->second, "NORMAL of " + ctx, TINYGLTF_TYPE_VEC3);
         if (n.size() != xyz.size())
             fail(ctx + ": NORMAL has " + std::to_string(n.size() / 3) + " elements, POSITION " + std::to_string(xyz.size() / 3));
         for (std::size_t i = 0; i + 2 < n.size(); i += 3) mesh.normals.emplace_back(n[i], n[i + 1], n[i + 2]);
     }
     validate_mesh(mesh, file_ + ": " + ctx);  // index range, normals non-zero (before any indexing)
-    drop_degenerate(mesh.indices);
+    drop_degenerate(mesh.indices, mesh.positions);
     if (mesh.normals.empty()) make_flat(mesh);  // the spec's rule for missing normals
     if (mesh.indices.empty()) {
         geometry_[key] = -1;

@@ -74,11 +74,13 @@ std::vector<uint32_t> fan_to_list(std::span<const uint32_t> fan) {
     return out;
 }
 
-void drop_degenerate(std::vector<uint32_t>& triangles) {
+void drop_degenerate(std::vector<uint32_t>& triangles, std::span<const glm::vec3> positions) {
     std::size_t kept = 0;
     for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
         const uint32_t a = triangles[t], b = triangles[t + 1], c = triangles[t + 2];
         if (a == b || b == c || c == a) continue;
+        const glm::vec3 &pa = positions[a], &pb = positions[b], &pc = positions[c];
+        if (pa == pb || pb == pc || pc == pa) continue;
         triangles[kept++] = a;
         triangles[kept++] = b;
         triangles[kept++] = c;

@@ -24,10 +24,13 @@ glm::dvec3 area_normal(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec
 std::vector<uint32_t> strip_to_list(std::span<const uint32_t> strip);
 // Triangle list for a glTF TRIANGLE_FAN: triangle i is (v[i+1], v[i+2], v[0]).
 std::vector<uint32_t> fan_to_list(std::span<const uint32_t> fan);
-// Removes the triangles of a list that repeat an index (strip stitching, degenerate faces):
-// they cover no pixels and have no normal. A trailing partial triangle is an error for the
+// Removes the triangles of a list that repeat an index (strip stitching, degenerate faces) or
+// whose corners share a position exactly: the same input gives the same clip-space vertex, so
+// such a triangle has zero area after any transform, covers no pixels and has no normal.
+// (A hostile file of a million all-zero triangles then costs nothing downstream.) Indices must
+// be < positions.size() (validate_mesh first); a trailing partial triangle is an error for the
 // caller to report before this is called.
-void drop_degenerate(std::vector<uint32_t>& triangles);
+void drop_degenerate(std::vector<uint32_t>& triangles, std::span<const glm::vec3> positions);
 
 // Triangulates one simple polygon (convex or concave, possibly non-planar, vertices in order)
 // by ear clipping in the polygon's best-fit plane (Newell normal). Returns (n - 2) triangles as

@@ -342,7 +342,7 @@ void import_obj(InputFiles& files, const InputFile& obj, Scene& out, const glm::
         for (std::size_t v = 0; v < b.mesh.positions.size(); ++v)
             if (b.smooth_key[v] >= 0) b.mesh.normals[v] = smooth[static_cast<std::size_t>(b.smooth_key[v])];
         validate_mesh(b.mesh, file + ": object '" + b.mesh.name + "'");
-        drop_degenerate(b.mesh.indices);
+        drop_degenerate(b.mesh.indices, b.mesh.positions);
         if (b.mesh.indices.empty()) continue;
         Draw d;
         d.model = model;
