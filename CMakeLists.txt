@@ -58,7 +58,6 @@ lambert_add_shader_library(lambert_shaders
 add_library(lambert_core STATIC
   src/math/model_stack.cpp
   src/math/normal_matrix.cpp
-  src/analysis/normal_methods.cpp
   src/math/camera.cpp
   src/math/reference.cpp
   src/math/raycast.cpp
@@ -103,6 +102,11 @@ target_link_libraries(lambert_core
 target_compile_definitions(lambert_core PUBLIC
   GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
 lambert_set_warnings(lambert_core)
+
+# ---- analysis: the normal-matrix method comparison of the stability suite (tests only) ----
+add_library(lambert_analysis STATIC src/analysis/normal_methods.cpp)
+target_link_libraries(lambert_analysis PUBLIC lambert_core)
+lambert_set_warnings(lambert_analysis)
 
 # ---- shaderc: GLSL -> SPIR-V at run time (glslang), SPIR-V validation (SPIRV-Tools) and layout
 # checks against the C++ structs; for `lambert check-shaders` and shader reload. A library of its

@@ -26,6 +26,7 @@ lambert_set_warnings(lambert_test_support)
 lambert_add_gtest(test_model_stack cpu test_model_stack.cpp)
 lambert_add_gtest(test_normal_matrix cpu test_normal_matrix.cpp)
 lambert_add_gtest(test_stability cpu test_stability.cpp)
+target_link_libraries(test_stability PRIVATE lambert_analysis)
 lambert_add_gtest(test_cli cpu test_cli.cpp)
 lambert_add_gtest(test_check_shaders cpu test_check_shaders.cpp)
 target_link_libraries(test_check_shaders PRIVATE lambert_shaderc)
@@ -67,6 +68,8 @@ lambert_add_gtest(test_confinement gpu test_confinement.cpp)
 lambert_add_gtest(test_budgets gpu test_budgets.cpp)
 # ... and runs: prompt exit on signals and --timeout, a FIFO race, atomic outputs.
 lambert_add_gtest(test_hostile_runs gpu test_hostile_runs.cpp)
+# Every documented failure class through the CLI: its own exit code, never 1.
+lambert_add_gtest(test_exit_codes gpu test_exit_codes.cpp)
 
 # ---- viewer tests: under a virtual X server (xvfb-run picks a free display) ----
 if(LAMBERT_VIEWER)

@@ -48,11 +48,11 @@ protected:
         for (const auto& e : fs::directory_iterator(dir_ / "out")) n.push_back(e.path().filename().string());
         return n;
     }
-    // A frame of several seconds on lavapipe: 12 draws of an 8.2M-triangle sphere (within the
+    // A frame of half a minute on lavapipe: 40 draws of an 8.2M-triangle sphere (within the
     // vertex budget; the triangle budget is raised for it).
     std::vector<std::string> long_frame_args() const {
         std::string nodes;
-        for (int i = 0; i < 12; ++i)
+        for (int i = 0; i < 40; ++i)
             nodes += std::string(i ? "," : "") + R"({"mesh": {"type": "sphere", "segments": 4096, "rings": 1000}})";
         std::ofstream(dir_ / "long.json") << R"({"nodes": [)" + nodes + "]}";
         return {"render", (dir_ / "long.json").string(), "--size", "1280x720", "--max-triangles", "1000000000",

@@ -15,6 +15,8 @@ namespace lambert {
 
 // The lights one pipeline holds (the shaders' LAMBERT_MAX_LIGHTS; render/ asserts they agree).
 inline constexpr std::size_t kMaxLights = 8;
+// Vertices stored by one scene, all meshes together (the renderer addresses them with int32).
+inline constexpr uint64_t kMaxSceneVertices = (uint64_t{1} << 31) - 1;
 
 struct SceneLimits {
     static constexpr std::size_t kDefaultMaxDraws = std::size_t{1} << 16;      // 65,536
@@ -25,7 +27,8 @@ struct SceneLimits {
 };
 
 // Throws InputError("<source>: ...") naming the count and the limit when the scene has more
-// lights than kMaxLights, more draws than max_draws, or draws more triangles a frame than
+// lights than kMaxLights, stores more than kMaxSceneVertices vertices, has more draws than
+// max_draws, or draws more triangles a frame than
 // max_triangles (each draw counts its mesh's triangles; instancing does not make them free).
 // Also a draw whose mesh index is out of range is a logic error (std::logic_error): the builders
 // never make one.

@@ -21,7 +21,8 @@ void start_glfw() {
     if (!glfwInit()) {
         const char* why = nullptr;
         glfwGetError(&why);
-        throw std::runtime_error(std::string("cannot open a window: ") + (why ? why : "glfwInit failed") +
+        // No display is a set-up problem of the machine, like no device (exit 5), not a bug.
+        throw vk::NoDeviceError(std::string("cannot open a window: ") + (why ? why : "glfwInit failed") +
                                  " (is DISPLAY set? use `lambert render` for headless output)");
     }
     if (!glfwVulkanSupported()) throw vk::NoDeviceError("GLFW found no Vulkan loader for windows");
@@ -36,7 +37,7 @@ Window::Window(uint32_t width, uint32_t height, const std::string& title) {
     glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
     glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
     window_ = glfwCreateWindow(int(width), int(height), title.c_str(), nullptr, nullptr);
-    if (!window_) throw std::runtime_error("cannot create a " + std::to_string(width) + "x" + std::to_string(height) + " window");
+    if (!window_) throw vk::NoDeviceError("cannot create a " + std::to_string(width) + "x" + std::to_string(height) + " window");
     glfwSetWindowUserPointer(window_, this);
     glfwSetKeyCallback(window_, on_key);
     glfwSetScrollCallback(window_, on_scroll);
