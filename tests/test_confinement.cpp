@@ -170,6 +170,15 @@ TEST_F(Confinement, MessagesQuoteAtMostAFewHundredBytesOfAnyInput) {
     const ProcessResult r = render(dir_ / "model" / "big.gltf");
     EXPECT_EQ(r.exit_code, 3) << r.output.substr(0, 2000);
     EXPECT_LT(r.output.size(), 2000u) << "the message echoes the input";
+    // A scene file's unknown key of 1 MB, and a string of 1 MB where a number belongs.
+    write_file(dir_ / "model" / "key.json", "{\"" + junk.substr(0, 1 << 20) + "\": 1, \"nodes\": []}");
+    const ProcessResult key = render(dir_ / "model" / "key.json");
+    EXPECT_EQ(key.exit_code, 3) << key.output.substr(0, 2000);
+    EXPECT_LT(key.output.size(), 2000u) << "the message echoes the key";
+    write_file(dir_ / "model" / "unterminated.json", "{\"nodes\": [\"" + junk.substr(0, 1 << 20));
+    const ProcessResult syntax = render(dir_ / "model" / "unterminated.json");
+    EXPECT_EQ(syntax.exit_code, 3) << syntax.output.substr(0, 2000);
+    EXPECT_LT(syntax.output.size(), 2000u) << "the parser's message echoes the input";
 }
 
 // ---- the primitive, both ways: openat2 RESOLVE_BENEATH and the check on the descriptor ----

@@ -6,7 +6,9 @@
 namespace lambert {
 
 void JsonReader::fail(std::string_view reason) const {
-    throw InputError(file_ + ": " + (path_.empty() ? std::string("top level") : path_) + ": " + std::string(reason));
+    // The path and the reason may hold keys and strings of the file: bounded like every quote.
+    throw InputError(file_ + ": " + (path_.empty() ? std::string("top level") : quote_input(path_)) + ": " +
+                     quote_input(reason, 2 * kMaxQuotedBytes));
 }
 
 std::string JsonReader::describe() const {

@@ -76,7 +76,7 @@ Scene Loader::load() {
     try {
         doc = nlohmann::json::parse(*scene_file_->bytes);
     } catch (const nlohmann::json::exception& e) {  // syntax (with line and column) or number overflow
-        throw InputError(file_ + ": not valid JSON: " + e.what());
+        throw InputError(file_ + ": not valid JSON: " + quote_input(e.what()));
     }
     const JsonReader root(doc, file_);
     root.allow_keys({"lambert", "name", "camera", "ambient", "background", "lights", "materials", "groups", "nodes"});
