@@ -60,6 +60,20 @@ protected:
 
 constexpr long kMiB = 1024;  // ru_maxrss is in KiB
 
+// Peak memory of an ordinary run: one triangle rendered at the same size. Each attack is held
+// against it plus a margin, so that the bound means the same in a release and a sanitizer build
+// (ASan's redzones and quarantine add a constant, not gigabytes).
+long baseline_rss_kib(const fs::path& dir) {
+    static const long rss = [&] {
+        std::ofstream(dir / "baseline.gltf") << triangle_gltf("", R"({"attributes":{"POSITION":0}})", R"({"mesh":0})", "0");
+        const ProcessResult r = test::run_process(
+            {"render", (dir / "baseline.gltf").string(), "--size", "64x64", "-o", (dir / "baseline.png").string()});
+        EXPECT_EQ(r.exit_code, 0) << r.output;
+        return r.max_rss_kib;
+    }();
+    return rss;
+}
+
 TEST_F(Budgets, GltfOfNineMillionDrawsIsRefusedWithinMegabytes) {
     // 3,000 nodes x one mesh of 3,000 primitives sharing one geometry: 9e6 draws from ~140 KB.
     const std::string prims = repeat(R"({"attributes":{"POSITION":0}})", 3000);
@@ -68,7 +82,7 @@ TEST_F(Budgets, GltfOfNineMillionDrawsIsRefusedWithinMegabytes) {
     const ProcessResult r = render(file("draws.gltf", triangle_gltf("", prims, nodes, roots)));
     EXPECT_EQ(r.exit_code, 3) << r.output;
     EXPECT_NE(r.output.find("more than 65536 draws"), std::string::npos) << r.output;
-    EXPECT_LT(r.max_rss_kib, 300 * kMiB);
+    EXPECT_LT(r.max_rss_kib, baseline_rss_kib(dir_) + 200 * kMiB);  // was 14.3 GB
 }
 
 TEST_F(Budgets, ObjOfAMillionObjectsIsRefusedBeforeParsing) {
@@ -77,7 +91,7 @@ TEST_F(Budgets, ObjOfAMillionObjectsIsRefusedBeforeParsing) {
     const ProcessResult r = render(file("objects.obj", obj));
     EXPECT_EQ(r.exit_code, 3) << r.output;
     EXPECT_NE(r.output.find("1000000 objects or groups with faces"), std::string::npos) << r.output;
-    EXPECT_LT(r.max_rss_kib, 400 * kMiB);
+    EXPECT_LT(r.max_rss_kib, baseline_rss_kib(dir_) + 200 * kMiB);  // was 13.9 GB
 }
 
 TEST_F(Budgets, AGigabyteMtlIsRefusedUnread) {
@@ -87,7 +101,7 @@ TEST_F(Budgets, AGigabyteMtlIsRefusedUnread) {
     const ProcessResult r = render(dir_ / "big.obj");
     EXPECT_EQ(r.exit_code, 3) << r.output;
     EXPECT_NE(r.output.find("bytes a file of this kind may have"), std::string::npos) << r.output;
-    EXPECT_LT(r.max_rss_kib, 100 * kMiB);
+    EXPECT_LT(r.max_rss_kib, baseline_rss_kib(dir_) + 100 * kMiB);  // reading it costs 1 GiB and more
 }
 
 TEST_F(Budgets, OneMtlUnderTwentyNamesIsReadOnce) {
@@ -122,7 +136,7 @@ TEST_F(Budgets, TextureImagesAreNeverRead) {
                                            R"({"mesh":0})", "0");
     const ProcessResult r = render(file("images.gltf", gltf), {"--max-input-bytes", "100000"});
     EXPECT_EQ(r.exit_code, 0) << r.output;
-    EXPECT_LT(r.max_rss_kib, 250 * kMiB);
+    EXPECT_LT(r.max_rss_kib, baseline_rss_kib(dir_) + 100 * kMiB);  // reading them costs 4 GB
 }
 
 TEST_F(Budgets, TrianglesPerFrameHaveABudget) {
