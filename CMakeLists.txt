@@ -89,7 +89,10 @@ add_library(lambert_core STATIC
   src/render/draw_constants.cpp
   src/render/renderer.cpp
   src/render/frame_images.cpp
+  src/render/frame_loop.cpp
   src/render/offscreen_target.cpp
+  src/render/png_sink.cpp
+  src/render/capture.cpp
   src/render/frustum.cpp
   src/render/vertex_order.cpp
   src/image/png_encode.cpp
@@ -151,7 +154,6 @@ add_executable(lambert
   src/app/cmd_check_shaders.cpp
   src/app/cmd_bench.cpp
   src/app/size_option.cpp
-  src/app/frame_capture.cpp
   src/app/interrupt.cpp
   src/app/limit_options.cpp
   src/bench/perf_command.cpp

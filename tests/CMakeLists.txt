@@ -55,8 +55,7 @@ lambert_add_gtest(test_closed_culling gpu test_closed_culling.cpp)
 lambert_add_gtest(test_bad_corpus gpu test_bad_corpus.cpp)
 lambert_add_gtest(test_models gpu test_models.cpp)
 lambert_add_gtest(test_extreme gpu test_extreme.cpp)
-lambert_add_gtest(test_capture gpu test_capture.cpp ${PROJECT_SOURCE_DIR}/src/app/frame_capture.cpp
-  ${PROJECT_SOURCE_DIR}/src/app/interrupt.cpp)
+lambert_add_gtest(test_capture gpu test_capture.cpp)
 # Positive controls: rules broken on purpose must be reported (proves the layer is really on).
 lambert_add_gtest(test_validation_control gpu test_validation_control.cpp)
 # Faults and limits through the CLI (Ctrl-C, unwritable outputs, huge inputs) and determinism.

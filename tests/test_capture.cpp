@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include "app/frame_capture.hpp"
+#include "render/capture.hpp"
 #include "image/png_io.hpp"
 
 namespace lambert {

@@ -22,7 +22,6 @@
 #include "bench/accuracy_report.hpp"
 #include "bench/accuracy_run.hpp"
 #include "render/frame_images.hpp"
-#include "app/frame_capture.hpp"
 #include "bench/perf_command.hpp"
 #include "vk/context.hpp"
 
@@ -132,17 +131,10 @@ Action add_bench_command(CLI::App& app) {
     cmd->add_option("--device", acc->device, "Use the first device whose name contains this text");
     cmd->add_option("--images", acc->images, "Also write each reference and each rendered frame as a PNG to this folder");
 
-    // `bench perf` (src/bench/perf_*): its capture rows run the `render --frames N` path.
+    // `bench perf` (src/bench/perf_*): its capture rows run the `render --frames N` path
+    // (src/render/capture.hpp) themselves.
     CLI::App* perf_cmd = nullptr;
-    const Action perf = lambert::bench::add_perf_command(
-        *bench,
-        [](const vk::Context& ctx, Renderer& renderer, const Camera& camera, Extent extent,
-           const std::filesystem::path& pattern, uint32_t n) {
-            CaptureOptions capture;
-            capture.frames = n;
-            return capture_frames(ctx, renderer, camera, extent, pattern, capture).seconds;
-        },
-        &perf_cmd);
+    const Action perf = lambert::bench::add_perf_command(*bench, &perf_cmd);
 
     return [bench, cmd, acc, frames, perf_cmd, perf] {
         if (bench->got_subcommand(cmd)) {

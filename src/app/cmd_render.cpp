@@ -12,13 +12,15 @@
 
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
-#include "app/frame_capture.hpp"
 #include "app/interrupt.hpp"
 #include "app/limit_options.hpp"
 #include "app/size_option.hpp"
 #include "app/stage_timer.hpp"
 #include "image/png_io.hpp"
-#include "render/offscreen_target.hpp"
+#include "render/capture.hpp"
+#include "render/frame_images.hpp"
+#include "render/frame_loop.hpp"
+#include "render/png_sink.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene_source.hpp"
 #include "vk/context.hpp"
@@ -26,15 +28,14 @@
 namespace lambert {
 namespace {
 
-// write_png that gives up once Ctrl-C (or SIGTERM) arrived, leaving no file, and then throws
-// Interrupted.
-void write_png_interruptible(const std::filesystem::path& path, const ImageView8& pixels) {
-    try {
-        write_png(path, pixels, [] { return interrupted(); });
-    } catch (const WriteCancelled&) {
-        throw_if_interrupted();
-        throw;
-    }
+// The progress bar of --frames on a terminal.
+void draw_progress(uint32_t done, uint32_t total) {
+    constexpr int kWidth = 40;
+    const int filled = int(double(done) / total * kWidth);
+    std::fprintf(stderr, "\r[%.*s%*s] %u/%u frames", filled, "########################################", kWidth - filled,
+                 "", done, total);
+    if (done == total) std::fputc('\n', stderr);
+    std::fflush(stderr);
 }
 
 struct RenderArgs {
@@ -56,6 +57,12 @@ struct RenderArgs {
 
 StageTimer g_stages;  // --timings (app/stage_timer.hpp)
 
+// The frame's fence returned: the --timings row of the first frame, before its PNG is written.
+class FirstFrameMark final : public FrameHook {
+public:
+    void completed(uint64_t) override { g_stages.mark("first frame (incl. readback)"); }
+};
+
 // The Vulkan part of `render`: device, pipelines, frames, PNGs. `messages` receives the
 // Context's validation message counter, which outlives the Context.
 int render_frames(const RenderArgs& args, const Scene& scene, Extent extent, std::optional<Variant> forced,
@@ -74,7 +81,7 @@ int render_frames(const RenderArgs& args, const Scene& scene, Extent extent, std
     }
     throw_if_interrupted();
     const bool multi = args.frames > 1;
-    Renderer renderer(ctx, OffscreenTarget::kFormat, multi ? kCaptureSlots : 1);
+    Renderer renderer(ctx, FrameImages::kFormat, multi ? kCaptureSlots : 1);
     renderer.set_closed_back_culling(!args.draw_back_faces);
     renderer.set_scene(scene, forced);
     g_stages.mark("upload + pipeline");
@@ -94,17 +101,26 @@ int render_frames(const RenderArgs& args, const Scene& scene, Extent extent, std
         CaptureOptions capture;
         capture.frames = args.frames;
         capture.turn_degrees = args.turn_degrees;
-        capture.progress = ::isatty(STDERR_FILENO) != 0;
+        if (::isatty(STDERR_FILENO) != 0) capture.progress = draw_progress;
+        capture.cancelled = [] { return interrupted(); };  // Ctrl-C stops between frames; frames written are whole
         const CaptureStats stats = capture_frames(ctx, renderer, scene.camera, extent, args.output, capture);
+        if (stats.cancelled) throw_if_interrupted();
         if (args.explain)
             std::printf("frames: %u in %.3f s (%.1f frames/s)\n", stats.written, stats.seconds, stats.written / stats.seconds);
     } else {
-        OffscreenTarget target(ctx, extent);
+        // The PNG is written on this thread once the frame is done, giving up (no file left) once
+        // Ctrl-C or SIGTERM arrived; WriteCancelled then becomes Interrupted.
+        const std::filesystem::path output = args.output;
+        PngSink sink(ctx, extent, 1, [&](uint64_t) { return output; }, [] { return interrupted(); });
+        FrameLoop loop(ctx, sink);
         g_stages.mark("images");
-        const ImageView8 pixels = target.render(renderer, scene.camera);
-        g_stages.mark("first frame (incl. readback)");
-        throw_if_interrupted();
-        write_png_interruptible(args.output, pixels);
+        FirstFrameMark first_frame;
+        try {
+            loop.render(renderer, scene.camera, &first_frame);
+        } catch (const WriteCancelled&) {
+            throw_if_interrupted();
+            throw;
+        }
         g_stages.mark("PNG");
     }
     return kExitOk;

@@ -9,7 +9,7 @@
 #include "bench/accuracy_scenes.hpp"
 #include "bench/frame_timer.hpp"
 #include "image/png_io.hpp"
-#include "render/frame_images.hpp"
+#include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
 #include "vk/context.hpp"
 
@@ -45,7 +45,7 @@ VkSampleCountFlagBits sample_bits(uint32_t samples) { return static_cast<VkSampl
 struct Pending {
     Config config;
     const Scene* drawn = nullptr;
-    FrameImages* images = nullptr;  // shared by the configurations with the same sample count
+    HeadlessFrames* frames = nullptr;  // shared by the configurations with the same sample count
     std::unique_ptr<Renderer> renderer;
     PixelErrors errors;
     std::vector<double> wall_ms, gpu_ms;
@@ -80,24 +80,26 @@ BenchResult run_accuracy_bench(const vk::Context& ctx, const BenchOptions& optio
             // Every configuration is set up, warmed up and compared first; then the timed frames
             // go round-robin over all of them, so that load from other processes on a shared
             // machine spreads over every configuration instead of skewing a few.
-            std::map<uint32_t, std::unique_ptr<FrameImages>> images;  // by sample count
+            std::map<uint32_t, std::unique_ptr<HeadlessFrames>> images;  // by sample count
             std::vector<Pending> pending;
             for (const Config& config : grid) {
                 auto it = meshes.find(config.segments);
                 if (it == meshes.end()) it = meshes.emplace(config.segments, tessellate(scene, config.segments)).first;
-                std::unique_ptr<FrameImages>& target = images[config.samples];
-                if (!target) target = std::make_unique<FrameImages>(ctx, size, sample_bits(config.samples));
-                Pending p{config, &it->second, target.get(), std::make_unique<Renderer>(ctx, target->format()), {}, {}, {}};
+                std::unique_ptr<HeadlessFrames>& target = images[config.samples];
+                if (!target) target = std::make_unique<HeadlessFrames>(ctx, size, sample_bits(config.samples));
+                Pending p{config, &it->second, target.get(),
+                          std::make_unique<Renderer>(ctx, target->target().format()), {}, {}, {}};
                 p.renderer->set_scene(*p.drawn, config.variant);
-                for (int i = 0; i < std::max(1, options.warmup); ++i) timer.frame(*p.images, *p.renderer, p.drawn->camera);
-                p.errors = compare(reference, p.images->pixels());
+                for (int i = 0; i < std::max(1, options.warmup); ++i)
+                    timer.frame(p.frames->loop(), *p.renderer, p.drawn->camera);
+                p.errors = compare(reference, p.frames->pixels());
                 if (!options.image_dir.empty())
-                    write_png(options.image_dir / (stem + "-" + config.id() + ".png"), p.images->pixels());
+                    write_png(options.image_dir / (stem + "-" + config.id() + ".png"), p.frames->pixels());
                 pending.push_back(std::move(p));
             }
             for (int round = 0; round < options.frames; ++round)
                 for (Pending& p : pending) {
-                    const FrameTime t = timer.frame(*p.images, *p.renderer, p.drawn->camera);
+                    const FrameTime t = timer.frame(p.frames->loop(), *p.renderer, p.drawn->camera);
                     p.wall_ms.push_back(t.wall_ms);
                     p.gpu_ms.push_back(t.gpu_ms);
                 }

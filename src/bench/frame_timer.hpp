@@ -1,22 +1,27 @@
-// FrameTimer: renders frames of a Renderer into FrameImages, one submission each (clear, draws,
-// readback to the host buffer, unless asked not to), waits for each, and times them two ways:
-//   - GPU time: Vulkan timestamps written at the start of the command buffer and after the
-//     readback copy, when the queue family has timestampValidBits > 0 (lavapipe: 64 bits,
-//     timestampPeriod 1 ns);
+// FrameTimer: the bench's timing, as a FrameHook (render/frame_loop.hpp) on frames rendered one
+// at a time by a FrameLoop (clear, draws, and the readback to the host buffer unless its target
+// has it off), timed two ways:
+//   - GPU time: Vulkan timestamps written as the first command of the command buffer and after
+//     the target's output (the readback copy), when the queue family has timestampValidBits > 0
+//     (lavapipe: 64 bits, timestampPeriod 1 ns);
 //   - wall time: steady_clock from just before vkQueueSubmit2 to the return of vkWaitForFences.
+// One frame at a time: its two queries are reused by the next frame.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <vector>
 
 #include <vulkan/vulkan.h>
 
 #include "math/camera.hpp"
-#include "render/frame_images.hpp"
-#include "render/renderer.hpp"
+#include "render/frame_loop.hpp"
 #include "vk/handle.hpp"
 
-namespace lambert::vk { class Context; }
+namespace lambert {
+class Renderer;
+namespace vk { class Context; }
+}  // namespace lambert
 
 namespace lambert::bench {
 
@@ -30,29 +35,32 @@ struct FrameTimes {
     std::vector<double> wall_ms;
 };
 
-class FrameTimer {
+class FrameTimer final : public FrameHook {
 public:
     explicit FrameTimer(const vk::Context& ctx);
 
     bool has_timestamps() const { return static_cast<bool>(queries_); }
 
-    // Renders one frame and waits for it: afterwards images.pixels() holds it. `renderer` must
-    // use images.format(). Without `readback` the frame ends with rendering (as a peer that
-    // draws into an off-screen framebuffer does); images.pixels() is then stale.
-    FrameTime frame(FrameImages& images, Renderer& renderer, const Camera& camera, bool readback = true);
+    // Renders one frame through `loop` and waits for it (FrameLoop::render): afterwards the
+    // loop's target holds it. `renderer` must use the format of the target's images.
+    FrameTime frame(FrameLoop& loop, Renderer& renderer, const Camera& camera);
 
     // `warmup` untimed frames, then `frames` timed ones, all of the same renderer.
-    FrameTimes run(FrameImages& images, Renderer& renderer, const Camera& camera, int warmup, int frames,
-                   bool readback = true);
+    FrameTimes run(FrameLoop& loop, Renderer& renderer, const Camera& camera, int warmup, int frames);
+
+    // FrameHook: the timestamps and the wall clock of the frame being rendered.
+    void begin_commands(VkCommandBuffer cmd) override;
+    void end_commands(VkCommandBuffer cmd) override;
+    void submitting(uint64_t frame) override;
+    void completed(uint64_t frame) override;
 
 private:
     const vk::Context& ctx_;
-    vk::UniqueCommandPool pool_;
-    VkCommandBuffer cmd_ = VK_NULL_HANDLE;
-    vk::UniqueFence fence_;
     vk::Unique<VkQueryPool, vkDestroyQueryPool> queries_;  // 2 timestamps; empty when unsupported
     uint64_t timestamp_mask_ = 0;
     double ns_per_tick_ = 1.0;
+    std::chrono::steady_clock::time_point submitted_at_;  // just before vkQueueSubmit2
+    FrameTime last_;
 };
 
 // The median of `values` (the mean of the middle two for an even count); NaN when empty.

@@ -34,7 +34,7 @@ std::filesystem::path self_exe() {
     return ec ? std::filesystem::path("lambert") : p;
 }
 
-int run_perf(const PerfArgs& a, const CaptureFn& capture) {
+int run_perf(const PerfArgs& a) {
     PerfOptions o;
     o.quick = a.quick;
     const std::string size = !a.size.empty() ? a.size : a.quick ? "64x36" : "1920x1080";
@@ -55,7 +55,6 @@ int run_perf(const PerfArgs& a, const CaptureFn& capture) {
     o.culling = !a.no_culling;
     o.validation = a.validation;
     o.device = a.device;
-    o.capture = capture;
     o.lambert = self_exe();
     o.model = !a.model.empty() ? a.model
               : a.quick        ? "assets/models/box/Box.glb"
@@ -85,7 +84,7 @@ int run_perf(const PerfArgs& a, const CaptureFn& capture) {
 
 }  // namespace
 
-std::function<int()> add_perf_command(CLI::App& bench, CaptureFn capture, CLI::App** command) {
+std::function<int()> add_perf_command(CLI::App& bench, CLI::App** command) {
     auto a = std::make_shared<PerfArgs>();
     CLI::App* cmd = bench.add_subcommand(
         "perf", "Speed against floors and peers: frame vs clear+readback, glmark2, f3d, capture throughput, load; "
@@ -101,7 +100,7 @@ std::function<int()> add_perf_command(CLI::App& bench, CaptureFn capture, CLI::A
     cmd->add_flag("--validation", a->validation, "Enable the Khronos validation layer; any message fails the run");
     cmd->add_option("--device", a->device, "Use the first device whose name contains this text");
     *command = cmd;
-    return [a, capture] { return run_perf(*a, capture); };
+    return [a] { return run_perf(*a); };
 }
 
 }  // namespace lambert::bench

@@ -11,8 +11,7 @@ namespace CLI { class App; }
 
 namespace lambert::bench {
 
-// Registers `perf` under `bench` and returns its action (an exit code). `capture` runs the
-// `render --frames N` path (the app layer owns it).
-std::function<int()> add_perf_command(CLI::App& bench, CaptureFn capture, CLI::App** command);
+// Registers `perf` under `bench` and returns its action (an exit code).
+std::function<int()> add_perf_command(CLI::App& bench, CLI::App** command);
 
 }  // namespace lambert::bench

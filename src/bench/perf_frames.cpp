@@ -12,9 +12,9 @@
 
 #include "bench/accuracy_scenes.hpp"
 #include "bench/frame_timer.hpp"
-#include "app/frame_capture.hpp"
 #include "bench/perf_scenes.hpp"
 #include "image/png_io.hpp"
+#include "render/capture.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene_source.hpp"
@@ -63,27 +63,26 @@ std::string tris_label(uint64_t n) {
     return std::to_string((n + 500) / 1000) + "k tris (" + std::to_string(n) + ")";
 }
 
-// One scene ready to draw: its renderer and its frame images.
+// One scene ready to draw: its renderer, and the frame loop over its headless images.
 struct Case {
     Case(const vk::Context& ctx, const Scene& s, const PerfOptions& o) : scene(s), renderer(ctx, OffscreenTarget::kFormat),
-                                                                      images(ctx, o.size) {
+                                                                      frames(ctx, o.size) {
         renderer.set_scene(scene);
         renderer.set_frustum_culling(o.culling);
     }
     Scene scene;
     Renderer renderer;
-    FrameImages images;
+    HeadlessFrames frames;
     std::vector<double> wall, gpu;
-    bool readback = true;
-    // One frame: record + submit + wait, including the readback copy unless `readback` is off;
-    // the GPU time of the same frame from its timestamps.
+    // One frame: record + submit + wait, including the readback copy unless the target has it
+    // off; the GPU time of the same frame from its timestamps.
     void frame(FrameTimer& timer, bool keep) {
         const auto t = Clock::now();
-        const FrameTimes f = timer.run(images, renderer, scene.camera, 0, 1, readback);
+        const FrameTime f = timer.frame(frames.loop(), renderer, scene.camera);
         const double ms = ms_since(t);
         if (!keep) return;
         wall.push_back(ms);
-        gpu.push_back(f.gpu_ms.empty() ? NAN : f.gpu_ms.front());
+        gpu.push_back(timer.has_timestamps() ? f.gpu_ms : NAN);
     }
 };
 
@@ -180,7 +179,7 @@ void run_frame_rows(const vk::Context& ctx, const PerfOptions& o, PerfResult& re
         Case c(ctx, have_bunny ? load_scene(bunny_obj.string(), so) : sphere_scene(o.quick ? 5000 : 70000), o);
         const std::string name = (have_bunny ? "glmark2's bunny.obj " : "sphere ") + tris_label(triangle_count(c.scene)) + at;
         const auto [f, with_readback] = paired(ctx, floor, c, o);
-        c.readback = false;
+        c.frames.target().set_readback(false);
         const auto [f2, m] = paired(ctx, floor, c, o);
         result.rows.push_back({"bunny", name + ", no readback", m.wall, "floor (clear + readback)", f2.wall,
                                ratio_of(m.wall, f2.wall), "ms", "GPU " + std::to_string(m.gpu) + " ms"});
@@ -230,10 +229,6 @@ void run_frame_rows(const vk::Context& ctx, const PerfOptions& o, PerfResult& re
 }
 
 void run_capture_rows(const vk::Context& ctx, const PerfOptions& o, PerfResult& result, std::FILE* log) {
-    if (!o.capture) {
-        result.skipped.push_back("capture: no capture function");
-        return;
-    }
     const uint32_t n = o.capture_frames;
     SceneFileOptions so;
     so.aspect = o.size.aspect();
@@ -249,24 +244,26 @@ void run_capture_rows(const vk::Context& ctx, const PerfOptions& o, PerfResult& 
     // Encode only: the last frame's pixels, encoded n times on one thread. Then the capture
     // path itself. The three run round-robin, three rounds, medians: the machine's noise then
     // falls on all of them alike.
-    OffscreenTarget target(ctx, o.size);
-    target.render(renderer, scene.camera);  // warm-up (first-frame JIT)
+    HeadlessFrames render_only(ctx, o.size);
+    render_only.render(renderer, scene.camera);  // warm-up (first-frame JIT)
     const int rounds = o.quick ? 1 : 3;
     std::vector<double> render_fps_v, render_cpu_v, encode_fps_v, encode_cpu_v, capture_fps_v, capture_cpu_v;
     for (int round = 0; round < rounds; ++round) {
         auto t = Clock::now();
         double cpu = process_cpu_ms();
-        for (uint32_t k = 0; k < n; ++k) target.render(renderer, turntable(scene.camera, 2.0 * std::numbers::pi * k / n));
+        for (uint32_t k = 0; k < n; ++k) render_only.render(renderer, turntable(scene.camera, 2.0 * std::numbers::pi * k / n));
         render_fps_v.push_back(n / (ms_since(t) / 1000.0));
         render_cpu_v.push_back((process_cpu_ms() - cpu) / n);  // all threads: ours and lavapipe's
-        const RgbaImage image = RgbaImage::copy_of(target.wait(0));
+        const RgbaImage image = RgbaImage::copy_of(render_only.pixels());
         t = Clock::now();
         cpu = process_cpu_ms();
         for (uint32_t k = 0; k < n; ++k) write_png(dir / "encode-only.png", image.view());
         encode_fps_v.push_back(n / (ms_since(t) / 1000.0));
         encode_cpu_v.push_back((process_cpu_ms() - cpu) / n);
         cpu = process_cpu_ms();
-        const double seconds = o.capture(ctx, renderer, scene.camera, o.size, dir / "frame.png", n);
+        CaptureOptions capture;  // the `render --frames N` path itself
+        capture.frames = n;
+        const double seconds = capture_frames(ctx, renderer, scene.camera, o.size, dir / "frame.png", capture).seconds;
         capture_fps_v.push_back(n / seconds);
         capture_cpu_v.push_back((process_cpu_ms() - cpu) / n);
     }

@@ -7,6 +7,8 @@
 
 #include "bench/perf_types.hpp"
 
+namespace lambert::vk { class Context; }
+
 namespace lambert::bench {
 
 // Load time of options.model (median of runs) and the process's VmHWM before and after the

@@ -4,23 +4,12 @@
 #pragma once
 
 #include <filesystem>
-#include <functional>
 #include <string>
 #include <vector>
 
 #include "math/camera.hpp"
 
-namespace lambert {
-class Renderer;
-namespace vk { class Context; }
-}  // namespace lambert
-
 namespace lambert::bench {
-
-// Runs `frames` frames of the `render --frames N` capture path writing PNGs named after
-// `pattern`; returns the seconds it took. Provided by the app layer (src/app/frame_capture).
-using CaptureFn = std::function<double(const vk::Context&, Renderer&, const Camera&, Extent,
-                                       const std::filesystem::path& pattern, uint32_t frames)>;
 
 struct PerfOptions {
     bool quick = false;               // tiny sizes, few frames, no peers, small model
@@ -35,7 +24,6 @@ struct PerfOptions {
     bool validation = false;
     std::string device;
     bool culling = true;              // frustum culling on in the renderer (for before/after rows)
-    CaptureFn capture;
 };
 
 struct PerfRow {

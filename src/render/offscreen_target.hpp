@@ -1,6 +1,8 @@
-// OffscreenTarget: headless rendering into a small ring of slots, each with its own FrameImages,
-// command buffer and fence, so that frame k+1 can render while the pixels of frame k are still
-// being read (e.g. encoded to PNG). With one slot it is the plain render-and-wait target.
+// OffscreenTarget: the headless FrameTarget (render/frame_target.hpp): a ring of slots, each
+// with its own FrameImages whose colour image is read back to host memory, so that frame k+1
+// can render while the pixels of frame k are still being read (e.g. encoded to PNG, see
+// render/png_sink.hpp). HeadlessFrames below pairs one slot with its FrameLoop: render a frame,
+// read its pixels.
 #pragma once
 
 #include <cstdint>
@@ -11,48 +13,64 @@
 #include "image/image.hpp"
 #include "math/camera.hpp"
 #include "render/frame_images.hpp"
+#include "render/frame_loop.hpp"
+#include "render/frame_target.hpp"
 #include "render/renderer.hpp"
-#include "vk/handle.hpp"
 
 namespace lambert {
 
 namespace vk { class Context; }
 
-class OffscreenTarget {
+class OffscreenTarget final : public FrameTarget {
 public:
     static constexpr TargetFormat kFormat = FrameImages::kFormat;
 
-    // Throws std::invalid_argument for a zero size or one above the device's limits. The
-    // Renderer used with it must have at least `slots` frame slots.
-    OffscreenTarget(const vk::Context& ctx, Extent extent, uint32_t slots = 1);
-    ~OffscreenTarget();
-    OffscreenTarget(const OffscreenTarget&) = delete;
-    OffscreenTarget& operator=(const OffscreenTarget&) = delete;
+    // Throws std::invalid_argument for a zero size or one above the device's limits, zero slots,
+    // or a sample count the device cannot render (FrameImages). The Renderer drawing into it
+    // must be made with format() and at least `slots` frame slots.
+    OffscreenTarget(const vk::Context& ctx, Extent extent, uint32_t slots = 1,
+                    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
 
-    // Records and submits one frame into `slot` without waiting. The caller guarantees that
-    // nobody reads the slot's previous pixels any more.
-    void submit(uint32_t slot, Renderer& renderer, const Camera& camera);
-    // Waits for the slot's submission; the pixels stay valid until the slot is submitted again.
-    ImageView8 wait(uint32_t slot);
+    // Readback on (the default): each frame ends with the copy of its colour image to the host.
+    // Off: the frame ends with rendering (as a peer that draws into an off-screen framebuffer
+    // does), and pixels() keeps what an earlier frame read back.
+    void set_readback(bool on) { readback_ = on; }
 
-    // submit(0) + wait(0).
-    ImageView8 render(Renderer& renderer, const Camera& camera);
+    // After the fence of the frame last rendered into `slot` with readback: its pixels, valid
+    // until the slot is acquired again. std::logic_error before any readback of the slot.
+    ImageView8 pixels(uint32_t slot) const { return images_.at(slot).pixels(); }
+    Extent extent() const { return images_.front().extent(); }
+    TargetFormat format() const { return images_.front().format(); }
 
-    Extent extent() const { return slots_.front().images.extent(); }
-    uint32_t slots() const { return static_cast<uint32_t>(slots_.size()); }
+    uint32_t slots() const override { return static_cast<uint32_t>(images_.size()); }
+    FrameImages* acquire(uint32_t slot, uint64_t frame, FrameSync& sync) override;
+    void record_output(VkCommandBuffer cmd, uint32_t slot) override;
 
 private:
-    struct Slot {
-        explicit Slot(const vk::Context& ctx, Extent extent) : images(ctx, extent) {}
-        FrameImages images;
-        VkCommandBuffer cmd = VK_NULL_HANDLE;
-        vk::UniqueFence fence;
-        bool pending = false;  // submitted, not yet waited for
-    };
+    std::vector<FrameImages> images_;
+    bool readback_ = true;
+};
 
-    const vk::Context& ctx_;
-    vk::UniqueCommandPool pool_;
-    std::vector<Slot> slots_;
+// One OffscreenTarget slot and the FrameLoop over it: frames rendered one at a time, headless.
+class HeadlessFrames {
+public:
+    HeadlessFrames(const vk::Context& ctx, Extent extent, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT)
+        : target_(ctx, extent, 1, samples), loop_(ctx, target_) {}
+
+    // Renders one frame and waits for it; the pixels stay valid until the next frame. Needs
+    // readback on.
+    ImageView8 render(Renderer& renderer, const Camera& camera, FrameHook* hook = nullptr) {
+        loop_.render(renderer, camera, hook);
+        return target_.pixels(0);
+    }
+    ImageView8 pixels() const { return target_.pixels(0); }
+
+    OffscreenTarget& target() { return target_; }
+    FrameLoop& loop() { return loop_; }
+
+private:
+    OffscreenTarget target_;  // before loop_: the loop waits for its frames before the images go
+    FrameLoop loop_;
 };
 
 }  // namespace lambert

@@ -40,8 +40,8 @@ RgbaImage GpuTest::render(const Scene& scene, Extent extent, std::optional<Varia
     Renderer renderer(*ctx_, OffscreenTarget::kFormat);
     renderer.set_scene(scene, variant);
     if (chosen) *chosen = renderer.variant().variant;
-    OffscreenTarget target(*ctx_, extent);
-    return RgbaImage::copy_of(target.render(renderer, scene.camera));
+    HeadlessFrames frames(*ctx_, extent);
+    return RgbaImage::copy_of(frames.render(renderer, scene.camera));
 }
 
 RgbaImage GpuTest::render_with(const Scene& scene, Extent extent, const std::function<void(Renderer&)>& configure,
@@ -49,8 +49,8 @@ RgbaImage GpuTest::render_with(const Scene& scene, Extent extent, const std::fun
     Renderer renderer(*ctx_, OffscreenTarget::kFormat);
     renderer.set_scene(scene);
     if (configure) configure(renderer);
-    OffscreenTarget target(*ctx_, extent);
-    RgbaImage image = RgbaImage::copy_of(target.render(renderer, scene.camera));
+    HeadlessFrames frames(*ctx_, extent);
+    RgbaImage image = RgbaImage::copy_of(frames.render(renderer, scene.camera));
     if (inspect) inspect(renderer);
     return image;
 }

@@ -1,0 +1,48 @@
+// Multi-frame capture (`lambert render --frames N`, and the capture rows of `lambert bench perf`):
+// a turntable of the scene's camera written as numbered PNGs through a PngSink of kCaptureSlots
+// slots, so that the PNG encoding of frame k overlaps the rendering of frames k+1 and k+2
+// (FrameLoop::run has the schedule).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+
+#include "math/camera.hpp"
+
+namespace lambert {
+
+class Renderer;
+namespace vk { class Context; }
+
+// "out.png", frame 7 of 120 -> "out-0007.png" (at least 4 digits, more when N needs them).
+std::filesystem::path numbered_path(const std::filesystem::path& pattern, uint32_t frame, uint32_t frames);
+
+struct CaptureOptions {
+    uint32_t frames = 1;
+    double turn_degrees = 360.0;  // total camera turn over all frames (frame k at k/N of it)
+    // Optional: called with (k, N) once frame k is queued for writing, and with (N, N) when
+    // every frame is written.
+    std::function<void(uint32_t done, uint32_t total)> progress;
+    // Optional: polled between frames; true stops the capture (CaptureStats::cancelled). The
+    // frames queued by then are still written whole; no other file is started.
+    std::function<bool()> cancelled;
+};
+
+struct CaptureStats {
+    uint32_t written = 0;  // frames queued for writing (all N unless cancelled)
+    double seconds = 0.0;
+    bool cancelled = false;
+};
+
+// Frames in flight in a capture: the renderer passed to capture_frames must have at least this
+// many frame slots.
+inline constexpr uint32_t kCaptureSlots = 3;
+
+// Renders and writes every frame. Memory is bounded: kCaptureSlots frames' images (the ones
+// rendering, the one being encoded). Output is deterministic. Throws like write_png on an output
+// error (frames already written stay, none is partial).
+CaptureStats capture_frames(const vk::Context& ctx, Renderer& renderer, const Camera& camera, Extent extent,
+                            const std::filesystem::path& pattern, const CaptureOptions& options);
+
+}  // namespace lambert

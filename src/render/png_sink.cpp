@@ -1,0 +1,38 @@
+#include "render/png_sink.hpp"
+
+#include <utility>
+
+#include "image/png_io.hpp"
+
+namespace lambert {
+
+PngSink::PngSink(const vk::Context& ctx, Extent extent, uint32_t slots, PathOf path_of, std::function<bool()> cancel)
+    : frames_(ctx, extent, slots), path_of_(std::move(path_of)), cancel_(std::move(cancel)) {
+    if (slots > 1) queue_ = std::make_unique<PngQueue>(slots - 1);
+}
+
+PngSink::~PngSink() = default;
+
+void PngSink::drain() {
+    if (queue_) queue_->drain();
+}
+
+FrameImages* PngSink::acquire(uint32_t slot, uint64_t frame, FrameSync& sync) {
+    // The slot held frame - slots: free once frames 0 .. frame - slots are written, i.e.
+    // frame - slots + 1 jobs completed. (Waiting for one job fewer, as a first version did, let
+    // a readback overwrite pixels the encoder could still be reading.)
+    const uint32_t n = slots();
+    if (queue_ && frame >= n) queue_->wait_completed(frame - n + 1);
+    return frames_.acquire(slot, frame, sync);
+}
+
+void PngSink::deliver(uint32_t slot, uint64_t frame) {
+    if (queue_) {
+        queue_->push(frames_.pixels(slot), path_of_(frame));
+        return;
+    }
+    if (cancel_ && cancel_()) throw WriteCancelled("cancelled before writing " + path_of_(frame).string());
+    write_png(path_of_(frame), frames_.pixels(slot), cancel_);
+}
+
+}  // namespace lambert
