@@ -168,6 +168,7 @@ if(LAMBERT_VIEWER)
     src/viewer/orbit_camera.cpp
     src/viewer/shader_reload.cpp
     src/viewer/swapchain.cpp
+    src/viewer/swapchain_presenter.cpp
     src/viewer/viewer.cpp
     src/viewer/window.cpp
   )

@@ -34,7 +34,12 @@ int run_view(ViewArgs& args) {
             return kExitUsage;
         }
     }
-    return run_viewer(args.options);
+    const ViewerResult result = run_viewer(args.options);
+    if (result.validation_messages != 0) {
+        std::fprintf(stderr, "lambert: %u validation message(s)\n", result.validation_messages);
+        return kExitVulkan;
+    }
+    return kExitOk;
 }
 
 }  // namespace

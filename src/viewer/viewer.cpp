@@ -4,25 +4,23 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <memory>
 #include <numbers>
 #include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "app/exit_codes.hpp"
 #include "image/png_io.hpp"
 #include "render/frame_images.hpp"
+#include "render/frame_loop.hpp"
 #include "render/renderer.hpp"
 #include "scene/input_error.hpp"
 #include "scene/scene_source.hpp"
 #include "viewer/orbit_camera.hpp"
 #include "viewer/shader_reload.hpp"
-#include "viewer/swapchain.hpp"
+#include "viewer/swapchain_presenter.hpp"
 #include "viewer/window.hpp"
 #include "vk/check.hpp"
-#include "vk/commands.hpp"
 #include "vk/context.hpp"
 
 namespace lambert {
@@ -35,13 +33,6 @@ const char* kHelp =
     "  left drag: orbit   middle drag: pan   right drag / wheel: zoom\n"
     "  a: toggle ambient  d: toggle diffuse  arrows: move the light\n"
     "  c: reset camera    r: reload scene and shaders   s: screenshot   h: this help   Esc: quit\n";
-
-struct FrameSlot {
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
-    vk::UniqueFence done;           // signalled when the slot's last submission finished
-    vk::UniqueSemaphore acquired;   // swapchain image available
-    std::unique_ptr<FrameImages> images;
-};
 
 // What the keys change on top of the scene's own lighting.
 struct LightControls {
@@ -64,7 +55,7 @@ class Viewer {
 public:
     explicit Viewer(const ViewerOptions& o);
     ~Viewer();
-    int run();
+    ViewerResult run();
 
 private:
     void recreate_swapchain();
@@ -77,14 +68,12 @@ private:
     ViewerOptions options_;
     Window window_;
     vk::Context ctx_;
-    Swapchain swapchain_;
+    SwapchainPresenter presenter_;  // the frame loop's target: the swapchain and each slot's images
     Renderer renderer_;
     Scene scene_;
     OrbitCamera orbit_;
     LightControls lights_;
-    vk::UniqueCommandPool pool_;
-    FrameSlot slots_[kFramesInFlight];
-    uint64_t frame_ = 0;
+    FrameLoop loop_;                // after presenter_: destroyed first, once its frames are done
     bool needs_recreate_ = true;
     uint32_t screenshot_count_ = 0;
     uint32_t minimized_waits_ = 0;  // loop turns that found the window minimized
@@ -105,25 +94,19 @@ Viewer::Viewer(const ViewerOptions& o)
     : options_(o),
       window_(o.size.width, o.size.height, "lambert"),
       ctx_(context_options()),
-      swapchain_(ctx_, window_.create_surface(ctx_.instance())),
-      renderer_(ctx_, FrameImages::kFormat, kFramesInFlight) {
+      presenter_(ctx_, window_.create_surface(ctx_.instance()), kFramesInFlight),
+      renderer_(ctx_, FrameImages::kFormat, kFramesInFlight),
+      loop_(ctx_, presenter_) {
     SceneFileOptions so;
     so.aspect = o.size.aspect();
     so.limits = o.limits;
     scene_ = load_scene(o.scene, so);
     renderer_.set_scene(scene_, o.variant);
     orbit_ = OrbitCamera(scene_.camera);
-
-    pool_ = vk::create_command_pool(ctx_);
-    for (FrameSlot& s : slots_) {
-        s.cmd = vk::allocate_command_buffer(ctx_, pool_.get());
-        s.done = vk::create_fence(ctx_, true);  // nothing in flight yet
-        s.acquired = vk::create_semaphore(ctx_);
-    }
 }
 
 Viewer::~Viewer() {
-    // One wait at shutdown: everything the slots, swapchain and renderer own is idle after it.
+    // One wait at shutdown: everything the loop, presenter and renderer own is idle after it.
     vkDeviceWaitIdle(ctx_.device());
 }
 
@@ -131,11 +114,9 @@ void Viewer::recreate_swapchain() {
     uint32_t w = 0, h = 0;
     window_.framebuffer_size(w, h);
     if (w == 0 || h == 0) return;  // minimized: keep needs_recreate_ set
-    VK_CHECK(vkDeviceWaitIdle(ctx_.device()));
-    swapchain_.recreate(w, h);
+    loop_.finish_all();
+    presenter_.recreate(w, h);  // waits for the device to be idle first
     ++recreations_;
-    const VkExtent2D e = swapchain_.extent();
-    for (FrameSlot& s : slots_) s.images = std::make_unique<FrameImages>(ctx_, Extent{e.width, e.height});
     needs_recreate_ = false;
 }
 
@@ -144,67 +125,20 @@ void Viewer::save_screenshot(const FrameImages& images, const std::filesystem::p
     std::printf("lambert: saved %s (%ux%u)\n", path.c_str(), images.extent().width, images.extent().height);
 }
 
-// Records, submits and presents one frame. Returns false when nothing was drawn (swapchain out
-// of date or window minimized); the fence of the slot is reset only when a submit follows.
+// Records, submits and presents one frame through the frame loop. Returns false when nothing
+// was drawn (swapchain out of date); a screenshot waits for its frame and saves it.
 bool Viewer::draw_frame(bool screenshot) {
-    FrameSlot& slot = slots_[frame_ % kFramesInFlight];
-    const VkFence done = slot.done.get();
-    VK_CHECK(vkWaitForFences(ctx_.device(), 1, &done, VK_TRUE, UINT64_MAX));
-    const std::optional<uint32_t> image = swapchain_.acquire(slot.acquired.get());
-    if (!image) {
-        needs_recreate_ = true;
-        return false;
-    }
-    VK_CHECK(vkResetFences(ctx_.device(), 1, &done));
-
-    VK_CHECK(vkResetCommandBuffer(slot.cmd, 0));
-    VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    VK_CHECK(vkBeginCommandBuffer(slot.cmd, &bi));
     renderer_.set_lighting(lights_.apply(scene_.lighting));
-    slot.images->record_render(slot.cmd, renderer_, uint32_t(frame_ % kFramesInFlight), orbit_.camera());
-    if (screenshot) slot.images->record_readback(slot.cmd);
-
-    const VkImage target = swapchain_.image(*image);
-    // The acquire semaphore is waited on at the blit stage: the barrier's source scope chains to it.
-    image_barrier(slot.cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT, 0, VK_PIPELINE_STAGE_2_BLIT_BIT,
-                  VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
-    const Extent e = slot.images->extent();
-    VkImageBlit region{};
-    region.srcSubresource = region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.srcOffsets[1] = region.dstOffsets[1] = {int32_t(e.width), int32_t(e.height), 1};
-    // Same size, so this is a copy that also converts RGBA to the swapchain's channel order.
-    vkCmdBlitImage(slot.cmd, slot.images->color_image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target,
-                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region, VK_FILTER_NEAREST);
-    image_barrier(slot.cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_NONE, 0, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
-    VK_CHECK(vkEndCommandBuffer(slot.cmd));
-
-    VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
-    wait.semaphore = slot.acquired.get();
-    wait.stageMask = VK_PIPELINE_STAGE_2_BLIT_BIT;
-    VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
-    signal.semaphore = swapchain_.ready_semaphore(*image);
-    signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-    VkCommandBufferSubmitInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-    cbi.commandBuffer = slot.cmd;
-    VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-    si.waitSemaphoreInfoCount = 1;
-    si.pWaitSemaphoreInfos = &wait;
-    si.commandBufferInfoCount = 1;
-    si.pCommandBufferInfos = &cbi;
-    si.signalSemaphoreInfoCount = 1;
-    si.pSignalSemaphoreInfos = &signal;
-    VK_CHECK(vkQueueSubmit2(ctx_.queue(), 1, &si, done));
-    if (!swapchain_.present(*image, swapchain_.ready_semaphore(*image))) needs_recreate_ = true;
-
+    presenter_.set_readback(screenshot);
+    const bool drawn = loop_.submit(renderer_, orbit_.camera());
+    if (presenter_.out_of_date()) needs_recreate_ = true;
+    if (!drawn) return false;
     if (screenshot) {
-        VK_CHECK(vkWaitForFences(ctx_.device(), 1, &done, VK_TRUE, UINT64_MAX));
+        const uint32_t slot = loop_.wait(loop_.submitted() - 1);
         std::filesystem::path path = options_.screenshot;
         if (path.empty()) path = "lambert-view-" + std::to_string(++screenshot_count_) + ".png";
-        save_screenshot(*slot.images, path);
+        save_screenshot(presenter_.images(slot), path);
     }
-    ++frame_;
     return true;
 }
 
@@ -213,7 +147,7 @@ void Viewer::reload() {
     if (options_.scene != "default" && options_.scene != "clear") {
         try {
             SceneFileOptions so;
-            so.aspect = swapchain_.extent().width / double(std::max(1u, swapchain_.extent().height));
+            so.aspect = presenter_.extent().width / double(std::max(1u, presenter_.extent().height));
             so.limits = options_.limits;
             Scene fresh = load_scene(options_.scene, so);
             renderer_.set_scene(fresh, options_.variant);
@@ -227,7 +161,7 @@ void Viewer::reload() {
 }
 
 void Viewer::handle(const Input& in, bool& quit, bool& screenshot) {
-    const Extent e{swapchain_.extent().width, swapchain_.extent().height};
+    const Extent e{presenter_.extent().width, presenter_.extent().height};
     const double scale = 1.0 / std::max(1u, e.height);
     if (in.orbit_x != 0 || in.orbit_y != 0) orbit_.orbit(in.orbit_x * scale * 3.0, in.orbit_y * scale * 3.0);
     if (in.pan_x != 0 || in.pan_y != 0) orbit_.pan(in.pan_x * scale, in.pan_y * scale);
@@ -249,7 +183,7 @@ void Viewer::handle(const Input& in, bool& quit, bool& screenshot) {
     if (in.close) quit = true;
 }
 
-int Viewer::run() {
+ViewerResult Viewer::run() {
     using clock = std::chrono::steady_clock;
     std::fputs(kHelp, stdout);
     std::fflush(stdout);  // scripts wait for this line: the scene is loaded
@@ -310,19 +244,15 @@ int Viewer::run() {
         std::vector<double> t(frame_ms_.begin() + 1, frame_ms_.end());  // the first includes start-up
         std::sort(t.begin(), t.end());
         std::printf("frames: %zu, median frame time %.2f ms at %ux%u, %u minimized waits, %u swapchain recreations\n",
-                    t.size(), t[t.size() / 2], swapchain_.extent().width, swapchain_.extent().height, minimized_waits_,
+                    t.size(), t[t.size() / 2], presenter_.extent().width, presenter_.extent().height, minimized_waits_,
                     recreations_);
     }
-    if (ctx_.message_count() != 0) {
-        std::fprintf(stderr, "lambert: %u validation message(s)\n", ctx_.message_count());
-        return kExitVulkan;
-    }
-    return kExitOk;
+    return {ctx_.message_count()};
 }
 
 }  // namespace
 
-int run_viewer(const ViewerOptions& options) {
+ViewerResult run_viewer(const ViewerOptions& options) {
     Viewer viewer(options);
     return viewer.run();
 }

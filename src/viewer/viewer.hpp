@@ -1,5 +1,5 @@
-// The interactive viewer behind `lambert view`: the same Renderer and FrameImages as headless
-// rendering, presented through a GLFW window.
+// The interactive viewer behind `lambert view`: the same Renderer, FrameImages and FrameLoop as
+// headless rendering, on another target (viewer/swapchain_presenter.hpp) in a GLFW window.
 #pragma once
 
 #include <cstdint>
@@ -32,7 +32,12 @@ struct ViewerOptions {
     SceneLimits limits;               // for the scene and every reload
 };
 
-// Returns an ExitCode. Throws like `lambert render` on set-up errors.
-int run_viewer(const ViewerOptions& options);
+struct ViewerResult {
+    uint32_t validation_messages = 0;  // counted up to the end of the run (any is a failure)
+};
+
+// Runs until the window closes or the script ends. Throws like `lambert render` on set-up
+// errors; the command line (src/app/cmd_view.cpp) turns the result into an exit code.
+ViewerResult run_viewer(const ViewerOptions& options);
 
 }  // namespace lambert
