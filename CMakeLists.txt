@@ -153,10 +153,10 @@ add_executable(lambert
   src/app/cmd_render.cpp
   src/app/cmd_check_shaders.cpp
   src/app/cmd_bench.cpp
+  src/app/cmd_bench_perf.cpp
   src/app/size_option.cpp
   src/app/interrupt.cpp
   src/app/limit_options.cpp
-  src/bench/perf_command.cpp
 )
 target_link_libraries(lambert PRIVATE lambert_core lambert_shaderc lambert_bench CLI11::CLI11)
 lambert_set_warnings(lambert)

@@ -1,5 +1,5 @@
 // `lambert bench <benchmark>`: a parent command whose subcommands are benchmarks: `perf`
-// (src/bench/perf_command.cpp, registered below) and
+// (src/app/cmd_bench_perf.cpp, registered below) and
 //   lambert bench accuracy [--size WxH]... [--frames N] [--quick] [--out DIR] [--images DIR] [--validation] [--device TEXT]
 // which renders the bench scenes in many configurations, times them and compares each frame with
 // an analytic reference (src/bench/), writing accuracy.csv, accuracy.md and accuracy.png to DIR.
@@ -21,8 +21,8 @@
 #include "bench/accuracy_plot.hpp"
 #include "bench/accuracy_report.hpp"
 #include "bench/accuracy_run.hpp"
+#include "app/cmd_bench_perf.hpp"
 #include "render/frame_images.hpp"
-#include "bench/perf_command.hpp"
 #include "vk/context.hpp"
 
 namespace lambert {
@@ -131,10 +131,9 @@ Action add_bench_command(CLI::App& app) {
     cmd->add_option("--device", acc->device, "Use the first device whose name contains this text");
     cmd->add_option("--images", acc->images, "Also write each reference and each rendered frame as a PNG to this folder");
 
-    // `bench perf` (src/bench/perf_*): its capture rows run the `render --frames N` path
-    // (src/render/capture.hpp) themselves.
+    // `bench perf` (src/app/cmd_bench_perf.cpp; the benchmark is src/bench/perf_*).
     CLI::App* perf_cmd = nullptr;
-    const Action perf = lambert::bench::add_perf_command(*bench, &perf_cmd);
+    const Action perf = add_bench_perf_command(*bench, &perf_cmd);
 
     return [bench, cmd, acc, frames, perf_cmd, perf] {
         if (bench->got_subcommand(cmd)) {

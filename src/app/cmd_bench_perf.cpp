@@ -1,4 +1,4 @@
-#include "bench/perf_command.hpp"
+#include "app/cmd_bench_perf.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -13,8 +13,11 @@
 #include "app/size_option.hpp"
 #include "bench/perf_run.hpp"
 
-namespace lambert::bench {
+namespace lambert {
 namespace {
+
+using bench::PerfOptions;
+using bench::PerfResult;
 
 struct PerfArgs {
     std::string size;  // empty: 1920x1080 (--quick: 64x36)
@@ -69,7 +72,7 @@ int run_perf(const PerfArgs& a) {
     PerfResult result;
     uint32_t messages = 0;
     try {
-        messages = run_perf_bench(o, result, stdout);
+        messages = bench::run_perf_bench(o, result, stdout);
     } catch (const std::invalid_argument& e) {
         std::fprintf(stderr, "lambert: bench perf: %s\n", e.what());
         return kExitUsage;
@@ -84,7 +87,7 @@ int run_perf(const PerfArgs& a) {
 
 }  // namespace
 
-std::function<int()> add_perf_command(CLI::App& bench, CLI::App** command) {
+Action add_bench_perf_command(CLI::App& bench, CLI::App** command) {
     auto a = std::make_shared<PerfArgs>();
     CLI::App* cmd = bench.add_subcommand(
         "perf", "Speed against floors and peers: frame vs clear+readback, glmark2, f3d, capture throughput, load; "
@@ -103,4 +106,4 @@ std::function<int()> add_perf_command(CLI::App& bench, CLI::App** command) {
     return [a] { return run_perf(*a); };
 }
 
-}  // namespace lambert::bench
+}  // namespace lambert
