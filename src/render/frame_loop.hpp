@@ -84,13 +84,13 @@ public:
     // One frame: submit (the target must not skip it), wait, deliver. Returns the slot.
     uint32_t render(Renderer& renderer, const Camera& camera, FrameHook* hook = nullptr);
 
-    // Frames submitted() ... + sequence.frames - 1, pipelined: while frame k renders the frames
-    // up to k + max(1, slots() - 1) - 1 are in flight; once k is done, frame k + slots() - 1 is
-    // submitted (into the slot frame k - 1 had, which its acquire waits for the target to
-    // release) before k is delivered. With one slot: submit, wait, deliver, frame by frame.
-    // With three (a capture): two frames in flight while one is waited for, the third slot
-    // being delivered (encoded) one frame behind. The target must not skip frames
-    // (std::logic_error).
+    // Frames submitted() ... + sequence.frames - 1, pipelined. With one slot: submit, wait,
+    // deliver, frame by frame. With S > 1 slots: while frame k is waited for, frames k ..
+    // k + S - 2 are in flight; once k is done, frame k + S - 1 is submitted, into the slot
+    // frame k - 1 had (its acquire waits for the target to release it), and then k is
+    // delivered. With three (a capture): two frames in flight while the older is waited for,
+    // the third slot being delivered (encoded) one frame behind. The target must not skip
+    // frames (std::logic_error).
     SequenceResult run(Renderer& renderer, const FrameSequence& sequence);
 
     uint64_t submitted() const { return submitted_; }
