@@ -88,7 +88,10 @@ add_library(lambert_core STATIC
   src/render/draw_constants.cpp
   src/render/renderer.cpp
   src/render/frame_images.cpp
+  src/render/frame_loop.cpp
   src/render/offscreen_target.cpp
+  src/render/png_sink.cpp
+  src/render/capture.cpp
   src/render/frustum.cpp
   src/render/vertex_order.cpp
   src/image/png_encode.cpp
@@ -154,11 +157,10 @@ add_executable(lambert
   src/app/cmd_render.cpp
   src/app/cmd_check_shaders.cpp
   src/app/cmd_bench.cpp
+  src/app/cmd_bench_perf.cpp
   src/app/size_option.cpp
-  src/app/frame_capture.cpp
   src/app/interrupt.cpp
   src/app/limit_options.cpp
-  src/bench/perf_command.cpp
 )
 target_link_libraries(lambert PRIVATE lambert_core lambert_shaderc lambert_bench CLI11::CLI11)
 lambert_set_warnings(lambert)
@@ -170,6 +172,7 @@ if(LAMBERT_VIEWER)
     src/viewer/orbit_camera.cpp
     src/viewer/shader_reload.cpp
     src/viewer/swapchain.cpp
+    src/viewer/swapchain_presenter.cpp
     src/viewer/viewer.cpp
     src/viewer/window.cpp
   )
