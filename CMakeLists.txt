@@ -61,6 +61,7 @@ add_library(lambert_core STATIC
   src/math/camera.cpp
   src/math/reference.cpp
   src/math/raycast.cpp
+  src/vk/barrier.cpp
   src/vk/check.cpp
   src/vk/commands.cpp
   src/vk/context.cpp

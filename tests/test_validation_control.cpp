@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include "render/frame_images.hpp"
+#include "vk/barrier.hpp"
 #include "vk/check.hpp"
 #include "vk/commands.hpp"
 #include "vk/context.hpp"
@@ -123,7 +124,7 @@ TEST(ValidationControl, SynchronizationValidationReportsAWriteAfterWriteHazard) 
         const vk::Buffer buffer = readback_buffer(*ctx);
         Recording rec(*ctx);
         // A correct transition first, so that core validation has nothing to say.
-        image_barrier(rec.cmd(), image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_NONE, 0,
+        vk::image_barrier(rec.cmd(), image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_NONE, 0,
                       VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                       VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
         copy_to_buffer(rec.cmd(), image, buffer);

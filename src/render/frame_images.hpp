@@ -54,9 +54,4 @@ private:
 // device cannot render (FrameImages checks this too; callers use it to refuse a size early).
 void check_extent(const vk::Context& ctx, Extent extent);
 
-// Image layout transition with a synchronization2 barrier on the whole colour or depth image.
-void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkPipelineStageFlags2 src_stage,
-                   VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access,
-                   VkImageLayout from, VkImageLayout to);
-
 }  // namespace lambert

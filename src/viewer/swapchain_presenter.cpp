@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "vk/barrier.hpp"
 #include "vk/check.hpp"
 #include "vk/commands.hpp"
 #include "vk/context.hpp"
@@ -45,7 +46,7 @@ void SwapchainPresenter::record_output(VkCommandBuffer cmd, uint32_t slot) {
     if (readback_) s.images->record_readback(cmd);
 
     const VkImage target = swapchain_.image(s.image);
-    image_barrier(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT, 0, VK_PIPELINE_STAGE_2_BLIT_BIT,
+    vk::image_barrier(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT, 0, VK_PIPELINE_STAGE_2_BLIT_BIT,
                   VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
     const Extent e = s.images->extent();
     VkImageBlit region{};
@@ -54,7 +55,7 @@ void SwapchainPresenter::record_output(VkCommandBuffer cmd, uint32_t slot) {
     // Same size, so this is a copy that also converts RGBA to the swapchain's channel order.
     vkCmdBlitImage(cmd, s.images->color_image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target,
                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region, VK_FILTER_NEAREST);
-    image_barrier(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+    vk::image_barrier(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_NONE, 0, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
 }
 
