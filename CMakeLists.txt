@@ -35,8 +35,10 @@ find_package(TinyGLTF CONFIG REQUIRED)        # libtinygltf (compiled, Debian)
 find_package(tinyobjloader CONFIG REQUIRED)
 find_package(meshoptimizer CONFIG REQUIRED)  # libmeshoptimizer-dev: vertex-cache order at upload
 
+include(GNUInstallDirs)  # install folders (cmake/Install.cmake), the data path of cmake/BuildInfo.cmake
 include(cmake/Warnings.cmake)
 include(cmake/Shaders.cmake)
+include(cmake/BuildInfo.cmake)
 
 # ---- shaders: compiled to SPIR-V at build time and embedded in the binary ----
 lambert_add_shader_library(lambert_shaders
@@ -147,6 +149,7 @@ lambert_set_warnings(lambert_bench)
 
 add_executable(lambert
   src/app/main.cpp
+  src/app/top_level.cpp
   src/app/cmd_render.cpp
   src/app/cmd_check_shaders.cpp
   src/app/cmd_bench.cpp
@@ -156,7 +159,9 @@ add_executable(lambert
   src/app/limit_options.cpp
   src/bench/perf_command.cpp
 )
-target_link_libraries(lambert PRIVATE lambert_core lambert_shaderc lambert_bench CLI11::CLI11)
+# --version and the development-build data lookup (cmake/BuildInfo.cmake, src/app/build_info.hpp).
+lambert_add_build_info(lambert_build_info EXECUTABLE lambert)
+target_link_libraries(lambert PRIVATE lambert_core lambert_shaderc lambert_bench lambert_build_info CLI11::CLI11)
 lambert_set_warnings(lambert)
 
 # ---- viewer: the only code that sees GLFW ----

@@ -34,6 +34,36 @@ TEST_F(Cli, HelpExitsZeroAndNamesTheCommands) {
     EXPECT_NE(rr.output.find("--size"), std::string::npos);
 }
 
+TEST_F(Cli, VersionNamesTheProjectVersion) {
+    const auto r = run_lambert("--version");
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_EQ(r.output.rfind("lambert 0.", 0), 0u) << r.output;  // "lambert X.Y.Z[ (git ...)]"
+}
+
+TEST_F(Cli, HelpSubcommandPrintsTheHelp) {
+    const auto r = run_lambert("help");
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_NE(r.output.find("check-shaders"), std::string::npos) << r.output;
+    const auto rr = run_lambert("help render");
+    EXPECT_EQ(rr.exit_code, 0);
+    EXPECT_NE(rr.output.find("--size"), std::string::npos) << rr.output;
+}
+
+TEST_F(Cli, UnknownOrMissingSubcommandNamesTheValidOnes) {
+    // The viewer is optional: the list is checked up to it.
+    const std::string list = "the subcommands are: render, ";
+    const auto r = run_lambert("x");
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.output.find("lambert: unknown subcommand 'x'; " + list), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("check-shaders, bench"), std::string::npos) << r.output;
+    const auto none = run_lambert("");
+    EXPECT_EQ(none.exit_code, 2);
+    EXPECT_NE(none.output.find("lambert: a subcommand is required; " + list), std::string::npos) << none.output;
+    const auto help = run_lambert("help x");
+    EXPECT_EQ(help.exit_code, 2);
+    EXPECT_NE(help.output.find("unknown subcommand 'x'"), std::string::npos) << help.output;
+}
+
 TEST_F(Cli, BadSizesAreUsageErrorsWithNoOutput) {
     for (const char* size : {"0x10", "10x0", "-5x10", "10", "axb", "10x10x10", "99999999999x10", ""}) {
         const auto out = dir_ / "x.png";

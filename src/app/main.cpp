@@ -10,6 +10,7 @@
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
 #include "app/interrupt.hpp"
+#include "app/top_level.hpp"
 #include "image/png_io.hpp"
 #include "scene/input_error.hpp"
 #include "vk/check.hpp"
@@ -18,18 +19,19 @@ int main(int argc, char** argv) {
     using namespace lambert;
     CLI::App app{"lambert: the classic ambient + diffuse lighting model on Vulkan (headless on lavapipe)"};
     app.require_subcommand(1);
+    add_top_level_options(app);  // --version, and `lambert help` in the footer
+    // Added in the order the help and the messages for unknown subcommands list them.
     const Action render = add_render_command(app);
-    const Action check_shaders = add_check_shaders_command(app);
-    const Action bench = add_bench_command(app);
 #ifdef LAMBERT_HAS_VIEWER
     const Action view = add_view_command(app);
 #endif
+    const Action check_shaders = add_check_shaders_command(app);
+    const Action bench = add_bench_command(app);
 
+    if (const auto code = handle_top_level(app, argc, argv)) return *code;  // help, missing or unknown subcommand
     try {
         app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForAllHelp& e) {
+    } catch (const CLI::Success& e) {  // --help, --help-all, --version
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
         app.exit(e);
