@@ -8,9 +8,11 @@
 # <defines> is a comma-separated list of NAME=VALUE passed as -D; "-" for none.
 #
 # It also generates lambert/shader_sources.hpp: the VARIANTS table itself ({name, stage, source
-# relative to SHADER_DIR, defines}) and SHADER_DIR as an absolute path fixed at configure time,
-# for tools that recompile the GLSL sources on purpose (`lambert check-shaders`, shader reload).
-# SHADER_DIR (relative to the calling CMakeLists.txt) defaults to "shaders".
+# relative to SHADER_DIR, defines}), for tools that recompile the GLSL sources on purpose
+# (`lambert check-shaders`, shader reload). No path is recorded: those tools find the sources
+# at run time (src/app/data_dirs.hpp), since the library is installed (cmake/Install.cmake).
+# SHADER_DIR (relative to the calling CMakeLists.txt) defaults to "shaders"; it is installed as
+# share/lambert/shaders with the same layout.
 function(lambert_add_shader_library target)
   cmake_parse_arguments(ARG "" "SHADER_DIR" "INCLUDES;VARIANTS" ${ARGN})
   if(NOT ARG_SHADER_DIR)
@@ -124,7 +126,6 @@ const ShaderVariantSource kSources[] = {
 }  // namespace
 
 std::span<const ShaderVariantSource> shader_variant_sources() { return kSources; }
-std::string_view shader_source_dir() { return "@shader_dir@"; }
 }  // namespace lambert
 ]=] @ONLY)
   file(WRITE "${api_dir}/shader_sources.hpp.in" [=[
@@ -138,18 +139,18 @@ namespace lambert {
 struct ShaderVariantSource {
     std::string_view name;     // embedded_spirv() name, e.g. "full_vert"
     std::string_view stage;    // glslangValidator stage name: "vert", "frag", ...
-    std::string_view source;   // path relative to shader_source_dir(), e.g. "lit.vert"
+    std::string_view source;   // path relative to the shader folder, e.g. "lit.vert"
     std::string_view defines;  // comma-separated NAME=VALUE; empty for none
 };
 // Every variant, in the order of the VARIANTS list.
 std::span<const ShaderVariantSource> shader_variant_sources();
-// Absolute path of the shader source folder, fixed when CMake configured the build.
-std::string_view shader_source_dir();
 }  // namespace lambert
 ]=])
   configure_file("${api_dir}/shader_sources.hpp.in" "${api_dir}/shader_sources.hpp" COPYONLY)
 
   add_library(${target} STATIC "${registry}" "${sources_cpp}" ${headers})
-  target_include_directories(${target} PUBLIC "${out_dir}/include" PRIVATE "${out_dir}")
+  # The generated headers are for lambert's own code: the installed package exports the library
+  # (lambert_core links it) but not its headers.
+  target_include_directories(${target} PUBLIC "$<BUILD_INTERFACE:${out_dir}/include>" PRIVATE "${out_dir}")
   target_compile_features(${target} PUBLIC cxx_std_20)
 endfunction()

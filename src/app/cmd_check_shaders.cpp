@@ -16,6 +16,7 @@
 #include <lambert/shader_sources.hpp>
 
 #include "app/commands.hpp"
+#include "app/data_dirs.hpp"
 #include "app/exit_codes.hpp"
 #include "shaderc/glsl_compiler.hpp"
 #include "shaderc/layout_check.hpp"
@@ -29,7 +30,7 @@ using namespace lambert::shaderc;
 
 struct CheckArgs {
     std::vector<std::string> files;  // empty: every shader in the shader folder
-    std::string shader_dir;          // empty: the build's shaders/ folder
+    std::string shader_dir;          // empty: found by find_data_dir("shaders") (app/data_dirs.hpp)
     std::string as;                  // check every file as this variant of lambert's
 };
 
@@ -64,10 +65,12 @@ Unit foreign_unit(const fs::path& file) {
 }
 
 // The variants built from `file` (same file on disk as a VARIANTS source), in VARIANTS order.
-std::vector<Unit> units_for(const fs::path& file, const fs::path& shader_dir) {
+// Without a shader folder no file is one of lambert's: each is checked once as itself.
+std::vector<Unit> units_for(const fs::path& file, const std::optional<fs::path>& shader_dir) {
     std::vector<Unit> units;
     for (const ShaderVariantSource& v : shader_variant_sources()) {
-        const fs::path source = shader_dir / v.source;
+        if (!shader_dir) break;
+        const fs::path source = *shader_dir / v.source;
         std::error_code ec;  // equivalent() fails for a missing file: then compare the names
         if (fs::equivalent(file, source, ec) || file.lexically_normal() == source.lexically_normal())
             units.push_back(variant_unit(file, v));
@@ -122,7 +125,15 @@ bool run_unit(const Unit& u) {
 }
 
 int run_check_shaders(const CheckArgs& args) {
-    const fs::path shader_dir = args.shader_dir.empty() ? fs::path(shader_source_dir()) : fs::path(args.shader_dir);
+    std::optional<fs::path> shader_dir;
+    std::string not_found;  // why shader_dir is empty
+    if (!args.shader_dir.empty()) {
+        shader_dir = args.shader_dir;
+    } else {
+        const DataLookup lookup = find_data_dir("shaders");
+        shader_dir = lookup.found;
+        if (!shader_dir) not_found = "lambert's shader sources were not found (" + lookup.tried_text() + ")";
+    }
     const ShaderVariantSource* as = nullptr;
     if (!args.as.empty()) {
         std::string known;
@@ -137,14 +148,22 @@ int run_check_shaders(const CheckArgs& args) {
         }
     }
 
+    // Without FILES the shader folder is what is checked; with FILES it only tells lambert's own.
+    if (!shader_dir && args.files.empty()) {
+        std::fprintf(stderr, "lambert: check-shaders: %s; pass --shader-dir DIR\n", not_found.c_str());
+        return kExitShader;
+    }
+    if (!shader_dir && !as)
+        std::printf("note: %s: every file is checked once without defines, as a foreign file\n", not_found.c_str());
+
     std::vector<std::string> errors;
     std::vector<Unit> units;
     if (as) {
-        if (args.files.empty()) units.push_back(variant_unit(shader_dir / as->source, *as));
+        if (args.files.empty()) units.push_back(variant_unit(*shader_dir / as->source, *as));
         for (const std::string& f : args.files) units.push_back(variant_unit(f, *as));
     } else {
         const std::vector<fs::path> files =
-            args.files.empty() ? default_files(shader_dir, errors) : std::vector<fs::path>(args.files.begin(), args.files.end());
+            args.files.empty() ? default_files(*shader_dir, errors) : std::vector<fs::path>(args.files.begin(), args.files.end());
         for (const fs::path& f : files)
             for (Unit& u : units_for(f, shader_dir)) units.push_back(std::move(u));
     }
@@ -165,8 +184,11 @@ Action add_check_shaders_command(CLI::App& app) {
     cmd->add_option("files", args->files,
                     "Shader files to check (default: every shader in the shader folder). lambert's own sources are "
                     "checked as each of their variants, others once without defines (stage from the extension)");
-    cmd->add_option("--shader-dir", args->shader_dir, "Folder of lambert's shader sources")
-        ->default_str(std::string(shader_source_dir()));
+    const DataLookup lookup = find_data_dir("shaders");
+    cmd->add_option("--shader-dir", args->shader_dir,
+                    "Folder of lambert's shader sources (default: the installed share/lambert/shaders next to the "
+                    "binary, or the source tree's shaders/ for a build-tree binary)")
+        ->default_str(lookup.found ? lookup.found->string() : "not found: " + lookup.tried_text());
     cmd->add_option("--as", args->as,
                     "Check the files as this variant of lambert's (e.g. full_vert): its stage, defines and the C++ "
                     "layouts");

@@ -3,9 +3,9 @@
 #include <memory>
 
 #include <CLI/CLI.hpp>
-#include <lambert/shader_sources.hpp>
 
 #include "app/commands.hpp"
+#include "app/data_dirs.hpp"
 #include "app/exit_codes.hpp"
 #include "app/limit_options.hpp"
 #include "app/size_option.hpp"
@@ -27,6 +27,9 @@ int run_view(ViewArgs& args) {
         return kExitUsage;
     }
     args.options.size = *extent;
+    if (args.options.shader_dir.empty())
+        std::fprintf(stderr, "lambert: view: lambert's shader sources were not found (%s): the reload key reloads the "
+                             "scene only; pass --shader-dir DIR\n", find_data_dir("shaders").tried_text().c_str());
     if (!args.variant.empty()) {
         args.options.variant = parse_variant(args.variant);
         if (!args.options.variant) {
@@ -41,7 +44,8 @@ int run_view(ViewArgs& args) {
 
 Action add_view_command(CLI::App& app) {
     auto args = std::make_shared<ViewArgs>();
-    args->options.shader_dir = std::string(shader_source_dir());
+    // Empty when not found (app/data_dirs.hpp): then the reload key reloads the scene only.
+    if (const auto dir = find_data_dir("shaders").found) args->options.shader_dir = *dir;
     CLI::App* cmd = app.add_subcommand("view", "Open a window on a scene (orbit, light and reload keys; h prints them)");
     cmd->add_option("scene", args->options.scene, "Scene: as for render")->capture_default_str();
     cmd->add_option("--size", args->size, "Window size WIDTHxHEIGHT")->capture_default_str();

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/data_dirs.hpp"
 #include "app/exit_codes.hpp"
 #include "app/size_option.hpp"
 #include "bench/perf_run.hpp"
@@ -22,17 +23,11 @@ struct PerfArgs {
     int runs = 5;
     bool quick = false;
     bool no_culling = false;
-    std::string model;  // empty: the 1M-triangle glb (--quick: Box.glb)
+    std::string model;  // empty: the 1M-triangle glb (--quick: Box.glb) of the assets folder
     std::string out = "bench-results";
     bool validation = false;
     std::string device;
 };
-
-std::filesystem::path self_exe() {
-    std::error_code ec;
-    const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
-    return ec ? std::filesystem::path("lambert") : p;
-}
 
 int run_perf(const PerfArgs& a, const CaptureFn& capture) {
     PerfOptions o;
@@ -56,10 +51,17 @@ int run_perf(const PerfArgs& a, const CaptureFn& capture) {
     o.validation = a.validation;
     o.device = a.device;
     o.capture = capture;
-    o.lambert = self_exe();
-    o.model = !a.model.empty() ? a.model
-              : a.quick        ? "assets/models/box/Box.glb"
-                               : "assets/models/metal-rough-spheres-notex/MetalRoughSpheresNoTextures.glb";
+    o.lambert = running_executable();
+    // Box.glb and the default model come from the installed (or, for a build-tree binary, the
+    // source tree's) assets folder, whatever the working folder (app/data_dirs.hpp). Rows whose
+    // model is missing are skipped, each with its reason in the output and in perf.md.
+    const DataLookup assets = find_data_dir("assets");
+    if (assets.found) o.box = *assets.found / "models/box/Box.glb";
+    else o.missing_data = "lambert's assets folder was not found (" + assets.tried_text() + ")";
+    if (!a.model.empty()) o.model = a.model;
+    else if (assets.found)
+        o.model = *assets.found / (a.quick ? "models/box/Box.glb"
+                                           : "models/metal-rough-spheres-notex/MetalRoughSpheresNoTextures.glb");
     o.out = a.out;
     std::error_code ec;
     std::filesystem::create_directories(o.out, ec);
@@ -95,7 +97,8 @@ std::function<int()> add_perf_command(CLI::App& bench, CaptureFn capture, CLI::A
     cmd->add_option("--runs", a->runs, "Whole-process runs per one-shot comparison")->capture_default_str();
     cmd->add_flag("--quick", a->quick, "A tiny run for tests: small size, few frames, no peers, Box.glb");
     cmd->add_option("--model", a->model, "glTF/glb for the one-shot, load and memory rows (default: the 1M-triangle "
-                                         "assets/models/metal-rough-spheres-notex glb)");
+                                         "models/metal-rough-spheres-notex glb of lambert's assets folder, "
+                                         "share/lambert/assets when installed)");
     cmd->add_flag("--no-culling", a->no_culling, "Turn frustum culling off in every case (for before/after rows)");
     cmd->add_option("--out", a->out, "Output folder for perf.csv and perf.md")->capture_default_str();
     cmd->add_flag("--validation", a->validation, "Enable the Khronos validation layer; any message fails the run");

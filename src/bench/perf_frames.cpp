@@ -112,8 +112,13 @@ double ratio_of(double value, double base) {
 }
 
 void run_load_rows(const PerfOptions& o, PerfResult& result, std::FILE* log) {
-    if (o.model.empty() || !std::filesystem::exists(o.model)) {
-        result.skipped.push_back("load: model " + o.model.string() + " not found");
+    if (o.model.empty()) {
+        result.skipped.push_back("load and one-shot rows of the model: no model (" + o.missing_data +
+                                 "; pass --model FILE)");
+        return;
+    }
+    if (!std::filesystem::exists(o.model)) {
+        result.skipped.push_back("load and one-shot rows of the model: " + o.model.string() + " not found");
         return;
     }
     const double hwm_before = vm_hwm_mb();

@@ -140,10 +140,15 @@ void run_peer_rows(const PerfOptions& o, PerfResult& result, std::FILE* log) {
         }
     }
 
-    // One-shot renders: a small glTF and the model file.
-    const std::filesystem::path box = o.model.parent_path().parent_path() / "box" / "Box.glb";
-    if (std::filesystem::exists(box)) one_shot_rows(o, box, display, result, log);
-    if (std::filesystem::exists(o.model) && o.model != box) one_shot_rows(o, o.model, display, result, log);
+    // One-shot renders: the small Box.glb and the model file (whose absence run_load_rows reports).
+    if (o.box.empty())
+        result.skipped.push_back("one-shot Box.glb: no model (" + o.missing_data + ")");
+    else if (!std::filesystem::exists(o.box))
+        result.skipped.push_back("one-shot Box.glb: " + o.box.string() + " not found");
+    else
+        one_shot_rows(o, o.box, display, result, log);
+    if (!o.model.empty() && std::filesystem::exists(o.model) && o.model != o.box)
+        one_shot_rows(o, o.model, display, result, log);
 }
 
 }  // namespace lambert::bench

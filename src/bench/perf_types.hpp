@@ -30,7 +30,9 @@ struct PerfOptions {
     int runs = 5;                     // whole-process runs for one-shot comparisons
     uint32_t capture_frames = 24;     // frames for the capture throughput rows
     std::filesystem::path out;        // output folder (also scratch for PNGs)
-    std::filesystem::path model;      // glTF/glb for the one-shot, load and memory rows
+    std::filesystem::path model;      // glTF/glb for the one-shot, load and memory rows; empty: none
+    std::filesystem::path box;        // the small glTF of the first one-shot row; empty: none
+    std::string missing_data;         // why `model` or `box` is empty: where the assets were looked for
     std::filesystem::path lambert;    // this executable, for whole-process runs
     bool validation = false;
     std::string device;
