@@ -97,13 +97,20 @@ add_library(lambert_core STATIC
   src/image/png_encode.cpp
   src/image/png_io.cpp
   src/image/png_queue.cpp
+  src/lambert/headless.cpp  # the library API, src/lambert/lambert.hpp
 )
-target_include_directories(lambert_core PUBLIC src)
+# Installed as lambert::core (cmake/Install.cmake), whose consumers see only lambert/lambert.hpp:
+# the source tree, glm and the GLM_FORCE_* settings (which would change the consumer's own glm
+# maths) are the build tree's only. What linking the static library needs stays in the interface.
+target_include_directories(lambert_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(lambert_core
-  PUBLIC Vulkan::Vulkan glm::glm lambert_shaders Threads::Threads
-  PRIVATE PNG::PNG ZLIB::ZLIB PkgConfig::ISAL nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer)
+  PUBLIC Vulkan::Vulkan $<BUILD_INTERFACE:glm::glm> lambert_shaders Threads::Threads
+  PRIVATE PNG::PNG ZLIB::ZLIB PkgConfig::ISAL $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> TinyGLTF::TinyGLTF
+          tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer)
 target_compile_definitions(lambert_core PUBLIC
-  GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
+  $<BUILD_INTERFACE:GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL>)
+set_source_files_properties(src/lambert/headless.cpp PROPERTIES COMPILE_DEFINITIONS LAMBERT_VERSION="${PROJECT_VERSION}")
 lambert_set_warnings(lambert_core)
 
 # ---- shaderc: GLSL -> SPIR-V at run time (glslang), SPIR-V validation (SPIRV-Tools) and layout
@@ -181,6 +188,8 @@ if(LAMBERT_VIEWER)
   target_link_libraries(lambert PRIVATE lambert_viewer)
   target_compile_definitions(lambert PRIVATE LAMBERT_HAS_VIEWER=1)
 endif()
+
+include(cmake/Install.cmake)
 
 if(LAMBERT_TESTS)
   enable_testing()

@@ -67,6 +67,16 @@ lambert_add_gtest(test_confinement gpu test_confinement.cpp)
 lambert_add_gtest(test_budgets gpu test_budgets.cpp)
 # ... and runs: prompt exit on signals and --timeout, a FIFO race, atomic outputs.
 lambert_add_gtest(test_hostile_runs gpu test_hostile_runs.cpp)
+# The library API (src/lambert/lambert.hpp) against the CLI's pixels.
+lambert_add_gtest(test_headless gpu test_headless.cpp)
+
+# ---- install: `cmake --install` to a temporary prefix, the installed binary run from another
+# folder, and a consumer project built against the installed package (label "install"). Not in
+# sanitizer builds: the installed static libraries would need the sanitizer runtime and its
+# suppressions in the consumer too, and the facade runs under the sanitizers in test_headless.
+if(NOT LAMBERT_SANITIZE)
+  add_subdirectory(install)
+endif()
 
 # ---- viewer tests: under a virtual X server (xvfb-run picks a free display) ----
 if(LAMBERT_VIEWER)
