@@ -35,8 +35,10 @@ find_package(TinyGLTF CONFIG REQUIRED)        # libtinygltf (compiled, Debian)
 find_package(tinyobjloader CONFIG REQUIRED)
 find_package(meshoptimizer CONFIG REQUIRED)  # libmeshoptimizer-dev: vertex-cache order at upload
 
+include(GNUInstallDirs)  # install folders (cmake/Install.cmake), the data path of cmake/BuildInfo.cmake
 include(cmake/Warnings.cmake)
 include(cmake/Shaders.cmake)
+include(cmake/BuildInfo.cmake)
 
 # ---- shaders: compiled to SPIR-V at build time and embedded in the binary ----
 lambert_add_shader_library(lambert_shaders
@@ -99,13 +101,20 @@ add_library(lambert_core STATIC
   src/image/png_encode.cpp
   src/image/png_io.cpp
   src/image/png_queue.cpp
+  src/lambert/headless.cpp  # the library API, src/lambert/lambert.hpp
 )
-target_include_directories(lambert_core PUBLIC src)
+# Installed as lambert::core (cmake/Install.cmake), whose consumers see only lambert/lambert.hpp:
+# the source tree, glm and the GLM_FORCE_* settings (which would change the consumer's own glm
+# maths) are the build tree's only. What linking the static library needs stays in the interface.
+target_include_directories(lambert_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(lambert_core
-  PUBLIC Vulkan::Vulkan glm::glm lambert_shaders Threads::Threads
-  PRIVATE PNG::PNG ZLIB::ZLIB PkgConfig::ISAL nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer)
+  PUBLIC Vulkan::Vulkan $<BUILD_INTERFACE:glm::glm> lambert_shaders Threads::Threads
+  PRIVATE PNG::PNG ZLIB::ZLIB PkgConfig::ISAL $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> TinyGLTF::TinyGLTF
+          tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer)
 target_compile_definitions(lambert_core PUBLIC
-  GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
+  $<BUILD_INTERFACE:GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL>)
+set_source_files_properties(src/lambert/headless.cpp PROPERTIES COMPILE_DEFINITIONS LAMBERT_VERSION="${PROJECT_VERSION}")
 lambert_set_warnings(lambert_core)
 
 # ---- analysis: the normal-matrix method comparison of the stability suite (tests only) ----
@@ -156,6 +165,8 @@ lambert_set_warnings(lambert_bench)
 
 add_executable(lambert
   src/app/main.cpp
+  src/app/top_level.cpp
+  src/app/data_dirs.cpp
   src/app/cmd_render.cpp
   src/app/cmd_check_shaders.cpp
   src/app/cmd_bench.cpp
@@ -164,7 +175,9 @@ add_executable(lambert
   src/app/interrupt.cpp
   src/app/limit_options.cpp
 )
-target_link_libraries(lambert PRIVATE lambert_core lambert_shaderc lambert_bench CLI11::CLI11)
+# --version and the development-build data lookup (cmake/BuildInfo.cmake, src/app/build_info.hpp).
+lambert_add_build_info(lambert_build_info EXECUTABLE lambert)
+target_link_libraries(lambert PRIVATE lambert_core lambert_shaderc lambert_bench lambert_build_info CLI11::CLI11)
 lambert_set_warnings(lambert)
 
 # ---- viewer: the only code that sees GLFW ----
@@ -184,6 +197,8 @@ if(LAMBERT_VIEWER)
   target_link_libraries(lambert PRIVATE lambert_viewer)
   target_compile_definitions(lambert PRIVATE LAMBERT_HAS_VIEWER=1)
 endif()
+
+include(cmake/Install.cmake)
 
 if(LAMBERT_TESTS)
   enable_testing()
