@@ -42,6 +42,13 @@ lambert_add_gtest(test_procedural cpu test_procedural.cpp)
 lambert_add_gtest(test_vertex_order cpu test_vertex_order.cpp)
 lambert_add_gtest(test_png_encode cpu test_png_encode.cpp)
 
+# The scene files of assets/ and the docs' example against docs/scene.schema.json, with negative
+# controls (tests/schema/check_scene_schema.py; Debian's python3-jsonschema, so /usr/bin/python3).
+find_program(LAMBERT_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME scene_schema COMMAND ${LAMBERT_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_scene_schema.py
+  ${PROJECT_SOURCE_DIR})
+set_tests_properties(scene_schema PROPERTIES LABELS cpu)
+
 # ---- GPU tests (lavapipe, validation layer on, zero messages required) ----
 lambert_add_gtest(test_lighting gpu test_lighting.cpp)
 lambert_add_gtest(test_ellipsoid gpu test_ellipsoid.cpp)
