@@ -132,8 +132,10 @@ TEST(CheckShaders, OneFailureFailsTheRunButEveryFileIsChecked) {
     EXPECT_EQ(r.lines.back(), "1 ok, 1 failed") << dump(r);
 }
 
-TEST(CheckShaders, MissingFileAndUnknownStageFail) {
-    expect_failure("tests/data/shaders/no_such_file.vert", "tests/data/shaders/no_such_file.vert: ", "cannot read");
+TEST(CheckShaders, AMissingFileIsAnInputErrorAndAnUnknownStageAShaderFailure) {
+    const Result missing = check_shaders("tests/data/shaders/no_such_file.vert");
+    EXPECT_EQ(missing.exit_code, 3) << dump(missing);  // nothing to compile: not a shader failure
+    EXPECT_NE(dump(missing).find("tests/data/shaders/no_such_file.vert: no such file"), std::string::npos) << dump(missing);
     expect_failure("tests/data/shaders/include_error.glsl", "tests/data/shaders/include_error.glsl: ",
                    "cannot tell the shader stage");
 }
@@ -146,8 +148,8 @@ TEST(CheckShaders, UnknownVariantIsAUsageError) {
 
 TEST(CheckShaders, ShaderDirOptionIsUsed) {
     const Result r = check_shaders("--shader-dir tests/data/shaders/no_such_folder");
-    EXPECT_EQ(r.exit_code, kExitShader) << dump(r);
-    EXPECT_NE(dump(r).find("no_such_folder/lit.vert: cannot read"), std::string::npos) << dump(r);
+    EXPECT_EQ(r.exit_code, 3) << dump(r);  // the folder is missing: an input error, nothing compiled
+    EXPECT_NE(dump(r).find("no_such_folder: cannot list the shader folder"), std::string::npos) << dump(r);
 }
 
 // The library on its own: reflection of the full variant matches gpu_interface.hpp's numbers.

@@ -69,6 +69,7 @@ std::vector<FailureClass> classes() {
         {"machine: no validation layer", no_layer, "render --validation --size 32x32" + out, 5, "VK_LAYER_KHRONOS_validation"},
         {"vulkan: a validation message", best_practices, "render --validation --size 32x32" + out, 6, "validation message"},
         {"shaders: compile error", "", "check-shaders " + src + "/tests/data/shaders/syntax_error.frag", 7, "syntax_error.frag"},
+        {"shaders: a missing file", "", "check-shaders " + d + "/none.frag", 3, "no such file"},
     };
 }
 

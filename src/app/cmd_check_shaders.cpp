@@ -151,7 +151,7 @@ int run_check_shaders(const CheckArgs& args) {
     // Without FILES the shader folder is what is checked; with FILES it only tells lambert's own.
     if (!shader_dir && args.files.empty()) {
         std::fprintf(stderr, "lambert: check-shaders: %s; pass --shader-dir DIR\n", not_found.c_str());
-        return kExitShader;
+        return kExitInput;  // nothing to compile: the sources are missing, no shader failed
     }
     if (!shader_dir && !as)
         std::printf("note: %s: every file is checked once without defines, as a foreign file\n", not_found.c_str());
@@ -168,8 +168,18 @@ int run_check_shaders(const CheckArgs& args) {
             for (Unit& u : units_for(f, shader_dir)) units.push_back(std::move(u));
     }
 
-    int ok = 0, failed = static_cast<int>(errors.size());
-    for (const std::string& e : errors) std::printf("%s\n", e.c_str());
+    // A file (or folder) that is not there is an input problem (exit 3), not a shader that
+    // failed to compile (exit 7): nothing is compiled then.
+    for (const std::string& f : args.files) {
+        std::error_code ec;
+        if (!fs::is_regular_file(f, ec)) errors.push_back(display_path(f).string() + ": no such file (or not a regular file)");
+    }
+    if (!errors.empty()) {
+        for (const std::string& e : errors) std::printf("%s\n", e.c_str());
+        std::printf("0 ok, %d missing: nothing was compiled\n", static_cast<int>(errors.size()));
+        return kExitInput;
+    }
+    int ok = 0, failed = 0;
     for (const Unit& u : units) (run_unit(u) ? ok : failed) += 1;
     std::printf("%d ok, %d failed\n", ok, failed);
     return failed == 0 ? kExitOk : kExitShader;
