@@ -34,6 +34,14 @@ TEST_F(Cli, HelpExitsZeroAndNamesTheCommands) {
     EXPECT_NE(rr.output.find("--size"), std::string::npos);
 }
 
+TEST_F(Cli, ViewHelpListsTheKeys) {
+    const auto r = run_lambert("view --help");
+    if (r.exit_code != 0 && r.output.find("view") == std::string::npos) GTEST_SKIP() << "built without the viewer";
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("a: toggle ambient"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("r: reload scene and shaders"), std::string::npos) << r.output;
+}
+
 TEST_F(Cli, VersionNamesTheProjectVersion) {
     const auto r = run_lambert("--version");
     EXPECT_EQ(r.exit_code, 0);

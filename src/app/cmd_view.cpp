@@ -68,6 +68,7 @@ Action add_view_command(CLI::App& app) {
                     "Scripted run: reload the scene and shaders after this many frames");
     cmd->add_flag("--frame-times", args->options.print_frame_times, "Print the median frame time at exit");
     add_limit_options(*cmd, args->options.limits);
+    cmd->footer(std::string("\n") + viewer_keys_help());
     return [args] { return run_view(*args); };
 }
 

@@ -24,15 +24,18 @@
 #include "vk/context.hpp"
 
 namespace lambert {
+
+const char* viewer_keys_help() {
+    return "lambert view keys:\n"
+           "  left drag: orbit   middle drag: pan   right drag / wheel: zoom\n"
+           "  a: toggle ambient  d: toggle diffuse  arrows: move the light\n"
+           "  c: reset camera    r: reload scene and shaders   s: screenshot   h: this help   Esc: quit\n";
+}
+
 namespace {
 
 constexpr uint32_t kFramesInFlight = 2;
 
-const char* kHelp =
-    "lambert view keys:\n"
-    "  left drag: orbit   middle drag: pan   right drag / wheel: zoom\n"
-    "  a: toggle ambient  d: toggle diffuse  arrows: move the light\n"
-    "  c: reset camera    r: reload scene and shaders   s: screenshot   h: this help   Esc: quit\n";
 
 // What the keys change on top of the scene's own lighting.
 struct LightControls {
@@ -169,7 +172,7 @@ void Viewer::handle(const Input& in, bool& quit, bool& screenshot) {
     const double step = 5.0 * std::numbers::pi / 180.0;
     for (Key k : in.keys) switch (k) {
             case Key::Escape: quit = true; break;
-            case Key::Help: std::fputs(kHelp, stdout); break;
+            case Key::Help: std::fputs(viewer_keys_help(), stdout); break;
             case Key::ToggleAmbient: lights_.ambient = !lights_.ambient; break;
             case Key::ToggleDiffuse: lights_.diffuse = !lights_.diffuse; break;
             case Key::LightLeft: lights_.yaw -= step; break;
@@ -185,7 +188,7 @@ void Viewer::handle(const Input& in, bool& quit, bool& screenshot) {
 
 ViewerResult Viewer::run() {
     using clock = std::chrono::steady_clock;
-    std::fputs(kHelp, stdout);
+    std::fputs(viewer_keys_help(), stdout);
     std::fflush(stdout);  // scripts wait for this line: the scene is loaded
     auto last = clock::now(), last_title = last;
     uint32_t presented = 0, cycle_step = 0;

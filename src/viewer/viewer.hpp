@@ -40,4 +40,7 @@ struct ViewerResult {
 // errors; the command line (src/app/cmd_view.cpp) turns the result into an exit code.
 ViewerResult run_viewer(const ViewerOptions& options);
 
+// The keys and mouse actions, as the h key prints them (and `lambert view --help`).
+const char* viewer_keys_help();
+
 }  // namespace lambert
