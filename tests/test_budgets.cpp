@@ -1,7 +1,9 @@
 // Small files that ask for huge work are refused before the work (docs/reliability.md,
 // "Budgets"): each case is generated here as the attack describes it, run through the CLI, and
 // its peak memory (getrusage of the child) held against the budget.
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -12,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/cli.hpp"
 #include "support/process.hpp"
 
 namespace lambert {
@@ -162,6 +165,59 @@ TEST_F(Budgets, ModelLightsAboveThePipelineLimitAreAnInputError) {
     const ProcessResult r = render(file("lights.gltf", gltf));
     EXPECT_EQ(r.exit_code, 3) << r.output;
     EXPECT_NE(r.output.find("9 lights; at most 8"), std::string::npos) << r.output;
+}
+
+TEST_F(Budgets, PrimitivesSharingOneLargeAccessorCountEachCopy) {
+    // One POSITION accessor of 300,000 vertices read by 40 primitives (each with its own three
+    // indices): every primitive copies the 300,000 vertices, so the reads count 40 times.
+    std::string bin(300000 * 12 + 12, '\0');
+    const float tri[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    std::memcpy(bin.data(), tri, sizeof tri);
+    const uint32_t idx[3] = {0, 1, 2};
+    std::memcpy(bin.data() + 300000 * 12, idx, sizeof idx);
+    file("big.bin", bin);
+    std::string accessors = R"({"bufferView":0,"componentType":5126,"count":300000,"type":"VEC3"})";
+    std::string prims;
+    for (int i = 0; i < 40; ++i) {
+        accessors += R"(,{"bufferView":1,"componentType":5125,"count":3,"type":"SCALAR"})";
+        prims += std::string(i ? "," : "") + R"({"attributes":{"POSITION":0},"indices":)" + std::to_string(i + 1) + "}";
+    }
+    const std::string gltf = R"({"asset":{"version":"2.0"},"buffers":[{"uri":"big.bin","byteLength":)" +
+                             std::to_string(bin.size()) + R"(}],"bufferViews":[{"buffer":0,"byteLength":3600000},
+{"buffer":0,"byteOffset":3600000,"byteLength":12}],"accessors":[)" + accessors + R"(],"meshes":[{"primitives":[)" + prims +
+                             R"(]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}]})";
+    const ProcessResult r = render(file("shared.gltf", gltf));
+    EXPECT_EQ(r.exit_code, 3) << r.output;
+    EXPECT_NE(r.output.find("read more than 33554432 accessor components"), std::string::npos) << r.output;
+}
+
+TEST_F(Budgets, OneFileAsManyBuffersCountsEveryCopy) {
+    file("one.bin", std::string(1 << 20, '\x7f'));
+    std::string buffers;
+    for (int i = 0; i < 20; ++i) buffers += std::string(i ? "," : "") + R"({"uri":"one.bin","byteLength":1048576})";
+    const std::string gltf = R"({"asset":{"version":"2.0"},"buffers":[)" + buffers + R"(],"nodes":[],"scenes":[{"nodes":[]}]})";
+    const ProcessResult r = render(file("copies.gltf", gltf), {"--max-input-bytes", "10000000"});
+    EXPECT_EQ(r.exit_code, 3) << r.output;
+    EXPECT_NE(r.output.find("buffers hold more than 10000000 bytes"), std::string::npos) << r.output;
+}
+
+TEST_F(Budgets, AModelUsedAThousandTimesNeedsNoThousandDescriptors) {
+    fs::create_directories(dir_ / "models");
+    file("models/tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    std::string nodes;
+    for (int i = 0; i < 600; ++i)
+        nodes += std::string(i ? "," : "") + R"({"transform":[{"translate":[)" + std::to_string(i % 30) + ",0," +
+                 std::to_string(i / 30) + R"(]}],"mesh":{"file":"models/tri.obj"}})";
+    file("many.json", R"({"nodes":[)" + nodes + "]}");
+    const test::CliResult r = test::run_lambert("render " + (dir_ / "many.json").string() + " --size 32x32 -o " +
+                                                    (dir_ / "out.png").string(),
+                                                "ulimit -n 256 &&");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
+TEST_F(Budgets, AnEmptyMtllibNameIsNoFile) {
+    const ProcessResult r = render(file("empty-mtl.obj", "mtllib \nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 
 }  // namespace

@@ -175,6 +175,12 @@ TEST_F(Confinement, MessagesQuoteAtMostAFewHundredBytesOfAnyInput) {
     const ProcessResult key = render(dir_ / "model" / "key.json");
     EXPECT_EQ(key.exit_code, 3) << key.output.substr(0, 2000);
     EXPECT_LT(key.output.size(), 2000u) << "the message echoes the key";
+    // An OBJ object name with a terminal escape and 1 MB of text, in an index error.
+    write_file(dir_ / "model" / "name.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\no \x1b]0;owned\x07" + junk.substr(0, 1 << 20) + "\nf 1 2 9\n");
+    const ProcessResult name = render(dir_ / "model" / "name.obj");
+    EXPECT_EQ(name.exit_code, 3) << name.output.substr(0, 2000);
+    EXPECT_LT(name.output.size(), 2000u) << "the message echoes the object name";
+    EXPECT_EQ(name.output.find('\x1b'), std::string::npos) << "a terminal escape reached the output";
     write_file(dir_ / "model" / "unterminated.json", "{\"nodes\": [\"" + junk.substr(0, 1 << 20));
     const ProcessResult syntax = render(dir_ / "model" / "unterminated.json");
     EXPECT_EQ(syntax.exit_code, 3) << syntax.output.substr(0, 2000);

@@ -36,8 +36,10 @@ void request(int sig) {
 }
 
 extern "C" void on_signal(int sig) {
+    const int saved = errno;  // the interrupted code may be about to read it
     request(sig);
     sem_post(&g_wake);  // async-signal-safe
+    errno = saved;
 }
 
 const char* signal_name(int sig) {

@@ -107,9 +107,9 @@ void AtomicFile::commit() {
     }
     struct stat old {};
     if (replaces_ && ::stat(target_.c_str(), &old) == 0 && S_ISREG(old.st_mode)) {
-        ::fchmod(fd_.get(), old.st_mode & 07777);
+        // Permission bits only: set-user/group-ID bits are not carried onto a new file.
         if (::fchown(fd_.get(), old.st_uid, old.st_gid) != 0) (void)::fchown(fd_.get(), static_cast<uid_t>(-1), old.st_gid);
-        ::fchmod(fd_.get(), old.st_mode & 07777);  // chown may clear set-id bits; restore what is allowed
+        ::fchmod(fd_.get(), old.st_mode & 0777);
     }
     const std::string leaf = target_.filename().string();
     std::lock_guard<std::mutex> lock(registry().mutex);

@@ -66,6 +66,7 @@ struct FsContext {
     const InputFile& gltf;
     std::set<std::string> image_only;  // uris, decoded as tinygltf does, of images but no buffer
     std::string refusal;               // the first InputError of a read, reported as it is
+    uint64_t delivered = 0;            // bytes handed to tinygltf, every copy counted
 };
 
 // The uri tinygltf asked for, or nullopt for a lookup outside the model's folder.
@@ -88,6 +89,12 @@ bool fs_read(std::vector<unsigned char>* out, std::string* err, const std::strin
     try {
         if (!ref) throw InputError(ctx->gltf.name + ": a buffer is looked up outside the model's folder");
         const InputFile& f = ctx->files.open_reference(ctx->gltf, *ref, "buffer uri", kMaxGltfBytes);
+        // A file read once can still be handed to tinygltf for many buffers, each a copy: the
+        // copies count against the input's budget too.
+        ctx->delivered += f.bytes->size();
+        if (ctx->delivered > ctx->files.limits().max_bytes)
+            throw InputError(ctx->gltf.name + ": buffer uri '" + quote_input(*ref) + "': the file's buffers hold more than " +
+                             std::to_string(ctx->files.limits().max_bytes) + " bytes in all (--max-input-bytes)");
         out->assign(f.bytes->begin(), f.bytes->end());
         return true;
     } catch (const InputError& e) {
@@ -218,7 +225,18 @@ const std::vector<double>& GltfReader::read_accessor(int index, const std::strin
         fail(ctx + ": normalized is not allowed for this componentType");
     const std::size_t ncomp = static_cast<std::size_t>(tinygltf::GetNumComponentsInType(static_cast<uint32_t>(type)));
     const std::size_t elem = csize * ncomp;
-    if (const auto hit = decoded_.find(index); hit != decoded_.end()) return hit->second;  // checked above
+    // Every read counts against the file's component budget, a cached one too: each primitive
+    // that reads an accessor copies its values into a mesh of its own.
+    auto charge = [&] {
+        components_read_ += a.count * ncomp;  // count < 2^32 (checked before the first read): no overflow
+        if (components_read_ > kMaxComponentsPerFile)
+            fail(ctx + ": the file's primitives read more than " + std::to_string(kMaxComponentsPerFile) +
+                 " accessor components in total");
+    };
+    if (const auto hit = decoded_.find(index); hit != decoded_.end()) {  // checked above
+        charge();
+        return hit->second;
+    }
     // A buffer-backed count is bounded by the buffer below; unbacked ones (zeros + sparse) by this cap.
     if (a.count > std::size_t{std::numeric_limits<uint32_t>::max()}) fail(ctx + ": count " + std::to_string(a.count) + " is too large");
     if (a.bufferView < 0 && (unbacked_read_ += a.count) > kMaxUnbackedElementsPerFile)
@@ -229,10 +247,7 @@ const std::vector<double>& GltfReader::read_accessor(int index, const std::strin
     // on a small buffer) is refused before anything of that size is allocated.
     std::size_t stride = 0;
     const unsigned char* p = a.bufferView >= 0 ? view_bytes(a.bufferView, a.byteOffset, a.count, elem, stride, ctx) : nullptr;
-    components_read_ += a.count * ncomp;  // count < 2^32: no overflow
-    if (components_read_ > kMaxComponentsPerFile)
-        fail(ctx + ": the file's primitives read more than " + std::to_string(kMaxComponentsPerFile) +
-             " accessor components in total");
+    charge();
     std::vector<double> values(a.count * ncomp, 0.0);  // spec: no bufferView means zeros
     if (a.bufferView >= 0) {
         for (std::size_t i = 0; i < a.count; ++i)
@@ -525,7 +540,7 @@ void import_gltf(InputFiles& files, const InputFile& file, ModelStack& stack, Sc
     }
     check_json_depth(json, json_size, name);
 
-    FsContext fs{files, file, image_only_uris(json, json_size), {}};
+    FsContext fs{files, file, image_only_uris(json, json_size), {}, 0};
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(&ignore_image, nullptr);
     loader.SetFsCallbacks(tinygltf::FsCallbacks{&fs_exists, &fs_expand, &fs_read, &fs_write, &fs});

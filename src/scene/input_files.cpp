@@ -68,22 +68,34 @@ const InputFile* InputFiles::open_ref(const InputFile& referrer, const std::stri
     std::shared_ptr<const UniqueFd> folder = referrer.folder;
     if (limits_.allow_outside) {
         fd = UniqueFd(::openat(base, reference.c_str(), kReadFlags));
-        if (!fd && missing_ok && errno == ENOENT) return nullptr;
+        if (!fd && missing_ok && (errno == ENOENT || errno == ENOTDIR)) return nullptr;
         if (!fd) throw InputError(context + ": " + open_failure(errno));
-        if (!dir_part.empty()) folder = std::make_shared<const UniqueFd>(::openat(base, dir_part.c_str(), kFolderFlags));
+        if (!dir_part.empty()) folder = folder_for(base, dir_part, false);
     } else {
         fd = open_beneath(base, reference, kReadFlags);
         if (!fd && errno == EXDEV)
             throw InputError(context + " resolves outside the folder of " + referrer.name + " (" +
-                             folder_label(referrer.folder_name) +
+                             quote_input(folder_label(referrer.folder_name)) +
                              "); lambert reads no file outside it unless --allow-outside-files is given");
-        if (!fd && missing_ok && errno == ENOENT) return nullptr;
+        if (!fd && missing_ok && (errno == ENOENT || errno == ENOTDIR)) return nullptr;
         if (!fd) throw InputError(context + ": " + open_failure(errno));
-        if (!dir_part.empty()) folder = std::make_shared<const UniqueFd>(open_beneath(base, dir_part, kFolderFlags));
+        if (!dir_part.empty()) folder = folder_for(base, dir_part, true);
     }
-    if (!*folder) throw InputError(context + ": its folder cannot be opened: " + open_failure(errno));
+    if (!folder || !*folder) throw InputError(context + ": its folder cannot be opened: " + open_failure(errno));
     const std::filesystem::path joined = std::filesystem::path(referrer.folder_name) / reference;
     return &finish(std::move(fd), quote_input(joined.string()), std::move(folder), joined.parent_path(), max_file_bytes, context);
+}
+
+std::shared_ptr<const UniqueFd> InputFiles::folder_for(int base, const std::string& dir_part, bool beneath) {
+    // One descriptor per folder reached: a scene that uses "models/x.obj" a thousand times, or a
+    // glTF of a thousand buffers in "bufs/", must not run out of descriptors.
+    auto& slot = folders_[{base, dir_part}];
+    if (!slot) {
+        UniqueFd fd = beneath ? open_beneath(base, dir_part, kFolderFlags) : UniqueFd(::openat(base, dir_part.c_str(), kFolderFlags));
+        if (!fd) return nullptr;  // errno says why
+        slot = std::make_shared<const UniqueFd>(std::move(fd));
+    }
+    return slot;
 }
 
 const InputFile& InputFiles::finish(UniqueFd fd, std::string name, std::shared_ptr<const UniqueFd> folder,

@@ -66,6 +66,7 @@ public:
 private:
     const InputFile* open_ref(const InputFile& referrer, const std::string& reference, const std::string& what,
                               uint64_t max_file_bytes, bool missing_ok);
+    std::shared_ptr<const UniqueFd> folder_for(int base, const std::string& dir_part, bool beneath);
     const InputFile& finish(UniqueFd fd, std::string name, std::shared_ptr<const UniqueFd> folder,
                             std::filesystem::path folder_name, uint64_t max_file_bytes, const std::string& context);
 
@@ -73,6 +74,7 @@ private:
     uint64_t bytes_read_ = 0;
     std::map<std::pair<uint64_t, uint64_t>, std::shared_ptr<const std::string>> contents_;
     std::vector<std::unique_ptr<InputFile>> files_;  // stable addresses for the references handed out
+    std::map<std::pair<int, std::string>, std::shared_ptr<const UniqueFd>> folders_;  // (base fd, path) -> folder
 };
 
 }  // namespace lambert

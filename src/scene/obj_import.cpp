@@ -55,6 +55,7 @@ public:
     MtlReader(InputFiles& files, const InputFile& obj) : files_(files), obj_(obj) {}
     bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
                     std::map<std::string, int>* names, std::string* warn, std::string* err) override {
+        if (name.empty()) return false;  // "mtllib " with nothing after it: no file, as before
         const InputFile* mtl = files_.open_reference_if_present(obj_, name, "mtllib", kMaxMtlBytes);
         if (!mtl) return false;
         if (!parsed_.insert(mtl->id).second) return true;  // its materials are there already
@@ -221,7 +222,7 @@ uint32_t ObjBuilder::emit(Bucket& b, const tinyobj::index_t& idx, uint64_t key, 
 
 void ObjBuilder::add_shape(const tinyobj::shape_t& shape, std::vector<Bucket>& out) {
     const tinyobj::mesh_t& m = shape.mesh;
-    const std::string ctx = "object '" + shape.name + "'";
+    const std::string ctx = "object '" + quote_input(shape.name) + "'";
     std::size_t total = 0;
     for (const unsigned char n : m.num_face_vertices) total += n;
     if (total != m.indices.size() || m.material_ids.size() != m.num_face_vertices.size() ||
@@ -341,7 +342,7 @@ void import_obj(InputFiles& files, const InputFile& obj, Scene& out, const glm::
     for (Bucket& b : buckets) {
         for (std::size_t v = 0; v < b.mesh.positions.size(); ++v)
             if (b.smooth_key[v] >= 0) b.mesh.normals[v] = smooth[static_cast<std::size_t>(b.smooth_key[v])];
-        validate_mesh(b.mesh, file + ": object '" + b.mesh.name + "'");
+        validate_mesh(b.mesh, file + ": object '" + quote_input(b.mesh.name) + "'");
         drop_degenerate(b.mesh.indices, b.mesh.positions);
         if (b.mesh.indices.empty()) continue;
         Draw d;
@@ -354,7 +355,7 @@ void import_obj(InputFiles& files, const InputFile& obj, Scene& out, const glm::
             const bool textured_only = mat.diffuse[0] == 0 && mat.diffuse[1] == 0 && mat.diffuse[2] == 0 &&
                                        !mat.diffuse_texname.empty();
             for (int c = 0; c < 3 && !textured_only; ++c) {
-                if (!std::isfinite(mat.diffuse[c])) throw InputError(file + ": material '" + mat.name + "': Kd is not finite");
+                if (!std::isfinite(mat.diffuse[c])) throw InputError(file + ": material '" + quote_input(mat.name) + "': Kd is not finite");
                 d.color[c] = std::clamp(static_cast<double>(mat.diffuse[c]), 0.0, 1.0);
             }
         }
