@@ -25,10 +25,19 @@ std::string one_line(std::string s, const char* fallback) {
     return out.empty() ? fallback : out;
 }
 
-void import_model(InputFiles& files, const InputFile& file, const std::filesystem::path& path, ModelStack& stack,
-                  Scene& scene, std::optional<glm::dvec3> color, const ImportOptions& options) {
+std::string model_extension(const std::filesystem::path& path) {
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
+}
+
+std::uint64_t max_model_bytes(const std::filesystem::path& path) {
+    return model_extension(path) == ".obj" ? kMaxObjBytes : kMaxGltfBytes;
+}
+
+void import_model(InputFiles& files, const InputFile& file, const std::filesystem::path& path, ModelStack& stack,
+                  Scene& scene, std::optional<glm::dvec3> color, const ImportOptions& options) {
+    const std::string ext = model_extension(path);
 
     // Import into a scratch scene so that a throw leaves `scene` untouched; the importers keep
     // the stack balanced themselves (RAII frames), checked once more here.
@@ -66,9 +75,7 @@ namespace lambert {
 void import_model(const std::filesystem::path& path, ModelStack& stack, Scene& scene,
                   std::optional<glm::dvec3> color, const ImportOptions& options) {
     InputFiles files;
-    std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    const InputFile& file = files.open(path, ext == ".obj" ? kMaxObjBytes : kMaxGltfBytes);
+    const InputFile& file = files.open(path, max_model_bytes(path));
     import_model(files, file, path, stack, scene, color, options);
 }
 

@@ -52,6 +52,11 @@ void import_model(InputFiles& files, const InputFile& file, const std::filesyste
 void import_model(const std::filesystem::path& path, ModelStack& stack, Scene& scene,
                   std::optional<glm::dvec3> color, const ImportOptions& options);
 
+// The extension of `path`, lower-cased (".gltf", ".obj", ...): how formats are told apart.
+std::string model_extension(const std::filesystem::path& path);
+// The largest file the format of `path` may have (kMaxObjBytes for .obj, else kMaxGltfBytes).
+std::uint64_t max_model_bytes(const std::filesystem::path& path);
+
 // The largest model file of each format (the whole input has InputLimits::max_bytes besides).
 inline constexpr std::uint64_t kMaxGltfBytes = std::uint64_t{1} << 31;  // tinygltf takes 32-bit sizes
 inline constexpr std::uint64_t kMaxObjBytes = std::uint64_t{1} << 30;

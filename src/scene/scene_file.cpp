@@ -1,6 +1,5 @@
 #include "scene/scene_file.hpp"
 
-#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -321,11 +320,8 @@ void Loader::instance_file(const JsonReader& mesh, std::optional<glm::dvec3> col
     ImportOptions import = options_.import;
     import.max_draws = options_.limits.max_draws;
     if (mesh.has("flat_normals")) import.obj_flat_normals = mesh.at("flat_normals").boolean();
-    std::string ext = std::filesystem::path(rel).extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     // Beneath the scene file's folder (input_files.hpp); opened and read once per distinct file.
-    const InputFile& model_file =
-        files_.open_reference(*scene_file_, rel, name.path(), ext == ".obj" ? kMaxObjBytes : kMaxGltfBytes);
+    const InputFile& model_file = files_.open_reference(*scene_file_, rel, name.path(), max_model_bytes(rel));
 
     auto it = file_cache_.find({model_file.id, import.obj_flat_normals});
     if (it == file_cache_.end()) {

@@ -1,7 +1,5 @@
 #include "scene/scene_source.hpp"
 
-#include <algorithm>
-#include <cctype>
 #include <filesystem>
 
 #include "math/model_stack.hpp"
@@ -13,12 +11,6 @@
 namespace lambert {
 namespace {
 
-std::string lower_extension(const std::filesystem::path& p) {
-    std::string e = p.extension().string();
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return e;
-}
-
 Scene model_scene(const std::filesystem::path& path, const SceneFileOptions& options) {
     Scene scene;
     scene.name = path.filename().string();
@@ -27,8 +19,7 @@ Scene model_scene(const std::filesystem::path& path, const SceneFileOptions& opt
     InputFiles files(options.limits.files);
     ImportOptions import = options.import;
     import.max_draws = options.limits.max_draws;
-    const std::string ext = lower_extension(path);
-    const InputFile& file = files.open(path, ext == ".obj" ? kMaxObjBytes : kMaxGltfBytes);
+    const InputFile& file = files.open(path, max_model_bytes(path));
     import_model(files, file, path, stack, scene, std::nullopt, import);
     scene.lighting.ambient = glm::dvec3(0.15);
     if (scene.lighting.lights.empty())
@@ -48,7 +39,7 @@ Scene load_source(const std::string& spec, const SceneFileOptions& options) {
         return s;
     }
     const std::filesystem::path path(spec);
-    const std::string ext = lower_extension(path);
+    const std::string ext = model_extension(path);
     if (ext == ".json") return load_scene_file(path, options);
     if (ext == ".gltf" || ext == ".glb" || ext == ".obj") return model_scene(path, options);
     throw InputError(quote_input(spec) + ": not a built-in scene (default, clear), a scene file (.json) or a model (.gltf, .glb, .obj)");
