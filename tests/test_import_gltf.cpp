@@ -229,13 +229,29 @@ TEST(Import, DeepHierarchyIsLimited) {
         for (int i = 0; i < n; ++i) s += (i ? "," : "") + (i + 1 < n ? R"({"children":[)" + std::to_string(i + 1) + "]}" : std::string(R"({"mesh":0})"));
         return s + "]";
     };
-    EXPECT_EQ(triangles(load(dir.write("ok.gltf", tiny_gltf(chain(900))))), 1u);
+    // Depth counts edges from the root: 1,001 nodes in a chain are depth 1,000, the most allowed.
+    EXPECT_EQ(triangles(load(dir.write("ok.gltf", tiny_gltf(chain(1001))))), 1u);
+    EXPECT_THROW(load(dir.write("one-more.gltf", tiny_gltf(chain(1002)))), InputError);
     try {
-        load(dir.write("deep.gltf", tiny_gltf(chain(5000))));
+        load(dir.write("deep.gltf", tiny_gltf(chain(100000))));
         ADD_FAILURE() << "no InputError";
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("deeper than"), std::string::npos) << e.what();
     }
+}
+
+// Draws come out in pre-order, children in the order listed, each with its ancestors' transforms.
+TEST(Import, DrawsFollowTheHierarchyInPreOrder) {
+    TempDir dir;
+    const std::string nodes = R"([{"children":[2,1],"mesh":0,"translation":[1,0,0]},)"
+                              R"({"mesh":0,"translation":[0,10,0]},)"
+                              R"({"children":[3],"mesh":0,"translation":[0,100,0]},)"
+                              R"({"mesh":0,"translation":[0,0,1000]}])";
+    const Scene s = load(dir.write("order.gltf", tiny_gltf(nodes)));
+    ASSERT_EQ(s.draws.size(), 4u);
+    const double expected[4][3] = {{1, 0, 0}, {1, 100, 0}, {1, 100, 1000}, {1, 10, 0}};
+    for (int i = 0; i < 4; ++i)
+        for (int k = 0; k < 3; ++k) EXPECT_EQ(s.draws[static_cast<std::size_t>(i)].model[3][k], expected[i][k]) << "draw " << i;
 }
 
 TEST(Import, GeometryChangingRequiredExtensionIsRefused) {

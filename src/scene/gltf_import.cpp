@@ -132,7 +132,8 @@ private:
     void check_graph(std::vector<int>& roots);
     void apply_transform(const tinygltf::Node& node, int index);
     void add_light(const tinygltf::Node& node, int index);
-    void visit(int node, int depth);
+    void visit_node(int node);    // transform, light and draws of one node, onto the current stack top
+    void visit_tree(int root);    // depth-first, children in order, without recursion
 
     const std::string& file_;
     const tinygltf::Model& m_;
@@ -148,13 +149,17 @@ private:
     std::map<int, std::vector<double>> decoded_;  // accessor index -> values
 };
 
-// Push on construction, pop on destruction: keeps the ModelStack balanced through throws.
-class StackFrame {
+// Pops, on destruction, every push counted in `pushes` that the walk has not popped yet: keeps
+// the ModelStack balanced through throws.
+class PushGuard {
 public:
-    explicit StackFrame(ModelStack& s) : s_(s) { s_.push(); }
-    ~StackFrame() { s_.pop(); }
-    StackFrame(const StackFrame&) = delete;
-    StackFrame& operator=(const StackFrame&) = delete;
+    explicit PushGuard(ModelStack& s) : s_(s) {}
+    ~PushGuard() {
+        for (; pushes > 0; --pushes) s_.pop();
+    }
+    PushGuard(const PushGuard&) = delete;
+    PushGuard& operator=(const PushGuard&) = delete;
+    std::size_t pushes = 0;
 
 private:
     ModelStack& s_;
@@ -472,10 +477,8 @@ void GltfReader::add_light(const tinygltf::Node& node, int index) {
     out_.lighting.lights.push_back(light);
 }
 
-void GltfReader::visit(int index, int depth) {
-    if (depth > kMaxNodeDepth) fail("node hierarchy is deeper than " + std::to_string(kMaxNodeDepth) + " levels");
+void GltfReader::visit_node(int index) {
     const tinygltf::Node& node = m_.nodes[static_cast<std::size_t>(index)];
-    StackFrame frame(stack_);
     apply_transform(node, index);
     add_light(node, index);
     if (node.mesh >= 0) {
@@ -495,7 +498,34 @@ void GltfReader::visit(int index, int depth) {
             out_.draws.push_back(d);
         }
     }
-    for (const int c : node.children) visit(c, depth + 1);
+}
+
+// The walk keeps its own stack (a hierarchy 1,000 deep would otherwise be 1,000 native frames,
+// too many under a sanitizer's large frames). Entering a node pushes the ModelStack; the matching
+// leave step pops it. Draws come out in the order of a recursive pre-order walk.
+void GltfReader::visit_tree(int root) {
+    struct Step {
+        int node;   // -1: leave the node entered last
+        int depth;
+    };
+    PushGuard guard(stack_);
+    std::vector<Step> todo{{root, 0}};
+    while (!todo.empty()) {
+        const Step step = todo.back();
+        todo.pop_back();
+        if (step.node < 0) {
+            stack_.pop();
+            --guard.pushes;
+            continue;
+        }
+        if (step.depth > kMaxNodeDepth) fail("node hierarchy is deeper than " + std::to_string(kMaxNodeDepth) + " levels");
+        stack_.push();
+        ++guard.pushes;
+        visit_node(step.node);
+        todo.push_back({-1, step.depth});
+        const std::vector<int>& children = m_.nodes[static_cast<std::size_t>(step.node)].children;
+        for (auto c = children.rbegin(); c != children.rend(); ++c) todo.push_back({*c, step.depth + 1});
+    }
 }
 
 // Required extensions that the import handles or that only concern what it ignores (textures,
@@ -520,7 +550,7 @@ void GltfReader::run() {
                      " is not supported: lambert draws triangles only");
     std::vector<int> roots;
     check_graph(roots);
-    for (const int r : roots) visit(r, 0);
+    for (const int r : roots) visit_tree(r);
     if (out_.draws.empty()) fail("nothing to draw: the scene has no node with a triangle mesh");
 }
 
