@@ -146,9 +146,9 @@ Scene sphere_scene(Mesh mesh, const glm::dmat4& model, glm::dvec3 eye, glm::dvec
     Scene s;
     s.name = "double-sided";
     s.meshes.push_back(std::move(mesh));
-    s.draws.push_back(Draw{0, model, {0.9, 0.6, 0.3}, true});
+    s.draws.push_back(Draw{0, model, Material::colored({0.9, 0.6, 0.3}), true});
     s.lighting.ambient = glm::dvec3(0.15);
-    s.lighting.lights.push_back({glm::dvec3(-0.5, 0.6, 0.6), glm::dvec3(0.85)});
+    s.lighting.lights.push_back(Light::directional(glm::dvec3(-0.5, 0.6, 0.6), glm::dvec3(0.85)));
     s.background = {0.0, 0.0, 0.0};
     s.camera.eye = eye;
     s.camera.target = target;

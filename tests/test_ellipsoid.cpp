@@ -33,9 +33,9 @@ Scene ellipsoid_scene() {
     stack.rotate(0.5, {0.3, 1.0, 0.2});
     stack.scale({1.6, 0.6, 1.0});
     stack.rotate(-0.7, {1.0, 0.0, 0.4});
-    s.draws.push_back({0, stack.top(), {0.9, 0.7, 0.5}, false});
+    s.draws.push_back({0, stack.top(), Material::colored({0.9, 0.7, 0.5}), false});
     s.lighting.ambient = {0.1, 0.1, 0.1};
-    s.lighting.lights.push_back({glm::dvec3(0.6, 0.7, 0.4), {0.9, 0.9, 0.9}});
+    s.lighting.lights.push_back(Light::directional(glm::dvec3(0.6, 0.7, 0.4), {0.9, 0.9, 0.9}));
     s.camera.eye = {0.0, 0.4, 4.5};
     s.camera.target = {0.0, 0.0, 0.0};
     s.background = {0.0, 0.0, 0.0};
@@ -64,7 +64,7 @@ Errors compare_with_raycast(const RgbaImage& img, const Scene& s) {
             for (int dy = -2; dy <= 2 && inside; ++dy)
                 for (int dx = -2; dx <= 2; ++dx) inside = inside && hits[(y + dy) * kSize.width + (x + dx)].has_value();
             if (!inside) continue;
-            const glm::dvec3 v = shade(d.color, s.lighting.ambient, s.lighting.lights, hits[y * kSize.width + x]->normal);
+            const glm::dvec3 v = shade(d.material.diffuse, s.lighting.ambient, s.lighting.lights, hits[y * kSize.width + x]->normal);
             const uint8_t* p = img.pixel(x, y);
             for (int ch = 0; ch < 3; ++ch) {
                 const int err = std::abs(int(p[ch]) - int(to_unorm8(v[ch])));

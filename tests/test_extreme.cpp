@@ -31,14 +31,14 @@ Scene placed_scene(glm::dvec3 offset, double scale) {
     st.push();
     st.rotate(0.4, {0.2, 1.0, 0.1});
     st.scale({1.5, 0.8, 1.0});
-    s.draws.push_back({0, st.top(), {0.8, 0.5, 0.3}, false});
+    s.draws.push_back({0, st.top(), Material::colored({0.8, 0.5, 0.3}), false});
     st.pop();
     st.translate({2.2, -0.5, -1.0});
     st.rotate(0.7, {1.0, 0.3, 0.0});
     st.scale(glm::dvec3(0.6));
-    s.draws.push_back({1, st.top(), {0.3, 0.6, 0.8}, false});
+    s.draws.push_back({1, st.top(), Material::colored({0.3, 0.6, 0.8}), false});
     s.lighting.ambient = glm::dvec3(0.2);
-    s.lighting.lights.push_back({{0.5, 0.7, 0.5}, {0.8, 0.8, 0.8}});
+    s.lighting.lights.push_back(Light::directional({0.5, 0.7, 0.5}, {0.8, 0.8, 0.8}));
     s.camera.eye = offset + scale * glm::dvec3(1.0, 1.5, 10.0);
     s.camera.target = offset + scale * glm::dvec3(0.5, 0.0, 0.0);
     s.camera.fov_y_degrees = 30.0;
@@ -137,9 +137,9 @@ TEST_F(GpuTest, ZeroNaNAndInfiniteNormalsNeverGiveNaNPixels) {
         }
     }
     s.meshes.push_back(m);
-    s.draws.push_back({0, glm::scale(glm::dmat4(1.0), glm::dvec3(1.0, 0.6, 1.3)), {0.9, 0.8, 0.7}, true});
+    s.draws.push_back({0, glm::scale(glm::dmat4(1.0), glm::dvec3(1.0, 0.6, 1.3)), Material::colored({0.9, 0.8, 0.7}), true});
     s.lighting.ambient = glm::dvec3(0.25);
-    s.lighting.lights.push_back({{0.3, 0.6, 0.8}, {0.7, 0.7, 0.7}});
+    s.lighting.lights.push_back(Light::directional({0.3, 0.6, 0.8}, {0.7, 0.7, 0.7}));
     s.camera.eye = {0.0, 0.0, 5.0};
     s.background = {0.0, 0.0, 1.0};  // blue: a covered pixel always has red > 0
     for (Variant v : {Variant::Full, Variant::Rigid}) {
@@ -163,9 +163,9 @@ TEST_F(GpuTest, FlattenedObjectIsLitAsItsPlane) {
     // normal (world y), so it is lit exactly like a flat quad facing up.
     Scene s;
     s.meshes.push_back(make_sphere(64, 32));
-    s.draws.push_back({0, glm::scale(glm::dmat4(1.0), glm::dvec3(1.0, 0.0, 1.0)), {0.8, 0.8, 0.8}, true});
+    s.draws.push_back({0, glm::scale(glm::dmat4(1.0), glm::dvec3(1.0, 0.0, 1.0)), Material::colored({0.8, 0.8, 0.8}), true});
     s.lighting.ambient = glm::dvec3(0.1);
-    s.lighting.lights.push_back({{0.0, 1.0, 0.0}, {0.6, 0.6, 0.6}});
+    s.lighting.lights.push_back(Light::directional({0.0, 1.0, 0.0}, {0.6, 0.6, 0.6}));
     s.camera.eye = {0.0, 4.0, 0.5};
     s.background = {0.0, 0.0, 0.0};
     const RgbaImage img = render(s, kSize);

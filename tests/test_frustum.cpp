@@ -82,12 +82,12 @@ Scene culling_scene() {
     s.name = "culling";
     s.camera = test_camera();
     s.lighting.ambient = glm::dvec3(0.2);
-    s.lighting.lights.push_back({glm::dvec3(0.3, 0.5, 1.0), glm::dvec3(0.8)});
+    s.lighting.lights.push_back(Light::directional(glm::dvec3(0.3, 0.5, 1.0), glm::dvec3(0.8)));
     s.meshes.push_back(make_sphere(32, 16));
     s.meshes.push_back(make_cube());
     const double edge = kRightSlope * 11.0 + 1.0;
     auto add = [&](uint32_t mesh, const glm::dmat4& m, glm::dvec3 color, bool two_sided = false) {
-        s.draws.push_back(Draw{mesh, m, color, two_sided});
+        s.draws.push_back(Draw{mesh, m, Material::colored(color), two_sided});
     };
     add(0, at({0, 0, -10}), {0.9, 0.2, 0.2});                          // fully visible
     add(0, at({kRightSlope * 10.0, 0, -10}), {0.2, 0.9, 0.2});         // straddles the right edge

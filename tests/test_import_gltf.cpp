@@ -188,13 +188,13 @@ TEST(Import, PointAndLineModesAreRefused) {
 
 TEST(Import, MaterialColourDoubleSidedAndOverride) {
     const Scene box = load(model_path("box/Box.gltf"));
-    EXPECT_NEAR(box.draws[0].color.r, 0.8, 1e-6);
-    EXPECT_EQ(box.draws[0].color.g, 0.0);
+    EXPECT_NEAR(box.draws[0].material.diffuse.r, 0.8, 1e-6);
+    EXPECT_EQ(box.draws[0].material.diffuse.g, 0.0);
     EXPECT_FALSE(box.draws[0].double_sided);
     EXPECT_TRUE(load(model_path("two-sided-plane/TwoSidedPlane.gltf")).draws[0].double_sided);
     const glm::dvec3 teal(0.1, 0.6, 0.5);
     for (const char* rel : {"box/Box.gltf", "obj-edge/cube.obj"})
-        for (const Draw& d : load(model_path(rel), teal).draws) EXPECT_EQ(d.color, teal);
+        for (const Draw& d : load(model_path(rel), teal).draws) EXPECT_EQ(d.material, Material::colored(teal));
 }
 
 // A one-triangle glTF with its buffer in a data URI; `nodes` and `extra` are spliced in.

@@ -140,12 +140,12 @@ TEST(Import, ObjSmoothingGroups) {
 TEST(Import, ObjMaterialsGiveKdPerDraw) {
     const Scene s = load(model_path("obj-edge/cube.obj"));
     std::set<std::array<double, 3>> colours;
-    for (const Draw& d : s.draws) colours.insert({d.color.r, d.color.g, d.color.b});
+    for (const Draw& d : s.draws) colours.insert({d.material.diffuse.r, d.material.diffuse.g, d.material.diffuse.b});
     EXPECT_EQ(colours, (std::set<std::array<double, 3>>{{1, 1, 1}, {1, 0, 0}, {0, 1, 0}}));
     // A missing .mtl is not an error: the default colour.
     const Scene m = load(bad_dir() / "obj/tinyobj_missing_material_file.obj");
     for (const Draw& d : m.draws) {
-        EXPECT_EQ(d.color, Draw{}.color);
+        EXPECT_EQ(d.material, Draw{}.material);
     }
 }
 

@@ -27,7 +27,7 @@ Scene quad_scene(const Lighting& lighting, double yaw = 0.0, glm::dvec3 color = 
     ModelStack stack;
     stack.rotate(yaw, {0.0, 1.0, 0.0});
     stack.scale({1.2, 0.9, 1.0});
-    s.draws.push_back({0, stack.top(), color, false});
+    s.draws.push_back({0, stack.top(), Material::colored(color), false});
     s.lighting = lighting;
     s.camera.eye = {0.0, 0.0, 3.0};
     s.camera.target = {0.0, 0.0, 0.0};
@@ -57,7 +57,7 @@ Comparison compare_with_formula(const RgbaImage& img, const Scene& s) {
             const uint8_t* p = img.pixel(x, y);
             if (hits == 25) {
                 const auto hit = intersect_quad(pixel_ray(s.camera, kSize, x + 0.5, y + 0.5), d.model);
-                const glm::dvec3 v = shade(d.color, s.lighting.ambient, s.lighting.lights, hit->normal);
+                const glm::dvec3 v = shade(d.material.diffuse, s.lighting.ambient, s.lighting.lights, hit->normal);
                 for (int ch = 0; ch < 3; ++ch) c.max_error = std::max(c.max_error, std::abs(int(p[ch]) - int(to_unorm8(v[ch]))));
                 ++c.interior;
             } else if (hits == 0) {
@@ -72,7 +72,7 @@ Lighting light_at(double degrees_from_normal, glm::dvec3 ambient, glm::dvec3 dif
     const double a = degrees_from_normal * std::numbers::pi / 180.0;
     Lighting l;
     l.ambient = ambient;
-    l.lights.push_back({glm::dvec3(std::sin(a), 0.0, std::cos(a)), diffuse});
+    l.lights.push_back(Light::directional(glm::dvec3(std::sin(a), 0.0, std::cos(a)), diffuse));
     return l;
 }
 

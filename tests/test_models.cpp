@@ -37,12 +37,12 @@ TEST_P(Models, RendersLitWithNoPixelBelowTheAmbientFloor) {
     // Darkest colour any surface may have: the smallest colour component times ambient.
     double floor = 1.0;
     for (const Draw& d : scene.draws)
-        for (int c = 0; c < 3; ++c) floor = std::min(floor, d.color[c] * scene.lighting.ambient[c]);
+        for (int c = 0; c < 3; ++c) floor = std::min(floor, d.material.diffuse[c] * scene.lighting.ambient[c]);
     const uint8_t bg[3] = {to_unorm8(scene.background.r), to_unorm8(scene.background.g), to_unorm8(scene.background.b)};
     // Brightest value ambient light alone could give.
     double ambient_top = 0.0;
     for (const Draw& d : scene.draws)
-        for (int c = 0; c < 3; ++c) ambient_top = std::max(ambient_top, d.color[c] * scene.lighting.ambient[c]);
+        for (int c = 0; c < 3; ++c) ambient_top = std::max(ambient_top, d.material.diffuse[c] * scene.lighting.ambient[c]);
     int covered = 0, below_floor = 0, brightest = 0;
     for (uint32_t y = 0; y < kSize.height; ++y)
         for (uint32_t x = 0; x < kSize.width; ++x) {

@@ -33,7 +33,7 @@ TEST(SceneFile, LectureSceneEqualsTheBuiltInSceneBuiltInCode) {
     ASSERT_EQ(file.draws.size(), code.draws.size());
     for (std::size_t i = 0; i < code.draws.size(); ++i) {
         EXPECT_LE(max_abs_diff(file.draws[i].model, code.draws[i].model), 1e-15) << "draw " << i;
-        EXPECT_EQ(file.draws[i].color, code.draws[i].color) << "draw " << i;
+        EXPECT_EQ(file.draws[i].material, code.draws[i].material) << "draw " << i;
         EXPECT_EQ(file.meshes[file.draws[i].mesh].indices, code.meshes[code.draws[i].mesh].indices) << "draw " << i;
     }
     EXPECT_EQ(file.meshes.size(), 2u) << "the same procedural mesh is shared, not duplicated";

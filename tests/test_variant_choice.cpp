@@ -12,8 +12,8 @@ namespace {
 Scene scene_with(std::initializer_list<glm::dmat4> models, bool lit = true, glm::dvec3 diffuse = glm::dvec3(1.0)) {
     Scene s;
     s.meshes.push_back({});
-    for (const glm::dmat4& m : models) s.draws.push_back({0, m, {0.5, 0.5, 0.5}, false});
-    if (lit) s.lighting.lights.push_back({{0, 1, 0}, diffuse});
+    for (const glm::dmat4& m : models) s.draws.push_back({0, m, Material::colored({0.5, 0.5, 0.5}), false});
+    if (lit) s.lighting.lights.push_back(Light::directional({0, 1, 0}, diffuse));
     return s;
 }
 

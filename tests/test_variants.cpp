@@ -29,14 +29,14 @@ Scene similarity_scene(bool lit) {
     st.translate({-1.2, 0.2, 0.0});
     st.rotate(0.7, {1.0, 1.0, 0.0});
     st.scale(glm::dvec3(0.8));
-    s.draws.push_back({1, st.top(), {0.8, 0.3, 0.2}, false});
+    s.draws.push_back({1, st.top(), Material::colored({0.8, 0.3, 0.2}), false});
     st.pop();
     st.push();
     st.translate({1.0, -0.1, 0.3});
     st.scale({-0.9, 0.9, 0.9});  // mirrored, still a similarity
-    s.draws.push_back({0, st.top(), {0.2, 0.5, 0.9}, false});
+    s.draws.push_back({0, st.top(), Material::colored({0.2, 0.5, 0.9}), false});
     st.pop();
-    if (lit) s.lighting.lights.push_back({{-0.3, 0.8, 0.5}, {0.9, 0.9, 0.9}});
+    if (lit) s.lighting.lights.push_back(Light::directional({-0.3, 0.8, 0.5}, {0.9, 0.9, 0.9}));
     s.lighting.ambient = glm::dvec3(0.15);
     s.camera.eye = {0.0, 0.5, 5.0};
     return s;

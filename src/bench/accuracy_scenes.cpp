@@ -13,9 +13,9 @@ namespace {
 Lighting three_lights() {
     Lighting l;
     l.ambient = {0.1, 0.1, 0.1};
-    l.lights.push_back({glm::dvec3(0.6, 0.7, 0.4), {0.55, 0.5, 0.45}});
-    l.lights.push_back({glm::dvec3(-0.8, 0.2, 0.5), {0.2, 0.25, 0.35}});
-    l.lights.push_back({glm::dvec3(0.1, -0.6, 0.8), {0.15, 0.12, 0.1}});
+    l.lights.push_back(Light::directional(glm::dvec3(0.6, 0.7, 0.4), {0.55, 0.5, 0.45}));
+    l.lights.push_back(Light::directional(glm::dvec3(-0.8, 0.2, 0.5), {0.2, 0.25, 0.35}));
+    l.lights.push_back(Light::directional(glm::dvec3(0.1, -0.6, 0.8), {0.15, 0.12, 0.1}));
     return l;
 }
 
@@ -83,7 +83,7 @@ Scene tessellate(const BenchScene& scene, uint32_t segments) {
     s.meshes.push_back(make_sphere(segments, segments / 2));
     s.meshes.push_back(make_cube());
     for (const BenchObject& o : scene.objects)
-        s.draws.push_back({o.shape == Shape::Ellipsoid ? 0u : 1u, o.model, o.color, false});
+        s.draws.push_back({o.shape == Shape::Ellipsoid ? 0u : 1u, o.model, Material::colored(o.color), false});
     s.lighting = scene.lighting;
     s.camera = scene.camera;
     s.background = scene.background;

@@ -10,7 +10,7 @@ namespace {
 Lighting standard_lighting() {
     Lighting l;
     l.ambient = glm::dvec3(0.15);
-    l.lights.push_back({glm::dvec3(-0.4, 0.6, 0.7), glm::dvec3(0.85)});
+    l.lights.push_back(Light::directional(glm::dvec3(-0.4, 0.6, 0.7), glm::dvec3(0.85)));
     return l;
 }
 
@@ -36,7 +36,7 @@ Scene sphere_scene(uint32_t triangles) {
     s.name = "sphere";
     const uint32_t r = rings_for(triangles);
     s.meshes.push_back(make_sphere(2 * r, r));
-    s.draws.push_back(Draw{0, glm::dmat4(1.0), glm::dvec3(0.8, 0.7, 0.6), false});
+    s.draws.push_back(Draw{0, glm::dmat4(1.0), Material::colored(glm::dvec3(0.8, 0.7, 0.6)), false});
     s.camera.eye = glm::dvec3(0.0, 0.0, 3.0);
     s.camera.z_near = 0.5;
     s.camera.z_far = 10.0;
@@ -51,7 +51,7 @@ Scene sphere_grid_scene(uint32_t side, uint32_t triangles_each) {
     for (uint32_t i = 0; i < side; ++i)
         for (uint32_t j = 0; j < side; ++j) {
             const glm::dmat4 m = glm::translate(glm::dmat4(1.0), glm::dvec3(3.0 * i, 0.0, -3.0 * j));
-            s.draws.push_back(Draw{0, m, glm::dvec3(0.8, 0.7, 0.6), false});
+            s.draws.push_back(Draw{0, m, Material::colored(glm::dvec3(0.8, 0.7, 0.6)), false});
         }
     // At the grid's corner looking down its first column and turned away from the rest: the
     // first column is visible (its far end partly), the others are outside or behind the eye.

@@ -7,7 +7,7 @@ namespace lambert {
 DrawConstants make_draw_constants(const PreparedDraw& draw, const Camera& camera, Variant variant) {
     DrawConstants c{};
     c.model = glm::mat4(camera_relative(camera, draw.draw.model));
-    c.color = glm::vec4(glm::vec3(draw.draw.color), 1.0f);
+    c.color = glm::vec4(glm::vec3(draw.draw.material.diffuse), 1.0f);
     if (info(variant).normal_source == NormalMatrixSource::FloatInverseTranspose) {
         // Method (b): the float 3x3 the GPU receives, inverted and transposed in float.
         const glm::mat3 n = glm::inverseTranspose(glm::mat3(c.model));

@@ -15,7 +15,7 @@ Scene make_default_scene() {
     const uint32_t cube = 0, sphere = 1;
 
     ModelStack stack;
-    auto draw = [&](uint32_t mesh, glm::dvec3 color) { scene.draws.push_back({mesh, stack.top(), color, false}); };
+    auto draw = [&](uint32_t mesh, glm::dvec3 color) { scene.draws.push_back({mesh, stack.top(), Material::colored(color), false}); };
 
     stack.translate({0.0, -1.0, 0.0});  // the whole table group
     stack.push();                       // table top: a flattened cube
@@ -50,7 +50,7 @@ Scene make_default_scene() {
     stack.pop();
 
     scene.lighting.ambient = {0.15, 0.15, 0.15};
-    scene.lighting.lights.push_back({glm::dvec3(-0.5, 0.8, 0.6), glm::dvec3(0.85, 0.85, 0.85)});
+    scene.lighting.lights.push_back(Light::directional(glm::dvec3(-0.5, 0.8, 0.6), glm::dvec3(0.85, 0.85, 0.85)));
     scene.camera.eye = {0.0, 1.6, 5.5};
     scene.camera.target = {0.0, -0.3, 0.0};
     scene.camera.fov_y_degrees = 40.0;

@@ -4,7 +4,7 @@ namespace lambert {
 
 DrawList prepare_draws(const Scene& scene) {
     DrawList list;
-    for (const DirectionalLight& l : scene.lighting.lights)
+    for (const Light& l : scene.lighting.lights)
         if (l.diffuse.r > 0.0 || l.diffuse.g > 0.0 || l.diffuse.b > 0.0) list.features.diffuse = true;
     list.draws.reserve(scene.draws.size());
     for (const Draw& d : scene.draws) {

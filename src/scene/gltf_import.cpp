@@ -357,13 +357,15 @@ Draw GltfReader::primitive_draw(const tinygltf::Primitive& prim) const {
         const tinygltf::Material& mat = m_.materials[static_cast<std::size_t>(prim.material)];
         const std::vector<double>& f = mat.pbrMetallicRoughness.baseColorFactor;
         if (f.size() != 4) fail("material " + std::to_string(prim.material) + ": baseColorFactor must have 4 numbers");
+        glm::dvec3 base;
         for (int c = 0; c < 3; ++c) {
             if (!std::isfinite(f[static_cast<std::size_t>(c)])) fail("material " + std::to_string(prim.material) + ": baseColorFactor is not finite");
-            d.color[c] = std::clamp(f[static_cast<std::size_t>(c)], 0.0, 1.0);
+            base[c] = std::clamp(f[static_cast<std::size_t>(c)], 0.0, 1.0);
         }
+        d.material = Material::colored(base);
         d.double_sided = mat.doubleSided;
     }
-    if (color_) d.color = *color_;
+    if (color_) d.material = Material::colored(*color_);
     return d;
 }
 
@@ -470,9 +472,7 @@ void GltfReader::add_light(const tinygltf::Node& node, int index) {
     const glm::dvec3 dir(stack_.top() * glm::dvec4(0.0, 0.0, 1.0, 0.0));
     const double len = glm::length(dir);
     if (!(len > 1e-300) || !std::isfinite(len)) fail(ctx + ": the node transform gives it no direction");
-    DirectionalLight light;
-    light.direction = dir / len;
-    light.diffuse = rgb * l.intensity;
+    Light light = Light::directional(dir / len, rgb * l.intensity);
     if (!std::isfinite(light.diffuse.x + light.diffuse.y + light.diffuse.z)) fail(ctx + ": color * intensity is not finite");
     out_.lighting.lights.push_back(light);
 }

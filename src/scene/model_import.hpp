@@ -9,7 +9,7 @@
 //    point/spot lights are ignored without error. A glTF extensionsRequired entry that would
 //    change the geometry (Draco, meshopt, ...) is an InputError.
 //  - Colour: glTF baseColorFactor (rgb, clamped to [0, 1]) or OBJ Kd; a primitive or face
-//    without a material gets the default Draw{}.color. doubleSided only comes from glTF.
+//    without a material gets the default Draw{}.material. doubleSided only comes from glTF.
 //  - OBJ: a missing or unreadable .mtl is not an error; the affected faces get the default
 //    colour. There is no warning channel, so this is silent.
 //  - glTF node graphs must be trees: cycles, nodes with two parents and hierarchies deeper than

@@ -354,12 +354,14 @@ void import_obj(InputFiles& files, const InputFile& obj, Scene& out, const glm::
             // (which is ignored) most likely means "colour from the texture", so keep the default.
             const bool textured_only = mat.diffuse[0] == 0 && mat.diffuse[1] == 0 && mat.diffuse[2] == 0 &&
                                        !mat.diffuse_texname.empty();
+            glm::dvec3 kd = d.material.diffuse;
             for (int c = 0; c < 3 && !textured_only; ++c) {
                 if (!std::isfinite(mat.diffuse[c])) throw InputError(file + ": material '" + quote_input(mat.name) + "': Kd is not finite");
-                d.color[c] = std::clamp(static_cast<double>(mat.diffuse[c]), 0.0, 1.0);
+                kd[c] = std::clamp(static_cast<double>(mat.diffuse[c]), 0.0, 1.0);
             }
+            d.material = Material::colored(kd);
         }
-        if (color) d.color = *color;
+        if (color) d.material = Material::colored(*color);
         if (b.mesh.name.empty()) b.mesh.name = std::filesystem::path(file).stem().string();
         d.mesh = static_cast<uint32_t>(out.meshes.size());
         out.meshes.push_back(std::move(b.mesh));

@@ -11,7 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "math/camera.hpp"
-#include "math/reference.hpp"
+#include "math/lighting_model.hpp"
 
 namespace lambert {
 
@@ -26,13 +26,8 @@ struct Mesh {
 struct Draw {
     uint32_t mesh = 0;                 // index into Scene::meshes
     glm::dmat4 model{1.0};             // model -> world
-    glm::dvec3 color{0.8, 0.8, 0.8};   // the lecture's `color`, linear RGB in [0, 1]
+    Material material;                 // linear RGB; Material::colored(c) is the lecture's `color`
     bool double_sided = false;         // false: back faces are culled
-};
-
-struct Lighting {
-    glm::dvec3 ambient{0.2, 0.2, 0.2};   // the lecture's `ambient`
-    std::vector<DirectionalLight> lights;  // the lecture's `diffuse` and `light_dir`, up to 8
 };
 
 struct Scene {

@@ -150,7 +150,7 @@ void Loader::read_lights(const JsonReader& j) {
     for (std::size_t i = 0; i < j.array_size(); ++i) {
         const JsonReader l = j.element(i);
         l.allow_keys({"direction", "diffuse"});
-        DirectionalLight light;
+        Light light;
         light.direction = l.at("direction").vec3();
         if (!(glm::length(light.direction) > 0.0)) l.at("direction").fail("must not be the zero vector");
         light.diffuse = l.has("diffuse") ? l.at("diffuse").vec3_in(0.0, 1e6) : glm::dvec3(1.0);
@@ -249,7 +249,7 @@ void Loader::draw_mesh(const JsonReader& mesh, const JsonReader& node, std::opti
     const uint32_t index = procedural(mesh, type);
     const std::size_t max_draws = options_.limits.max_draws;
     if (scene_.draws.size() + 1 > max_draws) mesh.fail("the scene has more than " + std::to_string(max_draws) + " draws");
-    scene_.draws.push_back({index, stack_.top(), color.value_or(glm::dvec3(kDefaultGrey)), double_sided});
+    scene_.draws.push_back({index, stack_.top(), Material::colored(color.value_or(glm::dvec3(kDefaultGrey))), double_sided});
 }
 
 uint32_t Loader::procedural(const JsonReader& mesh, const std::string& type) {
@@ -342,13 +342,13 @@ void Loader::instance_file(const JsonReader& mesh, std::optional<glm::dvec3> col
         Draw copy = d;
         copy.mesh += *model.base;
         copy.model = stack_.top() * d.model;
-        if (color) copy.color = *color;
+        if (color) copy.material = Material::colored(*color);
         scene_.draws.push_back(copy);
     }
     const glm::dmat3 a(stack_.top());
-    for (const DirectionalLight& l : model.fragment.lighting.lights) {
+    for (const Light& l : model.fragment.lighting.lights) {
         const glm::dvec3 dir = a * l.direction;
-        if (glm::length(dir) > 0.0) scene_.lighting.lights.push_back({glm::normalize(dir), l.diffuse});
+        if (glm::length(dir) > 0.0) scene_.lighting.lights.push_back(Light::directional(glm::normalize(dir), l.diffuse));
     }
 }
 

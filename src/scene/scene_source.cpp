@@ -23,7 +23,7 @@ Scene model_scene(const std::filesystem::path& path, const SceneFileOptions& opt
     import_model(files, file, path, stack, scene, std::nullopt, import);
     scene.lighting.ambient = glm::dvec3(0.15);
     if (scene.lighting.lights.empty())
-        scene.lighting.lights.push_back({glm::dvec3(-0.4, 0.7, 0.6), glm::dvec3(0.85)});
+        scene.lighting.lights.push_back(Light::directional(glm::dvec3(-0.4, 0.7, 0.6), glm::dvec3(0.85)));
     scene.background = {0.05, 0.05, 0.08};
     const auto bounds = world_bounds(scene);
     if (!bounds) throw InputError(path.string() + ": nothing to draw");

@@ -46,7 +46,7 @@ struct LightControls {
         Lighting l = base;
         if (!ambient) l.ambient = glm::dvec3(0.0);
         const glm::dmat4 r = glm::rotate(glm::rotate(glm::dmat4(1.0), yaw, {0.0, 1.0, 0.0}), pitch, {1.0, 0.0, 0.0});
-        for (DirectionalLight& d : l.lights) {
+        for (Light& d : l.lights) {
             d.direction = glm::dvec3(r * glm::dvec4(d.direction, 0.0));
             if (!diffuse) d.diffuse = glm::dvec3(0.0);
         }
