@@ -41,20 +41,57 @@ include(cmake/Shaders.cmake)
 include(cmake/BuildInfo.cmake)
 
 # ---- shaders: compiled to SPIR-V at build time and embedded in the binary ----
+# The one table of shader modules. A module is lit.vert or lit.frag compiled with the defines
+# that change its interface (shaders/interface.glsl): the normal source and where the model is
+# evaluated (the presets below), whether the fragment stage receives the position (WORLD_POS)
+# and whether materials come from the Materials buffer (MATERIALS). Everything else a scene may
+# or may not use (each lighting term, each light kind) is a specialization constant of these
+# modules. The renderer, check-shaders and the tests find modules in this table by their
+# defines (src/render/shader_modules.cpp), never by a list of their own.
+set(vertex_presets   "ambient:LIGHTING=0" "rigid:LIGHTING=1" "full:LIGHTING=2" "shader_inverse:LIGHTING=3")
+set(fragment_presets "ambient:LIGHTING=0" "diffuse:LIGHTING=1")
+set(shader_modules "")
+foreach(stage vert frag)
+  if(stage STREQUAL "vert")
+    set(presets ${vertex_presets})
+  else()
+    set(presets ${fragment_presets})
+  endif()
+  foreach(preset IN LISTS presets)
+    string(REPLACE ":" ";" parts "${preset}")
+    list(GET parts 0 pname)
+    list(GET parts 1 pdefines)
+    foreach(pos 0 1)
+      foreach(mat 0 1)
+        set(name "${pname}_${stage}")
+        set(defs "${pdefines}")
+        if(pos)
+          string(APPEND name "_pos")
+          string(APPEND defs ",WORLD_POS=1")
+        endif()
+        if(mat)
+          string(APPEND name "_mat")
+          string(APPEND defs ",MATERIALS=1")
+        endif()
+        list(APPEND shader_modules ${name} ${stage} shaders/lit.${stage} ${defs})
+      endforeach()
+    endforeach()
+  endforeach()
+endforeach()
+# Per-vertex (Gouraud): the vertex stage shades, so there is no position to pass on.
+foreach(mat 0 1)
+  set(suffix "")
+  set(defs "LIGHTING=2,SHADING=1")
+  if(mat)
+    set(suffix "_mat")
+    string(APPEND defs ",MATERIALS=1")
+  endif()
+  list(APPEND shader_modules gouraud_vert${suffix} vert shaders/lit.vert ${defs})
+endforeach()
+list(APPEND shader_modules gouraud_frag frag shaders/lit.frag LIGHTING=2,SHADING=1)
 lambert_add_shader_library(lambert_shaders
   INCLUDES shaders/lighting.glsl shaders/interface.glsl
-  # Each variant: name, stage, source, comma-separated defines (see src/render/variant.hpp).
-  VARIANTS
-    ambient_vert  vert shaders/lit.vert LIGHTING=0
-    ambient_frag  frag shaders/lit.frag LIGHTING=0
-    rigid_vert    vert shaders/lit.vert LIGHTING=1
-    full_vert     vert shaders/lit.vert LIGHTING=2
-    diffuse_frag  frag shaders/lit.frag LIGHTING=1
-    # Comparison variants for `lambert bench accuracy`, used only when forced (variant.hpp).
-    shader_inverse_vert vert shaders/lit.vert LIGHTING=3
-    gouraud_vert  vert shaders/lit.vert LIGHTING=2,SHADING=1
-    gouraud_frag  frag shaders/lit.frag LIGHTING=2,SHADING=1
-)
+  VARIANTS ${shader_modules})
 
 # ---- core library: everything but main(), shared by the CLI and the tests ----
 add_library(lambert_core STATIC
@@ -88,6 +125,7 @@ add_library(lambert_core STATIC
   src/scene/scene_file.cpp
   src/scene/scene_source.cpp
   src/render/variant.cpp
+  src/render/shader_features.cpp
   src/render/gpu_mesh.cpp
   src/render/draw_constants.cpp
   src/render/renderer.cpp

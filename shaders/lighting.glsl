@@ -1,52 +1,200 @@
-// Shared GLSL: the frame uniforms and the lecture's lighting model.
+// Shared GLSL: the frame uniforms, the light and material buffers, and the classic lighting
+// model (docs/lighting.md). Every term is behind a specialization constant (interface.glsl):
+// a scene pays only for the terms and light kinds it uses.
 #ifndef LAMBERT_LIGHTING_GLSL
 #define LAMBERT_LIGHTING_GLSL
 
-// Where the formula is evaluated: per fragment unless the variant defines SHADING (interface.glsl).
 #ifndef SHADING
 #define SHADING LAMBERT_SHADING_FRAGMENT
 #endif
+#ifndef WORLD_POS
+#define WORLD_POS 0
+#endif
+#ifndef MATERIALS
+#define MATERIALS 0
+#endif
 
 layout(set = 0, binding = LAMBERT_FRAME_BINDING, std140) uniform Frame {
-    mat4 view_proj;                          // projection * view rotation (camera-relative)
-    vec4 ambient;                            // rgb
-    vec4 light_dir[LAMBERT_MAX_LIGHTS];      // xyz: unit vector towards the light, world space
-    vec4 light_diffuse[LAMBERT_MAX_LIGHTS];  // rgb
-    uint light_count;
+    mat4 view_proj;    // projection * view rotation (camera-relative)
+    vec4 ambient;      // rgb: the scene's ambient
+    vec4 viewer_axis;  // xyz: the camera's backward axis, world space (the infinite viewer's v)
 } frame;
 
+layout(set = 0, binding = LAMBERT_LIGHTS_BINDING, std430) readonly buffer Lights {
+    vec4 light[];
+} lights;
+
+#if MATERIALS == 1
+layout(set = 0, binding = LAMBERT_MATERIALS_BINDING, std430) readonly buffer Materials {
+    vec4 material[];
+} materials;
+#endif
+
+layout(constant_id = LAMBERT_SC_DIRECTIONAL) const uint N_DIRECTIONAL = 0u;
+layout(constant_id = LAMBERT_SC_POINT) const uint N_POINT = 0u;
+layout(constant_id = LAMBERT_SC_SPOT) const uint N_SPOT = 0u;
+layout(constant_id = LAMBERT_SC_AMBIENT) const bool TERM_AMBIENT = true;
+layout(constant_id = LAMBERT_SC_LIGHT_AMBIENT) const bool TERM_LIGHT_AMBIENT = false;
+layout(constant_id = LAMBERT_SC_DIFFUSE) const bool TERM_DIFFUSE = true;
+layout(constant_id = LAMBERT_SC_SPECULAR) const bool TERM_SPECULAR = false;
+layout(constant_id = LAMBERT_SC_EMISSION) const bool TERM_EMISSION = false;
+layout(constant_id = LAMBERT_SC_ATTENUATION) const bool ATTENUATION = false;
+layout(constant_id = LAMBERT_SC_RANGE) const bool RANGE = false;
+layout(constant_id = LAMBERT_SC_SMOOTH_CONE) const bool SMOOTH_CONE = false;
+layout(constant_id = LAMBERT_SC_PHONG) const bool PHONG = false;
+layout(constant_id = LAMBERT_SC_LOCAL_VIEWER) const bool LOCAL_VIEWER = true;
+layout(constant_id = LAMBERT_SC_DIR_STRIDE) const uint DIR_STRIDE = 2u;
+layout(constant_id = LAMBERT_SC_POINT_STRIDE) const uint POINT_STRIDE = 2u;
+layout(constant_id = LAMBERT_SC_SPOT_STRIDE) const uint SPOT_STRIDE = 4u;
+layout(constant_id = LAMBERT_SC_POINT_BASE) const uint POINT_BASE = 0u;
+layout(constant_id = LAMBERT_SC_SPOT_BASE) const uint SPOT_BASE = 0u;
+layout(constant_id = LAMBERT_SC_L_AMBIENT) const uint L_AMBIENT = 0u;
+layout(constant_id = LAMBERT_SC_L_DIFFUSE) const uint L_DIFFUSE = 1u;
+layout(constant_id = LAMBERT_SC_L_SPECULAR) const uint L_SPECULAR = 0u;
+layout(constant_id = LAMBERT_SC_L_ATTENUATION) const uint L_ATTENUATION = 0u;
+layout(constant_id = LAMBERT_SC_L_SPOT) const uint L_SPOT = 2u;
+layout(constant_id = LAMBERT_SC_MAT_STRIDE) const uint MAT_STRIDE = 1u;
+layout(constant_id = LAMBERT_SC_MAT_AMBIENT) const uint MAT_AMBIENT = 0u;
+layout(constant_id = LAMBERT_SC_MAT_DIFFUSE) const uint MAT_DIFFUSE = 0u;
+layout(constant_id = LAMBERT_SC_MAT_SPECULAR) const uint MAT_SPECULAR = 0u;
+layout(constant_id = LAMBERT_SC_MAT_EMISSION) const uint MAT_EMISSION = 0u;
+
 // Unit vector along v, or the zero vector when v has no usable direction (zero, denormal-small,
-// infinite or NaN length): a surface without a normal gets ambient light only, never NaN.
+// infinite or NaN length): a surface without a normal gets no diffuse or specular light, never NaN.
 vec3 safe_normalize(vec3 v) {
     float len2 = dot(v, v);
     if (!(len2 > 1e-30) || isinf(len2)) return vec3(0.0);
     return v * inversesqrt(len2);
 }
 
-// The scene's light count (== frame.light_count), a specialization constant set when the pipeline
-// is built: the loops below then have a constant trip count and are unrolled with constant array
-// indices. On lavapipe a loop bounded by the uniform costs ~3x the whole fragment shader.
-layout(constant_id = 0) const uint LAMBERT_LIGHT_COUNT = 1u;
-
-// color*ambient + sum of color*diffuse*max(dot(L, N), 0), with N unit (or zero) in world space.
-vec3 lambert_shade(vec3 color, vec3 n) {
-    vec3 result = color * frame.ambient.rgb;
-    for (uint i = 0u; i < LAMBERT_LIGHT_COUNT; ++i)
-        result += color * frame.light_diffuse[i].rgb * max(dot(frame.light_dir[i].xyz, n), 0.0);
-    return result;
+// x^e with GL's pow(0, 0) = 1 (GLSL's pow is undefined at x <= 0).
+float pow_gl(float x, float e) {
+    if (e == 0.0) return 1.0;
+    return x > 0.0 ? pow(x, e) : 0.0;
 }
 
-// Both sides in one pass, for per-vertex shading: front = lambert_shade(color, n) and
-// back = lambert_shade(color, -n), term by term the same arithmetic, sharing the dot products.
-void lambert_shade_both_sides(vec3 color, vec3 n, out vec3 front, out vec3 back) {
-    front = color * frame.ambient.rgb;
-    back = front;
-    for (uint i = 0u; i < LAMBERT_LIGHT_COUNT; ++i) {
-        float d = dot(frame.light_dir[i].xyz, n);
-        vec3 k = color * frame.light_diffuse[i].rgb;
-        front += k * max(d, 0.0);
-        back += k * max(-d, 0.0);
+struct SurfaceMaterial {
+    vec3 ambient;
+    vec3 diffuse;
+    vec3 specular;
+    float shininess;
+    vec3 emission;
+};
+
+// The lecture's single colour: ambient = diffuse = c.
+SurfaceMaterial colour_material(vec3 c) {
+    return SurfaceMaterial(c, c, vec3(0.0), 0.0, vec3(0.0));
+}
+
+#if MATERIALS == 1
+// Record `index` of the Materials buffer; only the fields a live term reads are fetched.
+SurfaceMaterial buffer_material(uint index) {
+    SurfaceMaterial m = SurfaceMaterial(vec3(0.0), vec3(0.0), vec3(0.0), 0.0, vec3(0.0));
+    uint base = index * MAT_STRIDE;
+    if (TERM_AMBIENT || TERM_LIGHT_AMBIENT) m.ambient = materials.material[base + MAT_AMBIENT].rgb;
+    if (TERM_DIFFUSE) m.diffuse = materials.material[base + MAT_DIFFUSE].rgb;
+    if (TERM_SPECULAR) {
+        vec4 s = materials.material[base + MAT_SPECULAR];
+        m.specular = s.rgb;
+        m.shininess = s.w;
     }
+    if (TERM_EMISSION) m.emission = materials.material[base + MAT_EMISSION].rgb;
+    return m;
+}
+#endif
+
+// S of the model: Blinn-Phong max(n.h, 0)^shininess (0 when L + v = 0) or Phong max(r.v, 0)^shininess.
+float specular_power(vec3 n, vec3 l, vec3 v, float n_dot_l, float shininess) {
+    if (PHONG) return pow_gl(max(dot(2.0 * n_dot_l * n - l, v), 0.0), shininess);
+    vec3 h = l + v;
+    float len2 = dot(h, h);
+    if (!(len2 > 1e-30)) return 0.0;
+    return pow_gl(max(dot(n, h * inversesqrt(len2)), 0.0), shininess);
+}
+
+// One light's bracket: ambient_mat*ambient_i + max(n.L, 0)*diffuse_mat*diffuse_i + f*S*specular_mat*specular_i.
+vec3 light_terms(SurfaceMaterial m, uint rec, vec3 l, vec3 n, vec3 v) {
+    vec3 c = vec3(0.0);
+    float n_dot_l = dot(l, n);
+    if (TERM_LIGHT_AMBIENT) c += m.ambient * lights.light[rec + L_AMBIENT].rgb;
+    if (TERM_DIFFUSE) c += m.diffuse * lights.light[rec + L_DIFFUSE].rgb * max(n_dot_l, 0.0);
+    if (TERM_SPECULAR && n_dot_l > 0.0)
+        c += m.specular * lights.light[rec + L_SPECULAR].rgb * specular_power(n, l, v, n_dot_l, m.shininess);
+    return c;
+}
+
+// Direction and distance to a positioned light from p (camera-relative). Scaled by the largest
+// component first so that a light 1e20 away neither overflows nor loses its direction.
+void towards(vec3 light_pos, vec3 p, out vec3 l, out float d) {
+    vec3 t = light_pos - p;
+    float big = max(max(abs(t.x), abs(t.y)), abs(t.z));
+    if (!(big > 0.0) || isinf(big)) {
+        l = vec3(0.0);
+        d = big;
+        return;
+    }
+    vec3 s = t / big;
+    float len = length(s);
+    l = s / len;
+    d = big * len;
+}
+
+// att * spot of a positioned light; att is kept finite (so that 0 * att is 0).
+float light_factor(uint rec, vec3 l, float d, bool spot) {
+    float f = 1.0;
+    if (ATTENUATION || RANGE) {
+        vec4 k = lights.light[rec + L_ATTENUATION];
+        if (ATTENUATION) {
+            float q = k.x + k.y * d + k.z * d * d;
+            f = q > 2.95e-39 ? 1.0 / q : 3.4e38;
+        }
+        if (RANGE) {
+            float r = d * k.w;
+            float r2 = r * r;
+            f *= clamp(1.0 - r2 * r2, 0.0, 1.0);
+        }
+    }
+    if (spot) {
+        vec4 s = lights.light[rec + L_SPOT];
+        vec4 s2 = lights.light[rec + L_SPOT + 1u];
+        float t = dot(-l, s.xyz);
+        float cone = t >= s.w ? pow_gl(max(t, 0.0), s2.x) : 0.0;
+        if (SMOOTH_CONE) {
+            float e = clamp(t * s2.y + s2.z, 0.0, 1.0);
+            cone *= e * e;
+        }
+        f *= cone;
+    }
+    return f;
+}
+
+// The whole model at camera-relative position p with unit (or zero) world-space normal n.
+vec3 lambert_shade(SurfaceMaterial m, vec3 p, vec3 n) {
+    vec3 v = LOCAL_VIEWER ? safe_normalize(-p) : frame.viewer_axis.xyz;
+    vec3 c = vec3(0.0);
+    if (TERM_EMISSION) c = m.emission;
+    if (TERM_AMBIENT) c += m.ambient * frame.ambient.rgb;
+    for (uint i = 0u; i < N_DIRECTIONAL; ++i) {
+        uint rec = i * DIR_STRIDE;
+        c += light_terms(m, rec, lights.light[rec].xyz, n, v);
+    }
+    for (uint i = 0u; i < N_POINT; ++i) {
+        uint rec = POINT_BASE + i * POINT_STRIDE;
+        vec3 l;
+        float d;
+        towards(lights.light[rec].xyz, p, l, d);
+        float f = light_factor(rec, l, d, false);
+        if (f > 0.0) c += f * light_terms(m, rec, l, n, v);
+    }
+    for (uint i = 0u; i < N_SPOT; ++i) {
+        uint rec = SPOT_BASE + i * SPOT_STRIDE;
+        vec3 l;
+        float d;
+        towards(lights.light[rec].xyz, p, l, d);
+        float f = light_factor(rec, l, d, true);
+        if (f > 0.0) c += f * light_terms(m, rec, l, n, v);
+    }
+    return c;
 }
 
 #endif

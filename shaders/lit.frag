@@ -1,21 +1,27 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// Fragment stage: the lecture's model, color*ambient + color*diffuse*max(dot(L, N), 0).
-// LIGHTING == LAMBERT_LIGHTING_AMBIENT compiles to color*ambient with no normal input;
-// SHADING == LAMBERT_SHADING_VERTEX (Gouraud) only interpolates the colours the vertex stage made.
+// Fragment stage: the classic model per fragment (lighting.glsl), or, with SHADING ==
+// LAMBERT_SHADING_VERTEX (Gouraud), only the colours the vertex stage made. LIGHTING ==
+// LAMBERT_LIGHTING_AMBIENT has no normal input; WORLD_POS and MATERIALS as in lit.vert.
 #include "interface.glsl"
 #include "lighting.glsl"
 
 #if SHADING == LAMBERT_SHADING_VERTEX
-// Gouraud: the vertex stage evaluated the formula for both sides of the surface.
 layout(location = 0) in vec3 in_front_color;
 layout(location = 1) in vec3 in_back_color;
 #else
 layout(push_constant, std430) uniform Draw {
+#if MATERIALS == 1
+    layout(offset = LAMBERT_PC_MATERIAL_OFFSET) uint material;
+#else
     layout(offset = LAMBERT_PC_COLOR_OFFSET) vec4 color;
+#endif
 } draw;
 #if LIGHTING != LAMBERT_LIGHTING_AMBIENT
 layout(location = 0) in vec3 in_normal;
+#endif
+#if WORLD_POS == 1
+layout(location = 1) in vec3 in_position;
 #endif
 #endif
 layout(location = 0) out vec4 out_color;
@@ -23,13 +29,26 @@ layout(location = 0) out vec4 out_color;
 void main() {
 #if SHADING == LAMBERT_SHADING_VERTEX
     vec3 c = gl_FrontFacing ? in_front_color : in_back_color;
-#elif LIGHTING == LAMBERT_LIGHTING_AMBIENT
-    vec3 c = draw.color.rgb * frame.ambient.rgb;
 #else
+#if MATERIALS == 1
+    SurfaceMaterial m = buffer_material(draw.material);
+#else
+    SurfaceMaterial m = colour_material(draw.color.rgb);
+#endif
+#if LIGHTING != LAMBERT_LIGHTING_AMBIENT
     // Renormalize after interpolation; a back face (seen only on double-sided surfaces, the
     // others are culled) is lit as the surface it is, so its normal faces the viewer.
     vec3 n = safe_normalize(in_normal);
-    vec3 c = lambert_shade(draw.color.rgb, gl_FrontFacing ? n : -n);
+    n = gl_FrontFacing ? n : -n;
+#else
+    vec3 n = vec3(0.0);
+#endif
+#if WORLD_POS == 1
+    vec3 p = in_position;
+#else
+    vec3 p = vec3(0.0);
+#endif
+    vec3 c = lambert_shade(m, p, n);
 #endif
     out_color = vec4(c, 1.0);
 }

@@ -1,8 +1,9 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// Vertex stage of every lambert pipeline. LIGHTING (see interface.glsl) picks what it reads:
-// the ambient variant has no normal input and no normal matrix at all. SHADING ==
-// LAMBERT_SHADING_VERTEX evaluates the formula here (Gouraud) instead of passing the normal on.
+// Vertex stage of every lambert pipeline. The module defines (interface.glsl) pick its interface:
+// LIGHTING the normal source (none at all for LAMBERT_LIGHTING_AMBIENT), SHADING == VERTEX
+// evaluates the model here (Gouraud), WORLD_POS passes the camera-relative position on, and
+// MATERIALS says where the Gouraud stage finds the material.
 #include "interface.glsl"
 #include "lighting.glsl"
 
@@ -11,7 +12,11 @@ layout(location = LAMBERT_ATTR_POSITION) in vec3 in_position;
 layout(push_constant, std430) uniform Draw {
     layout(offset = LAMBERT_PC_MODEL_OFFSET) mat4 model;  // camera-relative
 #if SHADING == LAMBERT_SHADING_VERTEX
+#if MATERIALS == 1
+    layout(offset = LAMBERT_PC_MATERIAL_OFFSET) uint material;
+#else
     layout(offset = LAMBERT_PC_COLOR_OFFSET) vec4 color;
+#endif
 #endif
 #if LIGHTING == LAMBERT_LIGHTING_FULL
     layout(offset = LAMBERT_PC_NORMAL_OFFSET) mat3 normal_matrix;
@@ -20,29 +25,48 @@ layout(push_constant, std430) uniform Draw {
 
 #if LIGHTING != LAMBERT_LIGHTING_AMBIENT
 layout(location = LAMBERT_ATTR_NORMAL) in vec3 in_normal;
+#endif
 #if SHADING == LAMBERT_SHADING_VERTEX
-// Gouraud: the formula for both sides; the fragment stage picks by gl_FrontFacing.
+// Gouraud: the model for both sides, each clamped to [0, 1] as GL clamps vertex colours; the
+// fragment stage picks by gl_FrontFacing.
 layout(location = 0) out vec3 out_front_color;
 layout(location = 1) out vec3 out_back_color;
 #else
+#if LIGHTING != LAMBERT_LIGHTING_AMBIENT
 layout(location = 0) out vec3 out_normal;  // world space, not normalized
+#endif
+#if WORLD_POS == 1
+layout(location = 1) out vec3 out_position;  // camera-relative world position
 #endif
 #endif
 
 void main() {
-    gl_Position = frame.view_proj * (draw.model * vec4(in_position, 1.0));
-#if LIGHTING != LAMBERT_LIGHTING_AMBIENT
+    vec4 p = draw.model * vec4(in_position, 1.0);
+    gl_Position = frame.view_proj * p;
 #if LIGHTING == LAMBERT_LIGHTING_FULL
     vec3 n = draw.normal_matrix * in_normal;
 #elif LIGHTING == LAMBERT_LIGHTING_SHADER_INVERSE
     vec3 n = transpose(inverse(mat3(draw.model))) * in_normal;
-#else
+#elif LIGHTING == LAMBERT_LIGHTING_RIGID
     vec3 n = mat3(draw.model) * in_normal;
+#else
+    vec3 n = vec3(0.0);
 #endif
 #if SHADING == LAMBERT_SHADING_VERTEX
-    lambert_shade_both_sides(draw.color.rgb, safe_normalize(n), out_front_color, out_back_color);
+#if MATERIALS == 1
+    SurfaceMaterial m = buffer_material(draw.material);
 #else
+    SurfaceMaterial m = colour_material(draw.color.rgb);
+#endif
+    vec3 un = safe_normalize(n);
+    out_front_color = clamp(lambert_shade(m, p.xyz, un), 0.0, 1.0);
+    out_back_color = clamp(lambert_shade(m, p.xyz, -un), 0.0, 1.0);
+#else
+#if LIGHTING != LAMBERT_LIGHTING_AMBIENT
     out_normal = n;
+#endif
+#if WORLD_POS == 1
+    out_position = p.xyz;
 #endif
 #endif
 }

@@ -81,9 +81,12 @@ TEST(CheckShaders, LambertsShadersPassWithOneOkLinePerVariant) {
 TEST(CheckShaders, ExplicitSourceFileIsCheckedAsEachOfItsVariants) {
     const Result r = check_shaders("shaders/lit.frag");
     EXPECT_EQ(r.exit_code, 0) << dump(r);
-    EXPECT_EQ(r.lines, (std::vector<std::string>{"shaders/lit.frag [ambient_frag]: ok",
-                                                 "shaders/lit.frag [diffuse_frag]: ok",
-                                                 "shaders/lit.frag [gouraud_frag]: ok", "3 ok, 0 failed"}));
+    std::vector<std::string> want;  // every fragment module of the CMakeLists.txt table, in its order
+    for (const ShaderVariantSource& v : shader_variant_sources())
+        if (v.stage == "frag") want.push_back("shaders/lit.frag [" + std::string(v.name) + "]: ok");
+    EXPECT_GE(want.size(), 9u);  // ambient and diffuse x position x materials, and Gouraud
+    want.push_back(std::to_string(want.size()) + " ok, 0 failed");
+    EXPECT_EQ(r.lines, want);
 }
 
 TEST(CheckShaders, SyntaxErrorNamesFileAndLine) {
@@ -117,7 +120,7 @@ TEST(CheckShaders, PushConstantOffsetDisagreeingWithCppFails) {
 
 TEST(CheckShaders, FrameUniformsDisagreeingWithCppFail) {
     expect_failure("--as diffuse_frag tests/data/shaders/wrong_frame.frag", "tests/data/shaders/wrong_frame.frag:7: ",
-                   "'Frame.light_dir' is at offset 64, C++ FrameUniforms::light_dir at 80");
+                   "'Frame.viewer_axis' is at offset 64, C++ FrameUniforms::viewer_axis at 80");
 }
 
 TEST(CheckShaders, ForeignShaderAtThe128ByteLimitPasses) {

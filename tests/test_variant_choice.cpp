@@ -3,7 +3,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "render/gpu_interface.hpp"
-#include "render/variant.hpp"
+#include "render/shader_features.hpp"
 #include "scene/draw_list.hpp"
 
 namespace lambert {
@@ -47,9 +47,17 @@ TEST(VariantChoice, VariantsDeclareOnlyWhatTheyUse) {
     EXPECT_FALSE(info(Variant::Ambient).normals);
     EXPECT_TRUE(info(Variant::Rigid).normals);
     EXPECT_TRUE(info(Variant::Full).normals);
-    EXPECT_EQ(info(Variant::Ambient).push_constant_bytes, 80u);  // model + colour
-    EXPECT_EQ(info(Variant::Rigid).push_constant_bytes, 80u);
-    EXPECT_EQ(info(Variant::Full).push_constant_bytes, 128u);    // + normal matrix
+    const auto bytes = [](Variant v, bool materials) {
+        ShaderFeatures f;
+        f.variant = v;
+        f.material_buffer = materials;
+        return push_constant_bytes(f);
+    };
+    EXPECT_EQ(bytes(Variant::Ambient, false), 80u);  // model + colour
+    EXPECT_EQ(bytes(Variant::Rigid, false), 80u);
+    EXPECT_EQ(bytes(Variant::Rigid, true), 68u);     // model + material index
+    EXPECT_EQ(bytes(Variant::Full, false), 128u);    // + normal matrix
+    EXPECT_EQ(bytes(Variant::Full, true), 128u);
     EXPECT_EQ(parse_variant("rigid"), Variant::Rigid);
     EXPECT_FALSE(parse_variant("phong").has_value());
 }

@@ -1,5 +1,6 @@
 #include "render/renderer.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -17,42 +18,64 @@
 
 namespace lambert {
 
+namespace {
+
+void write_buffer(VkDevice dev, VkDescriptorSet set, uint32_t binding, VkDescriptorType type, const vk::Buffer& b) {
+    VkDescriptorBufferInfo bi{b.handle(), 0, VK_WHOLE_SIZE};
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    w.dstSet = set;
+    w.dstBinding = binding;
+    w.descriptorCount = 1;
+    w.descriptorType = type;
+    w.pBufferInfo = &bi;
+    vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
+}
+
+vk::Buffer storage_buffer(const vk::Context& ctx, std::size_t vec4s) {
+    return vk::Buffer(ctx, std::max<std::size_t>(vec4s, 1) * sizeof(glm::vec4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                      vk::HostAccess::Write);
+}
+
+}  // namespace
+
 Renderer::Renderer(const vk::Context& ctx, TargetFormat format, uint32_t frame_slots) : ctx_(ctx), format_(format) {
     const VkDevice dev = ctx.device();
-    VkDescriptorSetLayoutBinding binding{LAMBERT_FRAME_BINDING, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
-                                         VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    const VkDescriptorSetLayoutBinding bindings[3] = {
+        {LAMBERT_FRAME_BINDING, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr},
+        {LAMBERT_LIGHTS_BINDING, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
+        {LAMBERT_MATERIALS_BINDING, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
+    };
     VkDescriptorSetLayoutCreateInfo li{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    li.bindingCount = 1;
-    li.pBindings = &binding;
+    li.bindingCount = 3;
+    li.pBindings = bindings;
     VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
     VK_CHECK(vkCreateDescriptorSetLayout(dev, &li, nullptr, &set_layout));
     set_layout_ = vk::UniqueDescriptorSetLayout(dev, set_layout);
 
-    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frame_slots};
+    const VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frame_slots},
+                                           {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * frame_slots}};
     VkDescriptorPoolCreateInfo pi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     pi.maxSets = frame_slots;
-    pi.poolSizeCount = 1;
-    pi.pPoolSizes = &size;
+    pi.poolSizeCount = 2;
+    pi.pPoolSizes = sizes;
     VkDescriptorPool pool = VK_NULL_HANDLE;
     VK_CHECK(vkCreateDescriptorPool(dev, &pi, nullptr, &pool));
     pool_ = vk::UniqueDescriptorPool(dev, pool);
 
+    materials_ = storage_buffer(ctx, 1);
     for (uint32_t i = 0; i < frame_slots; ++i) {
         uniforms_.emplace_back(ctx, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::HostAccess::Write);
+        light_buffers_.push_back(storage_buffer(ctx, max_light_vec4s(LAMBERT_MAX_LIGHTS)));
         VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
         ai.descriptorPool = pool;
         ai.descriptorSetCount = 1;
         ai.pSetLayouts = &set_layout;
         VkDescriptorSet set = VK_NULL_HANDLE;
         VK_CHECK(vkAllocateDescriptorSets(dev, &ai, &set));
-        VkDescriptorBufferInfo bi{uniforms_.back().handle(), 0, sizeof(FrameUniforms)};
-        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        w.dstSet = set;
-        w.dstBinding = LAMBERT_FRAME_BINDING;
-        w.descriptorCount = 1;
-        w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-        w.pBufferInfo = &bi;
-        vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
+        write_buffer(dev, set, LAMBERT_FRAME_BINDING, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniforms_.back());
+        write_buffer(dev, set, LAMBERT_LIGHTS_BINDING, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, light_buffers_.back());
+        write_buffer(dev, set, LAMBERT_MATERIALS_BINDING, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, materials_);
         sets_.push_back(set);
     }
 }
@@ -67,7 +90,7 @@ uint32_t Renderer::closed_meshes() const {
 
 namespace {
 
-static_assert(kMaxLights == LAMBERT_MAX_LIGHTS, "scene/limits.hpp and shaders/interface.glsl must agree");
+static_assert(kMaxLights <= LAMBERT_MAX_LIGHTS, "scene/limits.hpp allows more lights than the light buffers hold");
 
 // validate() (scene/limits.hpp) refuses such scenes as input errors; reaching this is a bug.
 void check_light_count(const Lighting& lighting, const std::string& scene_name) {
@@ -81,6 +104,10 @@ void check_light_count(const Lighting& lighting, const std::string& scene_name) 
 
 void Renderer::set_lighting(const Lighting& lighting) {
     check_light_count(lighting, "(lighting)");
+    FeatureChoice choice = choose_features(draws_, lighting, uploaded_.variant);
+    choice.variant = choice_.variant;  // the variant and its reason stay those of set_scene
+    keep_material_layout(choice.features, uploaded_);
+    choice_ = std::move(choice);
     lighting_ = lighting;
 }
 
@@ -106,35 +133,44 @@ void Renderer::set_scene(const Scene& scene, std::optional<Variant> force) {
             throw std::invalid_argument("scene '" + scene.name + "': a draw refers to mesh " + std::to_string(d.mesh) +
                                         " of " + std::to_string(scene.meshes.size()));
     DrawList draws = prepare_draws(scene);
-    VariantChoice choice = choose_variant(draws);
-    if (force && *force != choice.variant)
-        choice = {*force, std::string("forced by the caller (would be ") + info(choice.variant).name + ")"};
+    FeatureChoice choice = choose_features(draws, scene.lighting, force);
+    const VariantInfo& vi = info(choice.features.variant);
 
-    auto meshes = std::make_unique<GpuMeshes>(ctx_, scene.meshes, info(choice.variant).normals);
+    auto meshes = std::make_unique<GpuMeshes>(ctx_, scene.meshes, vi.normals);
     std::vector<MeshBox> boxes;
     for (const Mesh& m : scene.meshes) boxes.push_back(mesh_box(m.positions));
     std::vector<bool> two_sided(scene.meshes.size(), false), closed(scene.meshes.size(), false);
     for (const Draw& d : scene.draws) two_sided[d.mesh] = two_sided[d.mesh] || d.double_sided;
     for (std::size_t m = 0; m < scene.meshes.size(); ++m)
         if (two_sided[m]) closed[m] = analyse_shape(scene.meshes[m]).outward;
+    MaterialTable table = material_table(draws);
+    const std::vector<glm::vec4> packed = pack_materials(table.materials, choice.features);
+    vk::Buffer materials = storage_buffer(ctx_, packed.size());
+    std::memcpy(materials.mapped(), packed.data(), packed.size() * sizeof(glm::vec4));
+    materials.flush();
 
-    const bool variant_changed = !pipeline_ || choice.variant != choice_.variant ||
-                                 scene.lighting.lights.size() != pipeline_lights_;
+    // No frame is in flight during set_scene: descriptors and buffers may be replaced.
+    for (VkDescriptorSet set : sets_)
+        write_buffer(ctx_.device(), set, LAMBERT_MATERIALS_BINDING, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, materials);
+    materials_ = std::move(materials);
     meshes_ = std::move(meshes);
     boxes_ = std::move(boxes);
     closed_ = std::move(closed);
     draws_ = std::move(draws);
+    draw_material_ = std::move(table.draw_material);
+    uploaded_ = choice.features;
     choice_ = std::move(choice);
     lighting_ = scene.lighting;
     background_ = scene.background;
-    retired_.clear();  // no frame is in flight during set_scene
-    if (variant_changed) create_pipeline();
+    retired_.clear();
+    create_pipeline();
 }
 
 void Renderer::create_pipeline() {
-    const VariantInfo& v = info(choice_.variant);
+    const ShaderFeatures& f = choice_.features;
+    const VariantInfo& v = info(f.variant);
     const VkDevice dev = ctx_.device();
-    VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, v.push_constant_bytes};
+    VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, push_constant_bytes(f)};
     VkDescriptorSetLayout set_layout = set_layout_.get();
     VkPipelineLayoutCreateInfo li{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     li.setLayoutCount = 1;
@@ -146,25 +182,26 @@ void Renderer::create_pipeline() {
     vk::UniquePipelineLayout layout(dev, raw_layout);
 
     vk::GraphicsPipelineDesc desc;
-    desc.vertex_spirv = spirv(v.vertex_shader);
-    desc.fragment_spirv = spirv(v.fragment_shader);
+    const ModulePair modules = shader_modules(f);
+    desc.vertex_spirv = spirv(modules.vertex);
+    desc.fragment_spirv = spirv(modules.fragment);
     desc.streams.push_back({LAMBERT_ATTR_POSITION, VK_FORMAT_R32G32B32_SFLOAT, sizeof(glm::vec3)});
     if (v.normals) desc.streams.push_back({LAMBERT_ATTR_NORMAL, VK_FORMAT_R32G32B32_SFLOAT, sizeof(glm::vec3)});
     desc.layout = layout.get();
     desc.color_format = format_.color;
     desc.depth_format = format_.depth;
     desc.samples = format_.samples;
-    desc.specialization = {static_cast<uint32_t>(lighting_.lights.size())};  // LAMBERT_LIGHT_COUNT
+    desc.specialization = specialization_constants(f);
     vk::UniquePipeline pipeline = vk::create_graphics_pipeline(dev, desc);
     // Replace only once both exist: a failure above leaves the previous pipeline working.
     pipeline_ = std::move(pipeline);
     layout_ = std::move(layout);
-    pipeline_lights_ = static_cast<uint32_t>(lighting_.lights.size());
+    pipeline_features_ = f;
 }
 
 void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, const Attachments& target) {
     if (!pipeline_) throw std::logic_error("Renderer::record before set_scene");
-    if (lighting_.lights.size() != pipeline_lights_) {  // set_lighting changed the light count
+    if (!(choice_.features == pipeline_features_)) {  // set_lighting changed the terms or light kinds
         retired_.emplace_back(std::move(pipeline_), std::move(layout_));
         create_pipeline();
     }
@@ -174,13 +211,14 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
     FrameUniforms u{};
     u.view_proj = glm::mat4(projection(camera, double(target.extent.width) / target.extent.height) * view_rotation(camera));
     u.ambient = glm::vec4(glm::vec3(lighting_.ambient), 0.0f);
-    u.light_count = static_cast<uint32_t>(lighting_.lights.size());
-    for (uint32_t i = 0; i < u.light_count; ++i) {
-        u.light_dir[i] = glm::vec4(glm::vec3(glm::normalize(lighting_.lights[i].direction)), 0.0f);
-        u.light_diffuse[i] = glm::vec4(glm::vec3(lighting_.lights[i].diffuse), 0.0f);
-    }
+    u.viewer_axis = glm::vec4(glm::vec3(glm::normalize(camera.eye - camera.target)), 0.0f);
     std::memcpy(uniforms_.at(slot).mapped(), &u, sizeof u);
     uniforms_[slot].flush();
+    const std::vector<glm::vec4> lights = pack_lights(lighting_, choice_.features, camera);
+    if (lights.size() * sizeof(glm::vec4) > light_buffers_.at(slot).size())
+        throw std::logic_error("Renderer::record: the packed lights exceed the light buffer");
+    std::memcpy(light_buffers_[slot].mapped(), lights.data(), lights.size() * sizeof(glm::vec4));
+    light_buffers_[slot].flush();
 
     VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     color.imageView = target.color;
@@ -216,7 +254,7 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &sets_[slot], 0, nullptr);
 
     if (!draws_.draws.empty()) {  // every mesh lives in the same three buffers: bound once
-        const bool normals = info(choice_.variant).normals;
+        const bool normals = info(choice_.features.variant).normals;
         const VkBuffer buffers[2] = {meshes_->positions(), meshes_->normals()};
         const VkDeviceSize offsets[2] = {0, 0};
         vkCmdBindVertexBuffers(cmd, 0, normals ? 2 : 1, buffers, offsets);
@@ -226,7 +264,8 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
                                        view_rotation(camera);
     culled_ = 0;
     back_culled_ = 0;
-    for (const PreparedDraw& d : draws_.draws) {
+    for (std::size_t i = 0; i < draws_.draws.size(); ++i) {
+        const PreparedDraw& d = draws_.draws[i];
         const glm::dmat4 clip_from_model = clip_from_world * camera_relative(camera, d.draw.model);
         if (culling_ && outside_frustum(boxes_[d.draw.mesh], clip_from_model)) {
             ++culled_;
@@ -243,7 +282,7 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
         // Meshes wind front faces counter-clockwise; the y-flipped projection and Vulkan's
         // y-down framebuffer cancel out, so CCW stays front. A mirrored transform reverses it.
         vkCmdSetFrontFace(cmd, d.normal.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
-        to_shader(cmd, layout_.get(), choice_.variant, make_draw_constants(d, camera, choice_.variant));
+        to_shader(cmd, layout_.get(), choice_.features, make_draw_constants(d, camera, choice_.features, draw_material_[i]));
         vkCmdDrawIndexed(cmd, mesh.index_count, 1, mesh.first_index, mesh.vertex_offset, 0);
     }
     vkCmdEndRendering(cmd);

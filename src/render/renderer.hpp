@@ -15,6 +15,7 @@
 
 #include "render/frustum.hpp"
 #include "render/gpu_mesh.hpp"
+#include "render/shader_features.hpp"
 #include "render/variant.hpp"
 #include "scene/draw_list.hpp"
 #include "scene/scene.hpp"
@@ -57,14 +58,18 @@ public:
     // The scene must have passed validate() (scene/limits.hpp); more lights than the pipelines
     // hold is a std::logic_error.
     void set_scene(const Scene& scene, std::optional<Variant> force = std::nullopt);
-    const VariantChoice& variant() const { return choice_; }
+    const VariantChoice& variant() const { return choice_.variant; }
+    // The terms and inputs kept and left out, and why (render/shader_features.hpp).
+    const FeatureChoice& features() const { return choice_; }
 
-    // Replaces the lighting of the current scene (the viewer's toggles and light moves).
-    // More than LAMBERT_MAX_LIGHTS lights is a std::logic_error (validate() refuses them).
+    // Replaces the lighting of the current scene (the viewer's toggles and light moves). The
+    // variant and the uploaded materials stay: a term the scene was uploaded without stays off
+    // (keep_material_layout). More than LAMBERT_MAX_LIGHTS lights is a std::logic_error
+    // (validate() refuses them).
     void set_lighting(const Lighting& lighting);
     const Lighting& lighting() const { return lighting_; }
 
-    // SPIR-V to use instead of the embedded shaders, by variant shader name (e.g. "full_vert"),
+    // SPIR-V to use instead of the embedded shaders, by module name (e.g. "full_vert"),
     // for run-time reload. Rebuilds the pipeline; on failure the previous pipeline and
     // overrides stay in place and the error propagates.
     void set_spirv_overrides(std::map<std::string, std::vector<uint32_t>> overrides);
@@ -101,15 +106,19 @@ private:
     vk::UniqueDescriptorSetLayout set_layout_;
     vk::UniqueDescriptorPool pool_;
     std::vector<vk::Buffer> uniforms_;
+    std::vector<vk::Buffer> light_buffers_;  // one per frame slot, written by record()
+    vk::Buffer materials_;                   // the scene's packed materials, written by set_scene
     std::vector<VkDescriptorSet> sets_;
 
-    VariantChoice choice_{Variant::Full, ""};
+    FeatureChoice choice_;                 // of the current lighting
+    ShaderFeatures uploaded_;              // of the scene as set_scene uploaded it
+    std::vector<uint32_t> draw_material_;  // per draw: its record in materials_
     vk::UniquePipelineLayout layout_;
     vk::UniquePipeline pipeline_;
-    // The pipeline is specialized on the light count (shaders/lighting.glsl). A set_lighting
-    // that changes the count makes record() build a new one; the old ones may still be used by
-    // frames in flight, so they are kept until set_scene.
-    uint32_t pipeline_lights_ = 0;
+    // The pipeline is specialized on the features (shaders/interface.glsl). A set_lighting that
+    // changes them makes record() build a new one; the old ones may still be used by frames in
+    // flight, so they are kept until set_scene.
+    ShaderFeatures pipeline_features_;
     std::vector<std::pair<vk::UniquePipeline, vk::UniquePipelineLayout>> retired_;
     std::map<std::string, std::vector<uint32_t>> overrides_;
     std::unique_ptr<GpuMeshes> meshes_;

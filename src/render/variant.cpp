@@ -8,13 +8,13 @@ namespace lambert {
 
 const VariantInfo& info(Variant v) {
     static const VariantInfo table[] = {
-        {"ambient", "ambient_vert", "ambient_frag", false, LAMBERT_PC_SIZE_NO_NORMAL},
-        {"rigid", "rigid_vert", "diffuse_frag", true, LAMBERT_PC_SIZE_NO_NORMAL},
-        {"full", "full_vert", "diffuse_frag", true, LAMBERT_PC_SIZE_FULL},
-        {"float_inverse", "full_vert", "diffuse_frag", true, LAMBERT_PC_SIZE_FULL,
+        {"ambient", LAMBERT_LIGHTING_AMBIENT, LAMBERT_LIGHTING_AMBIENT, false, false, false},
+        {"rigid", LAMBERT_LIGHTING_RIGID, LAMBERT_LIGHTING_RIGID, false, true, false},
+        {"full", LAMBERT_LIGHTING_FULL, LAMBERT_LIGHTING_RIGID, false, true, true},
+        {"float_inverse", LAMBERT_LIGHTING_FULL, LAMBERT_LIGHTING_RIGID, false, true, true,
          NormalMatrixSource::FloatInverseTranspose},
-        {"shader_inverse", "shader_inverse_vert", "diffuse_frag", true, LAMBERT_PC_SIZE_NO_NORMAL},
-        {"gouraud", "gouraud_vert", "gouraud_frag", true, LAMBERT_PC_SIZE_FULL},
+        {"shader_inverse", LAMBERT_LIGHTING_SHADER_INVERSE, LAMBERT_LIGHTING_RIGID, false, true, false},
+        {"gouraud", LAMBERT_LIGHTING_FULL, LAMBERT_LIGHTING_FULL, true, true, true},
     };
     static_assert(std::size(table) == std::size(kAllVariants));
     return table[static_cast<int>(v)];
@@ -27,8 +27,8 @@ std::optional<Variant> parse_variant(std::string_view name) {
 }
 
 VariantChoice choose_variant(const DrawList& list) {
-    if (!list.features.diffuse)
-        return {Variant::Ambient, "no light with non-zero diffuse: ambient only, no normals needed"};
+    if (!list.features.diffuse && !list.features.specular)
+        return {Variant::Ambient, "no diffuse or specular light reaches a surface: no normals needed"};
     if (!list.features.general_transform)
         return {Variant::Rigid, "every transform is rigid or uniformly scaled: mat3(model) + renormalize is exact"};
     return {Variant::Full, "a transform has non-uniform scale, shear or is singular: normal matrix needed"};

@@ -1,5 +1,7 @@
-// Pipeline variants: each scene gets the cheapest shader pair that renders it exactly, so a
-// feature the scene does not use costs nothing (no attribute, no push-constant byte, no ALU).
+// Pipeline variants: the normal source and where the model is evaluated, the two choices that
+// shape the vertex stage. Each scene gets the cheapest one that renders it exactly, so a feature
+// the scene does not use costs nothing (no attribute, no push-constant byte, no ALU); the terms
+// and light kinds are chosen next to it (render/shader_features.hpp).
 #pragma once
 
 #include <cstdint>
@@ -36,10 +38,11 @@ enum class NormalMatrixSource {
 
 struct VariantInfo {
     const char* name;
-    const char* vertex_shader;    // embedded SPIR-V names (CMakeLists.txt VARIANTS)
-    const char* fragment_shader;
+    int vertex_lighting;          // the LIGHTING define of its vertex module (shaders/interface.glsl)
+    int fragment_lighting;        // ... and of its fragment module
+    bool per_vertex;              // SHADING == LAMBERT_SHADING_VERTEX
     bool normals;                 // the normal attribute is read
-    uint32_t push_constant_bytes;
+    bool normal_matrix;           // the normal matrix is pushed (LAMBERT_PC_NORMAL_OFFSET)
     NormalMatrixSource normal_source = NormalMatrixSource::Lambert;
 };
 

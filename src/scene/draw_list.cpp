@@ -4,8 +4,18 @@ namespace lambert {
 
 DrawList prepare_draws(const Scene& scene) {
     DrawList list;
-    for (const Light& l : scene.lighting.lights)
-        if (l.diffuse.r > 0.0 || l.diffuse.g > 0.0 || l.diffuse.b > 0.0) list.features.diffuse = true;
+    const auto any = [](const glm::dvec3& c) { return c.r > 0.0 || c.g > 0.0 || c.b > 0.0; };
+    bool light_diffuse = false, light_specular = false, mat_diffuse = false, mat_specular = false;
+    for (const Light& l : scene.lighting.lights) {
+        light_diffuse = light_diffuse || any(l.diffuse);
+        light_specular = light_specular || any(l.specular);
+    }
+    for (const Draw& d : scene.draws) {
+        mat_diffuse = mat_diffuse || any(d.material.diffuse);
+        mat_specular = mat_specular || any(d.material.specular);
+    }
+    list.features.diffuse = light_diffuse && mat_diffuse;
+    list.features.specular = light_specular && mat_specular;
     list.draws.reserve(scene.draws.size());
     for (const Draw& d : scene.draws) {
         PreparedDraw p{d, normal_matrix(glm::dmat3(d.model))};

@@ -16,7 +16,8 @@ struct PreparedDraw {
 };
 
 struct Features {
-    bool diffuse = false;         // at least one light with non-zero diffuse intensity
+    bool diffuse = false;         // a light with non-zero diffuse and a draw with non-zero diffuse material
+    bool specular = false;        // a light with non-zero specular and a draw with non-zero specular material
     bool general_transform = false;  // some draw is General or Singular: needs the normal matrix
     bool mirrored = false;        // some draw has det < 0 (front face flipped for it)
 };

@@ -3,7 +3,7 @@
 #include <cstddef>
 
 #include "render/gpu_interface.hpp"
-#include "render/variant.hpp"
+#include "render/shader_features.hpp"
 
 namespace lambert::shaderc {
 namespace {
@@ -22,13 +22,13 @@ const CppMember kDrawMembers[] = {
     LAMBERT_CPP_MEMBER(DrawConstants, model),
     LAMBERT_CPP_MEMBER(DrawConstants, color),
     LAMBERT_CPP_MEMBER(DrawConstants, normal_matrix),
+    // MATERIALS == 1: the colour slot's first 4 bytes hold the uint32 material index.
+    CppMember{"material", static_cast<uint32_t>(offsetof(DrawConstants, color)), 4},
 };
 const CppMember kFrameMembers[] = {
     LAMBERT_CPP_MEMBER(FrameUniforms, view_proj),
     LAMBERT_CPP_MEMBER(FrameUniforms, ambient),
-    LAMBERT_CPP_MEMBER(FrameUniforms, light_dir),
-    LAMBERT_CPP_MEMBER(FrameUniforms, light_diffuse),
-    LAMBERT_CPP_MEMBER(FrameUniforms, light_count),
+    LAMBERT_CPP_MEMBER(FrameUniforms, viewer_axis),
 };
 #undef LAMBERT_CPP_MEMBER
 
@@ -113,17 +113,15 @@ LayoutRules generic_rules() { return LayoutRules{}; }
 LayoutRules lambert_rules(std::string_view name) {
     LayoutRules rules;
     rules.lambert_structs = true;
-    for (Variant v : kAllVariants) {
-        const VariantInfo& vi = info(v);
-        if (name != vi.vertex_shader && name != vi.fragment_shader) continue;
-        if (vi.push_constant_bytes > kMaxPushConstantBytes)
-            rules.errors.push_back(std::string("the '").append(vi.name) + "' pipeline declares " +
-                                   std::to_string(vi.push_constant_bytes) +
+    for (const PipelineShape& p : all_pipeline_shapes()) {
+        if (name != p.modules.vertex && name != p.modules.fragment) continue;
+        if (p.push_constant_bytes > kMaxPushConstantBytes)
+            rules.errors.push_back("the '" + p.label + "' pipeline declares " + std::to_string(p.push_constant_bytes) +
                                    " bytes of push constants, beyond the 128 bytes Vulkan guarantees");
-        if (vi.push_constant_bytes < rules.push_constant_limit) {
-            rules.push_constant_limit = vi.push_constant_bytes;
-            rules.limit_source = std::string("the ") + std::to_string(vi.push_constant_bytes) + "-byte push-constant range of the '" +
-                                 vi.name + "' pipeline";
+        if (p.push_constant_bytes < rules.push_constant_limit) {
+            rules.push_constant_limit = p.push_constant_bytes;
+            rules.limit_source = "the " + std::to_string(p.push_constant_bytes) + "-byte push-constant range of the '" +
+                                 p.label + "' pipeline";
         }
     }
     return rules;

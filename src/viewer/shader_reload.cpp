@@ -43,9 +43,9 @@ std::optional<std::vector<uint32_t>> compile_variant(std::string_view name, cons
 }  // namespace
 
 bool reload_shaders(Renderer& renderer, const std::filesystem::path& shader_dir) {
-    const VariantInfo& v = info(renderer.variant().variant);
+    const ModulePair v = shader_modules(renderer.features().features);
     std::map<std::string, std::vector<uint32_t>> fresh;
-    for (const char* name : {v.vertex_shader, v.fragment_shader}) {
+    for (const char* name : {v.vertex, v.fragment}) {
         auto words = compile_variant(name, shader_dir);
         if (!words) {
             std::fprintf(stderr, "lambert: shader reload failed; the last good pipeline keeps running\n");
@@ -60,7 +60,7 @@ bool reload_shaders(Renderer& renderer, const std::filesystem::path& shader_dir)
                      e.what());
         return false;
     }
-    std::printf("lambert: reloaded shaders %s + %s from %s\n", v.vertex_shader, v.fragment_shader, shader_dir.c_str());
+    std::printf("lambert: reloaded shaders %s + %s from %s\n", v.vertex, v.fragment, shader_dir.c_str());
     return true;
 }
 

@@ -1,0 +1,319 @@
+#include "render/shader_features.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <stdexcept>
+#include <string_view>
+
+#include <glm/geometric.hpp>
+
+#include <lambert/shader_sources.hpp>
+#include "render/gpu_interface.hpp"
+
+namespace lambert {
+namespace {
+
+bool any(const glm::dvec3& c) { return c.r > 0.0 || c.g > 0.0 || c.b > 0.0; }
+
+std::string on_off(bool on, const std::string& what, const std::string& why) {
+    return std::string(on ? "  + " : "  - ") + what + ": " + why;
+}
+
+// Offsets of the fields of a light record, in vec4 units (shaders/interface.glsl).
+struct LightLayout {
+    uint32_t ambient = 0, diffuse = 0, specular = 0, attenuation = 0, spot = 0;
+    uint32_t dir_stride = 1, point_stride = 1, spot_stride = 3;
+};
+
+LightLayout light_layout(const ShaderFeatures& f) {
+    LightLayout l;
+    uint32_t next = 1;  // [0]: direction or position
+    if (f.light_ambient) l.ambient = next++;
+    if (f.diffuse) l.diffuse = next++;
+    if (f.specular) l.specular = next++;
+    l.dir_stride = next;
+    if (f.attenuation || f.range) l.attenuation = next++;
+    l.point_stride = next;
+    l.spot = next;
+    l.spot_stride = next + 2;
+    return l;
+}
+
+void set_material_layout(ShaderFeatures& f) {
+    uint32_t next = 0;
+    const bool ambient = f.ambient || f.light_ambient;
+    if (!ambient || !f.diffuse) f.shared_ambient = true;  // only one of the two is read: one slot
+    f.mat_diffuse = f.mat_ambient = f.mat_specular = f.mat_emission = 0;
+    if (f.diffuse || ambient) f.mat_diffuse = next++;
+    f.mat_ambient = f.mat_diffuse;
+    if (ambient && !f.shared_ambient) f.mat_ambient = next++;
+    if (f.specular) f.mat_specular = next++;
+    if (f.emission) f.mat_emission = next++;
+    f.mat_stride = std::max<uint32_t>(next, 1);
+}
+
+// The module with exactly these defines (absent defines count as 0) in the CMakeLists.txt table.
+const char* find_module(std::string_view stage, const std::map<std::string, int>& want) {
+    for (const ShaderVariantSource& s : shader_variant_sources()) {
+        if (s.stage != stage) continue;
+        std::map<std::string, int> have;
+        std::string_view d = s.defines;
+        while (!d.empty()) {
+            const std::size_t comma = d.find(',');
+            const std::string_view item = d.substr(0, comma);
+            const std::size_t eq = item.find('=');
+            have[std::string(item.substr(0, eq))] = eq == std::string_view::npos ? 1 : std::stoi(std::string(item.substr(eq + 1)));
+            d = comma == std::string_view::npos ? std::string_view() : d.substr(comma + 1);
+        }
+        bool match = true;
+        for (const auto& [k, v] : want) {
+            const auto it = have.find(k);
+            match = match && (it == have.end() ? 0 : it->second) == v;
+        }
+        for (const auto& [k, v] : have) match = match && (want.count(k) || v == 0);
+        if (match) return s.name.data();  // generated from string literals: NUL-terminated
+    }
+    std::string what;
+    for (const auto& [k, v] : want) what += " " + k + "=" + std::to_string(v);
+    throw std::logic_error("no " + std::string(stage) + " shader module with" + what + " in the CMakeLists.txt table");
+}
+
+glm::vec4 v4(const glm::dvec3& v, double w = 0.0) { return glm::vec4(glm::vec3(v), static_cast<float>(w)); }
+
+double cos_degrees(double deg) { return std::cos(deg * std::numbers::pi / 180.0); }
+
+}  // namespace
+
+FeatureChoice choose_features(const DrawList& list, const Lighting& lighting, std::optional<Variant> force) {
+    FeatureChoice out;
+    ShaderFeatures& f = out.features;
+    out.variant = choose_variant(list);
+    if (force && *force != out.variant.variant)
+        out.variant = {*force, std::string("forced by the caller (would be ") + info(out.variant.variant).name + ")"};
+    f.variant = out.variant.variant;
+    const VariantInfo& vi = info(f.variant);
+
+    bool mat_ambient = false, mat_emission = false;
+    for (const PreparedDraw& d : list.draws) {
+        mat_ambient = mat_ambient || any(d.draw.material.ambient);
+        mat_emission = mat_emission || any(d.draw.material.emission);
+        f.shared_ambient = f.shared_ambient && d.draw.material.ambient == d.draw.material.diffuse;
+    }
+    bool light_ambient = false, light_diffuse = false, light_specular = false;
+    for (const Light& l : lighting.lights) {
+        light_ambient = light_ambient || any(l.ambient);
+        light_diffuse = light_diffuse || any(l.diffuse);
+        light_specular = light_specular || any(l.specular);
+        switch (l.type) {
+            case LightType::Directional: ++f.directional; break;
+            case LightType::Point: ++f.point; break;
+            case LightType::Spot: ++f.spot; break;
+        }
+        if (l.type != LightType::Directional) {
+            f.attenuation = f.attenuation || l.attenuation != glm::dvec3(1.0, 0.0, 0.0);
+            f.range = f.range || std::isfinite(l.range);
+        }
+        if (l.type == LightType::Spot) f.smooth_cone = f.smooth_cone || l.spot_inner_cutoff < l.spot_cutoff;
+    }
+    auto& e = out.explain;
+    e.push_back("lights: " + std::to_string(f.directional) + " directional, " + std::to_string(f.point) + " point, " +
+                std::to_string(f.spot) + " spot");
+    f.emission = mat_emission;
+    e.push_back(on_off(f.emission, "emission", f.emission ? "a material emits" : "no material emits"));
+    f.ambient = any(lighting.ambient) && mat_ambient;
+    e.push_back(on_off(f.ambient, "scene ambient", f.ambient ? "non-zero, and a material reflects it"
+                                                             : "zero, or no material reflects ambient light"));
+    f.light_ambient = light_ambient && mat_ambient;
+    e.push_back(on_off(f.light_ambient, "light ambient", f.light_ambient ? "a light has ambient intensity"
+                                                                         : "no light has ambient intensity a material reflects"));
+    f.diffuse = list.features.diffuse && vi.normals;
+    e.push_back(on_off(f.diffuse, "diffuse", f.diffuse             ? "a light and a material both have it"
+                                             : !vi.normals         ? "the forced variant has no normals"
+                                                                   : "no light with diffuse reaches a diffuse material"));
+    f.specular = list.features.specular && vi.normals;
+    e.push_back(on_off(f.specular, "specular", f.specular           ? "a light and a material both have it"
+                                               : !vi.normals        ? "the forced variant has no normals"
+                                                                    : "no light with specular reaches a specular material"));
+    const bool positioned = f.point + f.spot > 0;
+    f.attenuation = f.attenuation && positioned;
+    e.push_back(on_off(f.attenuation, "attenuation", f.attenuation ? "a point or spot light has k other than [1, 0, 0]"
+                                                                   : "every positioned light has k = [1, 0, 0], or there is none"));
+    e.push_back(on_off(f.range, "range window", f.range ? "a light has a finite range" : "no light has a range"));
+    e.push_back(on_off(f.smooth_cone, "smooth cone edge", f.smooth_cone ? "a spot light has an inner cone" : "no spot light has one"));
+    f.phong = f.specular && lighting.specular_model == SpecularModel::Phong;
+    f.local_viewer = f.specular && lighting.viewer == ViewerModel::Local;
+    if (f.specular) {
+        e.push_back(std::string("  specular model: ") + (f.phong ? "Phong, max(r.v, 0)^shininess" : "Blinn-Phong, max(n.h, 0)^shininess"));
+        e.push_back(std::string("  viewer: ") + (f.local_viewer ? "local, v = normalize(eye - P)" : "infinite, v = the camera's backward axis"));
+    }
+    f.world_position = !vi.per_vertex && (positioned || f.local_viewer);
+    e.push_back(on_off(f.world_position, "position varying",
+                       vi.per_vertex ? "shaded per vertex" : f.world_position ? "positioned lights or a local viewer"
+                                                                              : "no term needs the position"));
+    const bool ambient = f.ambient || f.light_ambient;
+    f.material_buffer = f.specular || f.emission || (ambient && f.diffuse && !f.shared_ambient);
+    set_material_layout(f);
+    e.push_back(on_off(f.material_buffer, "materials buffer",
+                       f.material_buffer ? "a live term needs more than one colour per draw" : "one pushed colour per draw is enough"));
+    return out;
+}
+
+void keep_material_layout(ShaderFeatures& f, const ShaderFeatures& up) {
+    const bool up_ambient = up.ambient || up.light_ambient;
+    f.ambient = f.ambient && up_ambient;
+    f.light_ambient = f.light_ambient && up_ambient;
+    f.diffuse = f.diffuse && up.diffuse;
+    f.specular = f.specular && up.specular;
+    f.emission = f.emission && up.emission;
+    f.phong = f.phong && f.specular;
+    f.local_viewer = f.local_viewer && f.specular;
+    f.world_position = !info(f.variant).per_vertex && (f.point + f.spot > 0 || f.local_viewer);
+    f.material_buffer = up.material_buffer;
+    f.shared_ambient = up.shared_ambient;
+    f.mat_stride = up.mat_stride;
+    f.mat_ambient = up.mat_ambient;
+    f.mat_diffuse = up.mat_diffuse;
+    f.mat_specular = up.mat_specular;
+    f.mat_emission = up.mat_emission;
+}
+
+std::vector<uint32_t> specialization_constants(const ShaderFeatures& f) {
+    const LightLayout l = light_layout(f);
+    std::vector<uint32_t> c(LAMBERT_SC_COUNT, 0);
+    c[LAMBERT_SC_DIRECTIONAL] = f.directional;
+    c[LAMBERT_SC_POINT] = f.point;
+    c[LAMBERT_SC_SPOT] = f.spot;
+    c[LAMBERT_SC_AMBIENT] = f.ambient;
+    c[LAMBERT_SC_LIGHT_AMBIENT] = f.light_ambient;
+    c[LAMBERT_SC_DIFFUSE] = f.diffuse;
+    c[LAMBERT_SC_SPECULAR] = f.specular;
+    c[LAMBERT_SC_EMISSION] = f.emission;
+    c[LAMBERT_SC_ATTENUATION] = f.attenuation;
+    c[LAMBERT_SC_RANGE] = f.range;
+    c[LAMBERT_SC_SMOOTH_CONE] = f.smooth_cone;
+    c[LAMBERT_SC_PHONG] = f.phong;
+    c[LAMBERT_SC_LOCAL_VIEWER] = f.local_viewer;
+    c[LAMBERT_SC_DIR_STRIDE] = l.dir_stride;
+    c[LAMBERT_SC_POINT_STRIDE] = l.point_stride;
+    c[LAMBERT_SC_SPOT_STRIDE] = l.spot_stride;
+    c[LAMBERT_SC_POINT_BASE] = f.directional * l.dir_stride;
+    c[LAMBERT_SC_SPOT_BASE] = f.directional * l.dir_stride + f.point * l.point_stride;
+    c[LAMBERT_SC_L_AMBIENT] = l.ambient;
+    c[LAMBERT_SC_L_DIFFUSE] = l.diffuse;
+    c[LAMBERT_SC_L_SPECULAR] = l.specular;
+    c[LAMBERT_SC_L_ATTENUATION] = l.attenuation;
+    c[LAMBERT_SC_L_SPOT] = l.spot;
+    c[LAMBERT_SC_MAT_STRIDE] = f.mat_stride;
+    c[LAMBERT_SC_MAT_AMBIENT] = f.mat_ambient;
+    c[LAMBERT_SC_MAT_DIFFUSE] = f.mat_diffuse;
+    c[LAMBERT_SC_MAT_SPECULAR] = f.mat_specular;
+    c[LAMBERT_SC_MAT_EMISSION] = f.mat_emission;
+    return c;
+}
+
+uint32_t push_constant_bytes(const ShaderFeatures& f) {
+    if (info(f.variant).normal_matrix) return LAMBERT_PC_SIZE_FULL;
+    return f.material_buffer ? LAMBERT_PC_SIZE_INDEX_NO_NORMAL : LAMBERT_PC_SIZE_NO_NORMAL;
+}
+
+ModulePair shader_modules(const ShaderFeatures& f) {
+    const VariantInfo& vi = info(f.variant);
+    std::map<std::string, int> common{{"MATERIALS", f.material_buffer ? 1 : 0},
+                                      {"WORLD_POS", f.world_position ? 1 : 0},
+                                      {"SHADING", vi.per_vertex ? LAMBERT_SHADING_VERTEX : LAMBERT_SHADING_FRAGMENT}};
+    std::map<std::string, int> vert = common, frag = common;
+    vert["LIGHTING"] = vi.vertex_lighting;
+    frag["LIGHTING"] = vi.fragment_lighting;
+    if (vi.per_vertex) frag["MATERIALS"] = 0;  // the Gouraud fragment stage reads no material
+    return {find_module("vert", vert), find_module("frag", frag)};
+}
+
+std::vector<PipelineShape> all_pipeline_shapes() {
+    std::vector<PipelineShape> out;
+    for (Variant v : kAllVariants)
+        for (bool pos : {false, true})
+            for (bool mat : {false, true}) {
+                if (pos && info(v).per_vertex) continue;  // shaded per vertex: nothing to pass on
+                ShaderFeatures f;
+                f.variant = v;
+                f.world_position = pos;
+                f.material_buffer = mat;
+                std::string label = info(v).name;
+                if (pos) label += "+position";
+                if (mat) label += "+materials";
+                out.push_back({f, shader_modules(f), push_constant_bytes(f), label});
+            }
+    return out;
+}
+
+std::size_t max_light_vec4s(std::size_t lights) { return std::max<std::size_t>(lights, 1) * 7; }
+
+std::vector<glm::vec4> pack_lights(const Lighting& lighting, const ShaderFeatures& f, const Camera& camera) {
+    const LightLayout lay = light_layout(f);
+    std::vector<glm::vec4> out;
+    for (LightType kind : {LightType::Directional, LightType::Point, LightType::Spot}) {
+        const uint32_t stride = kind == LightType::Directional ? lay.dir_stride
+                                : kind == LightType::Point     ? lay.point_stride
+                                                               : lay.spot_stride;
+        for (const Light& l : lighting.lights) {
+            if (l.type != kind) continue;
+            const std::size_t rec = out.size();
+            out.resize(rec + stride, glm::vec4(0.0f));
+            out[rec] = kind == LightType::Directional ? v4(glm::normalize(l.direction)) : v4(l.position - camera.eye);
+            if (f.light_ambient) out[rec + lay.ambient] = v4(l.ambient);
+            if (f.diffuse) out[rec + lay.diffuse] = v4(l.diffuse);
+            if (f.specular) out[rec + lay.specular] = v4(l.specular);
+            if (kind == LightType::Directional) continue;
+            if (f.attenuation || f.range)
+                out[rec + lay.attenuation] = v4(l.attenuation, std::isfinite(l.range) ? 1.0 / l.range : 0.0);
+            if (kind != LightType::Spot) continue;
+            // GL: cutoff 180 is no cone at all, whatever the exponent (cos -2: every t passes, x^0 = 1).
+            const bool cone = l.spot_cutoff != 180.0;
+            out[rec + lay.spot] = v4(glm::normalize(l.spot_direction), cone ? cos_degrees(l.spot_cutoff) : -2.0);
+            double scale = 0.0, offset = 1.0;  // no smooth edge: clamp(t * 0 + 1) = 1
+            if (l.spot_inner_cutoff < l.spot_cutoff) {
+                const double co = cos_degrees(l.spot_cutoff), ci = cos_degrees(l.spot_inner_cutoff);
+                scale = 1.0 / (ci - co);
+                offset = -co * scale;
+            }
+            out[rec + lay.spot + 1] = glm::vec4(static_cast<float>(cone ? l.spot_exponent : 0.0), static_cast<float>(scale),
+                                                static_cast<float>(offset), 0.0f);
+        }
+    }
+    if (out.empty()) out.push_back(glm::vec4(0.0f));  // a buffer is never empty
+    return out;
+}
+
+MaterialTable material_table(const DrawList& draws) {
+    MaterialTable t;
+    std::map<std::array<double, 13>, uint32_t> seen;
+    for (const PreparedDraw& d : draws.draws) {
+        const Material& m = d.draw.material;
+        const std::array<double, 13> key{m.ambient.r,  m.ambient.g,  m.ambient.b,  m.diffuse.r,  m.diffuse.g,
+                                         m.diffuse.b,  m.specular.r, m.specular.g, m.specular.b, m.emission.r,
+                                         m.emission.g, m.emission.b, m.shininess};
+        const auto [it, added] = seen.emplace(key, static_cast<uint32_t>(t.materials.size()));
+        if (added) t.materials.push_back(m);
+        t.draw_material.push_back(it->second);
+    }
+    return t;
+}
+
+std::vector<glm::vec4> pack_materials(const std::vector<Material>& materials, const ShaderFeatures& f) {
+    std::vector<glm::vec4> out(std::max<std::size_t>(materials.size(), 1) * f.mat_stride, glm::vec4(0.0f));
+    const bool ambient = f.ambient || f.light_ambient;
+    for (std::size_t i = 0; i < materials.size(); ++i) {
+        const Material& m = materials[i];
+        const std::size_t rec = i * f.mat_stride;
+        if (f.diffuse || ambient) out[rec + f.mat_diffuse] = v4(f.diffuse ? m.diffuse : m.ambient);
+        if (ambient && !f.shared_ambient) out[rec + f.mat_ambient] = v4(m.ambient);
+        if (f.specular) out[rec + f.mat_specular] = v4(m.specular, m.shininess);
+        if (f.emission) out[rec + f.mat_emission] = v4(m.emission);
+    }
+    return out;
+}
+
+}  // namespace lambert

@@ -1,0 +1,91 @@
+// The terms and light kinds of the classic model a scene uses, chosen from the scene next to the
+// pipeline variant (render/variant.hpp), and everything derived from that choice: the shader
+// modules (by their defines in the CMakeLists.txt table), the specialization constants, the
+// push-constant range, and the packed light and material records the shaders read
+// (shaders/interface.glsl describes the records). A term that is off costs nothing: no vertex
+// stream, varying or push-constant byte, no buffer field and no instruction.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include "math/camera.hpp"
+#include "math/lighting_model.hpp"
+#include "render/variant.hpp"
+#include "scene/draw_list.hpp"
+
+namespace lambert {
+
+struct ShaderFeatures {
+    Variant variant = Variant::Full;
+    bool world_position = false;   // WORLD_POS: the fragment stage gets the position
+    bool material_buffer = false;  // MATERIALS: materials come from the Materials buffer
+    uint32_t directional = 0, point = 0, spot = 0;
+    bool ambient = false, light_ambient = false, diffuse = false, specular = false, emission = false;
+    bool attenuation = false, range = false, smooth_cone = false, phong = false, local_viewer = false;
+    // Materials buffer records, in vec4 units: ambient shares diffuse's slot when every material
+    // has both equal, or when only one of the two is read.
+    bool shared_ambient = true;
+    uint32_t mat_stride = 1, mat_ambient = 0, mat_diffuse = 0, mat_specular = 0, mat_emission = 0;
+    bool operator==(const ShaderFeatures&) const = default;
+};
+
+struct FeatureChoice {
+    ShaderFeatures features;
+    VariantChoice variant;
+    std::vector<std::string> explain;  // one line per term or input: kept or left out, and why
+};
+
+// `lighting` is the scene's (Renderer::set_lighting may replace it; call again then).
+// `force` replaces the variant (normal source, shading) the scene would get; a forced variant
+// without normals leaves out the diffuse and specular terms.
+FeatureChoice choose_features(const DrawList& draws, const Lighting& lighting, std::optional<Variant> force);
+
+// For a new lighting of an uploaded scene (Renderer::set_lighting): keeps `uploaded`'s materials
+// buffer and its layout, and leaves off every term whose material field it lacks. Terms can be
+// switched off this way, not on beyond what the scene was uploaded with.
+void keep_material_layout(ShaderFeatures& f, const ShaderFeatures& uploaded);
+
+// The specialization constants, indexed by the LAMBERT_SC_* ids.
+std::vector<uint32_t> specialization_constants(const ShaderFeatures& f);
+
+// Bytes of push constants the pipeline's layout declares (and each draw pushes).
+uint32_t push_constant_bytes(const ShaderFeatures& f);
+
+// Names of the embedded shader modules for `f`, found in the CMakeLists.txt table by defines.
+struct ModulePair {
+    const char* vertex;
+    const char* fragment;
+};
+ModulePair shader_modules(const ShaderFeatures& f);
+
+// Every pipeline shape lambert can build: each variant with and without the position varying
+// and the materials buffer. check-shaders and the tests go through this list.
+struct PipelineShape {
+    ShaderFeatures features;  // variant, world_position, material_buffer set; terms as chosen for a lit scene
+    ModulePair modules;
+    uint32_t push_constant_bytes;
+    std::string label;        // e.g. "full+position+materials"
+};
+std::vector<PipelineShape> all_pipeline_shapes();
+
+// Light records for the Lights buffer, in the order the shaders read them (directional, point,
+// spot), positions camera-relative to `camera` (subtracted in double).
+std::vector<glm::vec4> pack_lights(const Lighting& lighting, const ShaderFeatures& f, const Camera& camera);
+// Upper bound of pack_lights' size for any lighting of at most `lights` lights.
+std::size_t max_light_vec4s(std::size_t lights);
+
+// The distinct materials of `draws` (in first-use order) and each draw's index into them.
+struct MaterialTable {
+    std::vector<Material> materials;
+    std::vector<uint32_t> draw_material;  // per draw of the DrawList
+};
+MaterialTable material_table(const DrawList& draws);
+// Material records for the Materials buffer (only the fields a live term reads).
+std::vector<glm::vec4> pack_materials(const std::vector<Material>& materials, const ShaderFeatures& f);
+
+}  // namespace lambert
