@@ -14,6 +14,8 @@ packages=(
   libglm-dev libpng-dev libcli11-dev nlohmann-json3-dev libtinygltf-dev libtinyobjloader-dev libmeshoptimizer-dev
   zlib1g-dev libisal-dev
   libgtest-dev libglfw3-dev
+  # the OpenGL fixed-function reference of the GL comparison tests (Mesa's OSMesa)
+  libosmesa6-dev
   # the scene-file schema test (docs/scene.schema.json)
   python3-jsonschema
   # viewer tests: a virtual X display

@@ -79,6 +79,24 @@ lambert_add_gtest(test_exit_codes gpu test_exit_codes.cpp)
 # The library API (src/lambert/lambert.hpp) against the CLI's pixels.
 lambert_add_gtest(test_headless gpu test_headless.cpp)
 
+# ---- the OpenGL fixed-function reference (Mesa through OSMesa, Debian libosmesa6-dev): the GL
+# harness checked against the double-precision model (cpu), and lambert's per-vertex mode against
+# it pixel by pixel (gpu). cmake/install-deps.sh installs OSMesa, so CI always builds these.
+pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+if(OSMESA_FOUND)
+  add_library(lambert_gl_reference STATIC support/gl_fixed_function.cpp)
+  target_include_directories(lambert_gl_reference PUBLIC .)
+  target_link_libraries(lambert_gl_reference PUBLIC lambert_core PRIVATE PkgConfig::OSMESA)
+  lambert_set_warnings(lambert_gl_reference)
+  lambert_add_gtest(test_gl_reference cpu test_gl_reference.cpp)
+  target_link_libraries(test_gl_reference PRIVATE lambert_gl_reference)
+  lambert_add_gtest(test_gl_compare gpu test_gl_compare.cpp)
+  target_link_libraries(test_gl_compare PRIVATE lambert_gl_reference)
+else()
+  message(STATUS "OSMesa not found (pkg-config osmesa; Debian: libosmesa6-dev): the OpenGL fixed-function "
+                 "reference tests test_gl_reference and test_gl_compare are not built")
+endif()
+
 # ---- install: `cmake --install` to a temporary prefix, the installed binary run from another
 # folder, and a consumer project built against the installed package (label "install"). Not in
 # sanitizer builds: the installed static libraries would need the sanitizer runtime and its
