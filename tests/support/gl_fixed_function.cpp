@@ -71,7 +71,10 @@ public:
             throw std::runtime_error("OSMesaMakeCurrent failed");
         }
     }
-    ~OsMesaContext() { OSMesaDestroyContext(ctx_); }
+    ~OsMesaContext() {
+        OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);  // unbind: never destroy the current context
+        OSMesaDestroyContext(ctx_);
+    }
     OsMesaContext(const OsMesaContext&) = delete;
     OsMesaContext& operator=(const OsMesaContext&) = delete;
 
