@@ -3,12 +3,10 @@
 // within 1 in 8-bit units wherever both images show a surface away from its silhouette (no
 // background pixel in the 3 x 3 neighbourhood of either image).
 //
-// GlCompare.* use what lambert's renderer draws today: ambient and the diffuse term of
-// directional lights, Material::colored (ambient = diffuse), vertex colours below 1 (GL clamps
-// each vertex colour before interpolating, lambert's Gouraud clamps per pixel; both agree there).
-// GlCompare.DISABLED_FullModel* need the rest of the classic model (specular, point and spot
-// lights, emission, per-light ambient, per-vertex clamping): run them with
-// --gtest_also_run_disabled_tests, and drop the prefix once the renderer draws the whole model.
+// The first cases use the lecture's model (ambient and the diffuse term of directional lights,
+// Material::colored); GlCompare.FullModel* cover the rest of the classic model: specular
+// (Blinn-Phong, local and infinite viewer), point and spot lights, emission, per-light ambient,
+// and vertex colours above 1, which both clamp per vertex before interpolating.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -179,7 +177,7 @@ Material shiny(const glm::dvec3& diffuse, double shininess) {
     return m;
 }
 
-TEST_F(GlCompare, DISABLED_FullModelSpecularLocalViewer) {
+TEST_F(GlCompare, FullModelSpecularLocalViewer) {
     for (double shininess : {8.0, 32.0, 128.0}) {
         Lighting l = one_directional();
         l.lights[0].diffuse = {0.5, 0.45, 0.45};
@@ -190,7 +188,7 @@ TEST_F(GlCompare, DISABLED_FullModelSpecularLocalViewer) {
     }
 }
 
-TEST_F(GlCompare, DISABLED_FullModelSpecularInfiniteViewer) {
+TEST_F(GlCompare, FullModelSpecularInfiniteViewer) {
     for (double shininess : {8.0, 32.0, 128.0}) {
         Lighting l = one_directional();
         l.lights[0].diffuse = {0.5, 0.45, 0.45};
@@ -201,7 +199,7 @@ TEST_F(GlCompare, DISABLED_FullModelSpecularInfiniteViewer) {
     }
 }
 
-TEST_F(GlCompare, DISABLED_FullModelPointLightAttenuation) {
+TEST_F(GlCompare, FullModelPointLightAttenuation) {
     Lighting l;
     l.ambient = {0.1, 0.1, 0.1};
     Light p;
@@ -214,7 +212,7 @@ TEST_F(GlCompare, DISABLED_FullModelPointLightAttenuation) {
     expect_match(ellipsoids(shiny({0.7, 0.4, 0.3}, 20.0), shiny({0.3, 0.5, 0.7}, 20.0), l), "point light, attenuation 1, 0.1, 0.02");
 }
 
-TEST_F(GlCompare, DISABLED_FullModelSpotLight) {
+TEST_F(GlCompare, FullModelSpotLight) {
     Lighting l;
     l.ambient = {0.1, 0.1, 0.1};
     Light sp;
@@ -229,7 +227,7 @@ TEST_F(GlCompare, DISABLED_FullModelSpotLight) {
     expect_match(ellipsoids(shiny({0.7, 0.45, 0.3}, 16.0), shiny({0.3, 0.5, 0.7}, 16.0), l), "spot light, cutoff 30, exponent 10");
 }
 
-TEST_F(GlCompare, DISABLED_FullModelEmission) {
+TEST_F(GlCompare, FullModelEmission) {
     Material a = Material::colored({0.5, 0.3, 0.2});
     a.emission = {0.2, 0.05, 0.1};
     Material b = Material::colored({0.2, 0.3, 0.5});
@@ -237,7 +235,7 @@ TEST_F(GlCompare, DISABLED_FullModelEmission) {
     expect_match(ellipsoids(a, b, one_directional()), "emission");
 }
 
-TEST_F(GlCompare, DISABLED_FullModelPerLightAmbient) {
+TEST_F(GlCompare, FullModelPerLightAmbient) {
     Lighting l = one_directional();
     l.ambient = {0.05, 0.05, 0.05};
     l.lights[0].ambient = {0.25, 0.2, 0.15};
@@ -248,7 +246,7 @@ TEST_F(GlCompare, DISABLED_FullModelPerLightAmbient) {
     expect_match(ellipsoids(a, b, l), "per-light ambient, ambient != diffuse");
 }
 
-TEST_F(GlCompare, DISABLED_FullModelDirectionalAndSpot) {
+TEST_F(GlCompare, FullModelDirectionalAndSpot) {
     Lighting l;
     l.ambient = {0.08, 0.08, 0.08};
     l.lights.push_back(Light::directional({0.7, 0.4, 0.5}, {0.35, 0.35, 0.4}));
@@ -270,7 +268,7 @@ TEST_F(GlCompare, DISABLED_FullModelDirectionalAndSpot) {
     expect_match(ellipsoids(shiny({0.6, 0.4, 0.3}, 24.0), shiny({0.3, 0.5, 0.6}, 24.0), l), "directional, point and spot lights");
 }
 
-TEST_F(GlCompare, DISABLED_FullModelVertexColoursAboveOne) {
+TEST_F(GlCompare, FullModelVertexColoursAboveOne) {
     // Bright enough that many vertex colours exceed 1: GL clamps them before interpolating.
     Lighting l = one_directional();
     l.lights[0].diffuse = {2.2, 1.8, 1.6};
