@@ -1,0 +1,181 @@
+// A term the scene does not use costs no shader work. Each term is a specialization constant
+// (shaders/interface.glsl); here the embedded SPIR-V is specialized with the constants the
+// renderer would pass for a scene (SPIRV-Tools: set the defaults, freeze them, optimize, as a
+// driver's compiler does) and the result is searched for the instructions only that term needs:
+// Pow (GLSL.std.450 26) for a highlight or a spot exponent, Length (66) for a positioned light,
+// InverseSqrt (32) per normalized vector. The interface is checked on the module itself: no
+// normal input where no term reads one. Each check has its control: the same search on a scene
+// that uses the term finds it.
+#include <map>
+#include <span>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <spirv-tools/optimizer.hpp>
+
+#include <lambert/embedded_shaders.hpp>
+#include "render/gpu_interface.hpp"
+#include "render/shader_features.hpp"
+#include "scene/draw_list.hpp"
+#include "scene/procedural.hpp"
+
+namespace lambert {
+namespace {
+
+constexpr uint32_t kOpExtInst = 12, kOpDecorate = 71, kOpVariable = 59;
+constexpr uint32_t kDecorationLocation = 30, kStorageInput = 1;
+constexpr uint32_t kPow = 26, kInverseSqrt = 32, kLength = 66;
+
+bool is_bool_constant(uint32_t id) { return id >= LAMBERT_SC_AMBIENT && id <= LAMBERT_SC_LOCAL_VIEWER; }
+
+std::vector<uint32_t> specialize(std::span<const uint32_t> words, const std::vector<uint32_t>& constants) {
+    std::unordered_map<uint32_t, std::string> values;
+    for (uint32_t id = 0; id < constants.size(); ++id)
+        values[id] = is_bool_constant(id) ? (constants[id] ? "true" : "false") : std::to_string(constants[id]);
+    spvtools::Optimizer opt(SPV_ENV_VULKAN_1_3);
+    opt.RegisterPass(spvtools::CreateSetSpecConstantDefaultValuePass(values));
+    opt.RegisterPass(spvtools::CreateFreezeSpecConstantValuePass());
+    opt.RegisterPerformancePasses();
+    std::vector<uint32_t> out;
+    EXPECT_TRUE(opt.Run(words.data(), words.size(), &out));
+    return out;
+}
+
+// Calls to each GLSL.std.450 instruction in the module.
+std::map<uint32_t, int> ext_insts(const std::vector<uint32_t>& m) {
+    std::map<uint32_t, int> n;
+    for (std::size_t i = 5; i < m.size();) {
+        const uint32_t count = m[i] >> 16, op = m[i] & 0xffff;
+        if (count == 0) break;
+        if (op == kOpExtInst && count >= 5) ++n[m[i + 4]];
+        i += count;
+    }
+    return n;
+}
+
+// Locations of the module's Input variables.
+std::vector<uint32_t> input_locations(std::span<const uint32_t> m) {
+    std::map<uint32_t, uint32_t> location;  // id -> location
+    std::vector<uint32_t> inputs;
+    for (std::size_t i = 5; i < m.size();) {
+        const uint32_t count = m[i] >> 16, op = m[i] & 0xffff;
+        if (count == 0) break;
+        if (op == kOpDecorate && count >= 4 && m[i + 2] == kDecorationLocation) location[m[i + 1]] = m[i + 3];
+        if (op == kOpVariable && count >= 4 && m[i + 3] == kStorageInput) inputs.push_back(m[i + 2]);
+        i += count;
+    }
+    std::vector<uint32_t> out;
+    for (uint32_t id : inputs)
+        if (location.count(id)) out.push_back(location[id]);
+    return out;
+}
+
+Scene sphere_scene(const Material& m, const Lighting& l) {
+    Scene s;
+    s.meshes.push_back(make_sphere(16, 8));
+    s.draws.push_back({0, glm::dmat4(1.0), m, false});
+    s.lighting = l;
+    return s;
+}
+
+Lighting directional() {
+    Lighting l;
+    l.lights.push_back(Light::directional({0.0, 1.0, 1.0}, {0.8, 0.8, 0.8}));
+    return l;
+}
+
+struct Specialized {
+    ShaderFeatures features;
+    std::vector<uint32_t> vertex, fragment;
+};
+
+Specialized build(const Scene& s, std::optional<Variant> force = std::nullopt) {
+    const ShaderFeatures f = choose_features(prepare_draws(s), s.lighting, force).features;
+    const ModulePair names = shader_modules(f);
+    const std::vector<uint32_t> c = specialization_constants(f);
+    return {f, specialize(embedded_spirv(names.vertex), c), specialize(embedded_spirv(names.fragment), c)};
+}
+
+Material shiny() {
+    Material m = Material::colored({0.6, 0.5, 0.4});
+    m.specular = {0.5, 0.5, 0.5};
+    m.shininess = 32.0;
+    return m;
+}
+
+TEST(TermElimination, NoSpecularMeansNoPowAndNoViewVector) {
+    const Specialized lecture = build(sphere_scene(Material::colored({0.6, 0.5, 0.4}), directional()));
+    EXPECT_EQ(ext_insts(lecture.fragment)[kPow], 0);
+    EXPECT_EQ(ext_insts(lecture.fragment)[kInverseSqrt], 1);  // the normal's renormalization only
+    const Specialized specular = build(sphere_scene(shiny(), directional()));
+    EXPECT_GE(ext_insts(specular.fragment)[kPow], 1);
+    EXPECT_GE(ext_insts(specular.fragment)[kInverseSqrt], 3);  // n, v = normalize(-p) and h
+}
+
+TEST(TermElimination, NoPositionedLightMeansNoDistance) {
+    const Specialized lecture = build(sphere_scene(shiny(), directional()));
+    EXPECT_EQ(ext_insts(lecture.fragment)[kLength], 0);
+    Lighting l;
+    Light p;
+    p.type = LightType::Point;
+    p.position = {1.0, 2.0, 3.0};
+    l.lights.push_back(p);
+    const Specialized point = build(sphere_scene(shiny(), l));
+    EXPECT_GE(ext_insts(point.fragment)[kLength], 1);
+}
+
+TEST(TermElimination, LightsAreUnrolledByKind) {
+    // Three directional lights: the loop has a constant trip count and is unrolled into three
+    // diffuse terms; no instruction of the point or spot loops survives.
+    Lighting l = directional();
+    l.lights.push_back(Light::directional({1.0, 0.0, 1.0}, {0.3, 0.3, 0.3}));
+    l.lights.push_back(Light::directional({-1.0, 0.0, 1.0}, {0.3, 0.3, 0.3}));
+    const Specialized three = build(sphere_scene(Material::colored({0.6, 0.5, 0.4}), l));
+    EXPECT_EQ(three.features.directional, 3u);
+    EXPECT_EQ(ext_insts(three.fragment)[kLength], 0);
+    EXPECT_EQ(ext_insts(three.fragment)[kPow], 0);
+}
+
+TEST(TermElimination, AmbientOnlyReadsNoNormal) {
+    Lighting none;
+    const Scene s = sphere_scene(Material::colored({0.6, 0.5, 0.4}), none);
+    const ShaderFeatures f = choose_features(prepare_draws(s), s.lighting, std::nullopt).features;
+    EXPECT_EQ(f.variant, Variant::Ambient);
+    const ModulePair names = shader_modules(f);
+    EXPECT_EQ(input_locations(embedded_spirv(names.vertex)), std::vector<uint32_t>{LAMBERT_ATTR_POSITION});
+    EXPECT_TRUE(input_locations(embedded_spirv(names.fragment)).empty());
+    EXPECT_EQ(push_constant_bytes(f), uint32_t{LAMBERT_PC_SIZE_NO_NORMAL});
+    // Control: a lit scene's vertex stage reads the normal.
+    const ShaderFeatures lit = choose_features(prepare_draws(sphere_scene(shiny(), directional())), directional(), std::nullopt).features;
+    const std::vector<uint32_t> lit_inputs = input_locations(embedded_spirv(shader_modules(lit).vertex));
+    EXPECT_EQ(lit_inputs.size(), 2u);
+}
+
+TEST(TermElimination, ThePositionVaryingOnlyWhenATermNeedsIt) {
+    const ShaderFeatures lecture = build(sphere_scene(Material::colored({0.6, 0.5, 0.4}), directional())).features;
+    EXPECT_FALSE(lecture.world_position);
+    EXPECT_EQ(input_locations(embedded_spirv(shader_modules(lecture).fragment)), std::vector<uint32_t>{0});  // the normal
+    const ShaderFeatures specular = build(sphere_scene(shiny(), directional())).features;
+    EXPECT_TRUE(specular.world_position);  // local viewer: v = normalize(eye - P)
+    EXPECT_EQ(input_locations(embedded_spirv(shader_modules(specular).fragment)).size(), 2u);
+    Lighting infinite = directional();
+    infinite.viewer = ViewerModel::Infinite;
+    EXPECT_FALSE(build(sphere_scene(shiny(), infinite)).features.world_position);
+}
+
+TEST(TermElimination, TheMaterialsBufferOnlyWhenOneColourIsNotEnough) {
+    EXPECT_FALSE(build(sphere_scene(Material::colored({0.6, 0.5, 0.4}), directional())).features.material_buffer);
+    const ShaderFeatures f = build(sphere_scene(shiny(), directional())).features;
+    EXPECT_TRUE(f.material_buffer);
+    EXPECT_EQ(f.mat_stride, 2u);  // diffuse (= ambient) and specular: no emission slot
+    Material m = Material::colored({0.6, 0.5, 0.4});
+    m.ambient = {0.1, 0.2, 0.3};
+    const ShaderFeatures two = build(sphere_scene(m, directional())).features;
+    EXPECT_TRUE(two.material_buffer);
+    EXPECT_EQ(two.mat_stride, 2u);  // ambient and diffuse, nothing else
+}
+
+}  // namespace
+}  // namespace lambert
