@@ -6,7 +6,7 @@
 
 // Per-frame uniform buffer (std140), set 0.
 #define LAMBERT_FRAME_BINDING 0
-#define LAMBERT_MAX_LIGHTS 8
+#define LAMBERT_MAX_LIGHTS 256
 
 // Per-draw push constants (std430 offsets in bytes). The normal matrix comes last so that the
 // variants that do not need it push, and declare, only the first LAMBERT_PC_SIZE_NO_NORMAL bytes.

@@ -153,18 +153,20 @@ TEST_F(Budgets, TrianglesPerFrameHaveABudget) {
 }
 
 TEST_F(Budgets, ModelLightsAboveThePipelineLimitAreAnInputError) {
-    // Nine KHR_lights_punctual directional lights: once an internal error (exit 1), now exit 3.
-    const std::string lights = repeat(R"({"type":"directional"})", 9);
+    // 257 KHR_lights_punctual directional lights, one more than the pipelines hold: once an
+    // internal error (exit 1), now exit 3, refused while the file is read.
+    const std::string lights = repeat(R"({"type":"directional"})", 257);
     const std::string nodes = std::string(R"({"mesh":0},)") +
-                              repeat("", 9, [](int i) { return R"({"extensions":{"KHR_lights_punctual":{"light":)" + std::to_string(i) + "}}}"; });
-    const std::string roots = repeat("", 10, [](int i) { return std::to_string(i); });
+                              repeat("", 257, [](int i) { return R"({"extensions":{"KHR_lights_punctual":{"light":)" + std::to_string(i) + "}}}"; });
+    const std::string roots = repeat("", 258, [](int i) { return std::to_string(i); });
     const std::string gltf =
         triangle_gltf(R"("extensionsUsed":["KHR_lights_punctual"],"extensions":{"KHR_lights_punctual":{"lights":[)" + lights +
                           "]}},",
                       R"({"attributes":{"POSITION":0}})", nodes, roots);
     const ProcessResult r = render(file("lights.gltf", gltf));
     EXPECT_EQ(r.exit_code, 3) << r.output;
-    EXPECT_NE(r.output.find("9 lights; at most 8"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("more than 256 KHR_lights_punctual lights"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("at most 256 are supported"), std::string::npos) << r.output;
 }
 
 TEST_F(Budgets, PrimitivesSharingOneLargeAccessorCountEachCopy) {

@@ -60,7 +60,7 @@ std::vector<FailureClass> classes() {
         {"input: syntax", "", "render " + src + "/tests/data/bad_scenes/syntax.json" + out, 3, "not valid JSON"},
         {"input: missing file", "", "render " + d + "/none.obj" + out, 3, "no such file"},
         {"input: outside the folder", "", "render " + d + "/m/out.gltf" + out, 3, "resolves outside the folder"},
-        {"input: too many lights", "", "render " + src + "/tests/data/bad_scenes/too-many-lights.json" + out, 3, "at most 8"},
+        {"input: too many lights", "", "render " + src + "/tests/data/bad_scenes/too-many-lights.json" + out, 3, "at most 256"},
         {"input: over a budget", "", "render --max-draws 2 " + src + "/assets/scenes/shapes.json" + out, 3, "draws"},
         {"input: not a scene", "", "render " + d + "/file" + out, 3, "not a built-in scene"},
         {"output: parent is a file", "", "render --size 32x32 -o " + d + "/file/x.png", 4, "Not a directory"},

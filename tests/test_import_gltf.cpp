@@ -216,10 +216,192 @@ TEST(Import, DirectionalLightPointsAlongTheNodesPlusZ) {
                                R"({"type":"directional","color":[1,0.5,0.25],"intensity":2},{"type":"point"}]}})";
     const Scene s = load(dir.write("light.gltf", tiny_gltf(nodes, lights)));
     ASSERT_EQ(s.lighting.lights.size(), 1u);
+    EXPECT_EQ(s.lighting.lights[0].type, LightType::Directional);
     EXPECT_NEAR(s.lighting.lights[0].direction.x, 0.0, 1e-12);
     EXPECT_NEAR(s.lighting.lights[0].direction.y, -1.0, 1e-12);
     EXPECT_NEAR(s.lighting.lights[0].direction.z, 0.0, 1e-12);
     EXPECT_EQ(s.lighting.lights[0].diffuse, glm::dvec3(2.0, 1.0, 0.5));
+    EXPECT_EQ(s.lighting.lights[0].specular, glm::dvec3(2.0, 1.0, 0.5));
+    EXPECT_EQ(s.lighting.lights[0].ambient, glm::dvec3(0.0));
+}
+
+const std::string kLightsExt = R"(,"extensionsUsed":["KHR_lights_punctual"],"extensions":{"KHR_lights_punctual":{"lights":[)";
+
+// Point and spot lights at the node's world origin, the spot along the node's -Z; a scaled
+// parent moves them but does not scale range or cone (KHR_lights_punctual).
+TEST(Import, PointAndSpotLightsFollowTheirNodes) {
+    TempDir dir;
+    const std::string nodes =
+        std::string(R"([{"mesh":0},)") +
+        // 1: parent, translation (10, 0, 0), scale (2, 1, 1); children 2 and 3.
+        R"({"translation":[10,0,0],"scale":[2,1,1],"children":[2,3]},)"
+        // 2: point light at local (1, 2, 3): world (10 + 2, 2, 3).
+        R"({"translation":[1,2,3],"extensions":{"KHR_lights_punctual":{"light":0}}},)"
+        // 3: spot light at local (0, 5, 0), turned 45 degrees about Y (the quaternion holds sin and
+        // cos of 22.5 degrees): -Z -> (-sin 45, 0, -cos 45),
+        // then scaled by (2, 1, 1): (-2 sin 45, 0, -cos 45) ~ (-2, 0, -1) / sqrt 5.
+        R"({"translation":[0,5,0],"rotation":[0,0.3826834323650898,0,0.9238795325112867)"
+        R"(],"extensions":{"KHR_lights_punctual":{"light":1}}},)"
+        // 4: spot light with the default cone, turned 90 degrees about X: -Z -> +Y.
+        R"({"rotation":[0.7071067811865476,0,0,0.7071067811865476],"extensions":{"KHR_lights_punctual":{"light":2}}}])";
+    const std::string lights = kLightsExt +
+                               R"({"type":"point","color":[1,0.5,0.25],"intensity":4,"range":6},)"
+                               R"({"type":"spot","intensity":3,"spot":{"innerConeAngle":0.25,"outerConeAngle":0.5}},)"
+                               R"({"type":"spot","spot":{}}]}})";
+    std::string text = tiny_gltf(nodes, lights);
+    text.replace(text.find(R"("scenes":[{"nodes":[0]}])"), 24, R"("scenes":[{"nodes":[0,1,4]}])");
+    const Scene s = load(dir.write("lights.gltf", text));
+    ASSERT_EQ(s.lighting.lights.size(), 3u);
+
+    const Light& p = s.lighting.lights[0];
+    EXPECT_EQ(p.type, LightType::Point);
+    EXPECT_NEAR(p.position.x, 12.0, 1e-12);
+    EXPECT_NEAR(p.position.y, 2.0, 1e-12);
+    EXPECT_NEAR(p.position.z, 3.0, 1e-12);
+    EXPECT_EQ(p.attenuation, glm::dvec3(0, 0, 1)) << "inverse square";
+    EXPECT_EQ(p.range, 6.0) << "the parent's scale does not scale the range";
+    EXPECT_EQ(p.diffuse, glm::dvec3(4, 2, 1));
+    EXPECT_EQ(p.specular, glm::dvec3(4, 2, 1));
+    EXPECT_EQ(p.ambient, glm::dvec3(0.0));
+    EXPECT_EQ(p.spot_cutoff, 180.0);
+
+    const Light& a = s.lighting.lights[1];
+    EXPECT_EQ(a.type, LightType::Spot);
+    EXPECT_NEAR(a.position.x, 10.0, 1e-12);
+    EXPECT_NEAR(a.position.y, 5.0, 1e-12);
+    EXPECT_NEAR(a.position.z, 0.0, 1e-12);
+    const double sin45 = std::sqrt(0.5);
+    const glm::dvec3 want = glm::normalize(glm::dvec3(-2 * sin45, 0, -sin45));  // = (-2, 0, -1) / sqrt 5
+    EXPECT_NEAR(a.spot_direction.x, -2 / std::sqrt(5.0), 1e-6);
+    EXPECT_NEAR(a.spot_direction.z, -1 / std::sqrt(5.0), 1e-6);
+    EXPECT_NEAR(a.spot_direction.x, want.x, 1e-6);
+    EXPECT_NEAR(a.spot_direction.y, 0.0, 1e-12);
+    EXPECT_NEAR(glm::length(a.spot_direction), 1.0, 1e-12);
+    EXPECT_NEAR(a.spot_cutoff, 28.64788975654116, 1e-12) << "outerConeAngle in degrees";
+    EXPECT_NEAR(a.spot_inner_cutoff, 14.32394487827058, 1e-12) << "innerConeAngle in degrees";
+    EXPECT_EQ(a.spot_exponent, 0.0);
+    EXPECT_TRUE(std::isinf(a.range)) << "no range: no window";
+    EXPECT_EQ(a.attenuation, glm::dvec3(0, 0, 1));
+    EXPECT_EQ(a.diffuse, glm::dvec3(3.0));
+
+    const Light& d = s.lighting.lights[2];
+    EXPECT_EQ(d.type, LightType::Spot);
+    EXPECT_NEAR(d.spot_direction.x, 0.0, 1e-12);
+    EXPECT_NEAR(d.spot_direction.y, 1.0, 1e-12);
+    EXPECT_NEAR(d.spot_direction.z, 0.0, 1e-12);
+    EXPECT_NEAR(d.spot_cutoff, 45.0, 1e-9) << "outerConeAngle defaults to pi/4 (tinygltf: 0.7853981634)";
+    EXPECT_EQ(d.spot_inner_cutoff, 0.0) << "innerConeAngle defaults to 0";
+    EXPECT_EQ(d.position, glm::dvec3(0.0));
+}
+
+TEST(Import, BadLightsAreRefusedNamingTheLight) {
+    TempDir dir;
+    const auto refused = [&](const std::string& light, const std::string& expect) {
+        SCOPED_TRACE(light);
+        const std::string nodes = R"([{"mesh":0},{"extensions":{"KHR_lights_punctual":{"light":1}}}])";
+        std::string text = tiny_gltf(nodes, kLightsExt + R"({"type":"point"},)" + light + "]}}");
+        text.replace(text.find(R"("scenes":[{"nodes":[0]}])"), 24, R"("scenes":[{"nodes":[0,1]}])");
+        try {
+            load(dir.write("bad-light.gltf", text));
+            ADD_FAILURE() << "no InputError";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("KHR_lights_punctual light 1 (used by node 1): " + expect), std::string::npos) << e.what();
+        }
+    };
+    const std::string cone = "spot cone angles must satisfy 0 <= innerConeAngle < outerConeAngle <= pi/2";
+    refused(R"({"type":"spot","spot":{"innerConeAngle":0.5,"outerConeAngle":0.25}})", cone);  // swapped
+    refused(R"({"type":"spot","spot":{"innerConeAngle":0.5,"outerConeAngle":0.5}})", cone);   // equal
+    refused(R"({"type":"spot","spot":{"outerConeAngle":1.6}})", cone);                        // beyond pi/2
+    refused(R"({"type":"spot","spot":{"innerConeAngle":-0.1}})", cone);
+    refused(R"({"type":"point","range":-1})", "range must be > 0");
+    refused(R"({"type":"point","intensity":-1})", "intensity must be finite and >= 0");
+    refused(R"({"type":"directional","color":[1,-1,1]})", "color must be finite and >= 0");
+    refused(R"({"type":"directional","color":[1,1]})", "color must have 3 numbers");
+    refused(R"({"type":"area"})", "unknown type 'area' (allowed: directional, point, spot)");
+    // The edges that are allowed: outer = pi/2, inner = 0.
+    const std::string nodes = R"([{"mesh":0},{"extensions":{"KHR_lights_punctual":{"light":0}}}])";
+    std::string ok = tiny_gltf(nodes, kLightsExt + R"({"type":"spot","spot":{"innerConeAngle":0,"outerConeAngle":1.5707963267948966}}]}})");
+    ok.replace(ok.find(R"("scenes":[{"nodes":[0]}])"), 24, R"("scenes":[{"nodes":[0,1]}])");
+    const Scene s = load(dir.write("edge.gltf", ok));
+    ASSERT_EQ(s.lighting.lights.size(), 1u);
+    EXPECT_NEAR(s.lighting.lights[0].spot_cutoff, 90.0, 1e-12);
+    EXPECT_LE(s.lighting.lights[0].spot_cutoff, 90.0);
+}
+
+// Each node that uses a light makes one: a file of 100,000 such nodes is refused when the 257th
+// is met, not after 100,000 lights were built.
+TEST(Import, MoreThan256LightsAreRefusedWhileReading) {
+    TempDir dir;
+    const auto file = [&](int n) {
+        std::string nodes = R"([{"mesh":0})", roots = "0";
+        for (int i = 1; i <= n; ++i) {
+            nodes += R"(,{"extensions":{"KHR_lights_punctual":{"light":0}}})";
+            roots += "," + std::to_string(i);
+        }
+        std::string text = tiny_gltf(nodes + "]", kLightsExt + R"({"type":"directional"}]}})");
+        text.replace(text.find(R"("scenes":[{"nodes":[0]}])"), 24, R"("scenes":[{"nodes":[)" + roots + "]}]");
+        return dir.write("many-" + std::to_string(n) + ".gltf", text);
+    };
+    EXPECT_EQ(load(file(256)).lighting.lights.size(), 256u);
+    for (const int n : {257, 100000}) {
+        try {
+            load(file(n));
+            ADD_FAILURE() << n << " lights accepted";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("more than 256 KHR_lights_punctual lights (each node using one counts); at most 256 are supported"),
+                      std::string::npos) << e.what();
+        }
+    }
+}
+
+// tiny_gltf with the primitive using material 0 and `materials` (a JSON array) spliced in.
+std::string material_gltf(const std::string& materials, const std::string& extra = "") {
+    std::string text = tiny_gltf(R"([{"mesh":0}])", R"(,"materials":)" + materials + extra);
+    text.replace(text.find(R"({"attributes":{"POSITION":0}})"), 29, R"({"attributes":{"POSITION":0},"material":0})");
+    return text;
+}
+
+TEST(Import, EmissiveAndUnlitMaterials) {
+    TempDir dir;
+    const Material plain = load(dir.write("plain.gltf", material_gltf(R"([{"pbrMetallicRoughness":{"baseColorFactor":[0.5,0.25,1,1]}}])")))
+                               .draws.at(0).material;
+    EXPECT_EQ(plain, Material::colored({0.5, 0.25, 1})) << "no emission, no specular";
+
+    const Material glow = load(dir.write("emissive.gltf", material_gltf(R"([{"emissiveFactor":[1,0.5,0.25]}])"))).draws.at(0).material;
+    EXPECT_EQ(glow.emission, glm::dvec3(1, 0.5, 0.25));
+    EXPECT_EQ(glow.diffuse, glm::dvec3(1.0)) << "baseColorFactor defaults to white";
+    EXPECT_EQ(glow.specular, glm::dvec3(0.0));
+
+    const Material strong = load(dir.write("strength.gltf", material_gltf(
+                                     R"([{"emissiveFactor":[1,0.5,0.25],"extensions":{"KHR_materials_emissive_strength":{"emissiveStrength":8}}}])",
+                                     R"(,"extensionsUsed":["KHR_materials_emissive_strength"])")))
+                                .draws.at(0).material;
+    EXPECT_EQ(strong.emission, glm::dvec3(8, 4, 2)) << "emissiveFactor x emissiveStrength";
+
+    const Material unlit = load(dir.write("unlit.gltf", material_gltf(
+                                    R"([{"pbrMetallicRoughness":{"baseColorFactor":[0.2,0.4,0.6,1]},"emissiveFactor":[1,1,1],"extensions":{"KHR_materials_unlit":{}}}])",
+                                    R"(,"extensionsUsed":["KHR_materials_unlit"],"extensionsRequired":["KHR_materials_unlit"])")))
+                               .draws.at(0).material;
+    EXPECT_EQ(unlit.emission, glm::dvec3(0.2, 0.4, 0.6)) << "unlit: the base colour, whatever the lights";
+    EXPECT_EQ(unlit.ambient, glm::dvec3(0.0));
+    EXPECT_EQ(unlit.diffuse, glm::dvec3(0.0));
+    EXPECT_EQ(unlit.specular, glm::dvec3(0.0));
+
+    try {
+        load(dir.write("bad-strength.gltf", material_gltf(R"([{"extensions":{"KHR_materials_emissive_strength":{"emissiveStrength":-1}}}])")));
+        ADD_FAILURE() << "negative emissiveStrength accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("material 0: KHR_materials_emissive_strength.emissiveStrength must be finite and >= 0"),
+                  std::string::npos) << e.what();
+    }
+    // An override replaces the whole material, emission included.
+    Scene s;
+    ModelStack stack;
+    Material shiny = Material::colored({0, 1, 0});
+    shiny.specular = glm::dvec3(1.0);
+    shiny.shininess = 20;
+    import_model(dir.write("over.gltf", material_gltf(R"([{"emissiveFactor":[1,1,1]}])")), stack, s, shiny, {});
+    EXPECT_EQ(s.draws.at(0).material, shiny);
 }
 
 TEST(Import, DeepHierarchyIsLimited) {

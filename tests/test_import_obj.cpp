@@ -149,3 +149,94 @@ TEST(Import, ObjMaterialsGiveKdPerDraw) {
     }
 }
 
+
+// The material of each (object, material) draw, by the material's name.
+std::map<std::string, Material> materials_by_name(const Scene& s) {
+    std::map<std::string, Material> out;
+    for (const Draw& d : s.draws) {
+        const std::string& name = s.meshes[d.mesh].name;
+        out[name.substr(name.find('/') + 1)] = d.material;
+    }
+    return out;
+}
+
+void expect_near(const glm::dvec3& got, const glm::dvec3& want, const char* what) {
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], 1e-6) << what << " component " << c;
+}
+
+// Ka (0 0 0 = Kd), Kd, Ks and Ns (only with illum >= 2), Ke, clamping.
+TEST(Import, ObjMtlClassicMaterial) {
+    TempDir dir;
+    dir.write("m.mtl",
+              "newmtl kd_only\nKd 0.5 0.25 0.125\n"
+              "newmtl ka_zero\nKa 0 0 0\nKd 0.3 0.6 0.9\nKs 0 0 0\n"
+              "newmtl full\nKa 0.1 0.2 0.3\nKd 0.5 0.5 0.5\nKs 0.9 0.8 0.7\nNs 250\nillum 2\n"
+              "newmtl illum1\nKd 0.5 0.5 0.5\nKs 0.9 0.8 0.7\nNs 50\nillum 1\n"
+              "newmtl illum0\nKd 0.5 0.5 0.5\nKs 0.9 0.8 0.7\nNs 50\nillum 0\n"
+              "newmtl no_illum\nKd 0.5 0.5 0.5\nKs 0.9 0.8 0.7\nNs 50\n"
+              "newmtl illum3\nKd 0.5 0.5 0.5\nKs 1 1 1\nNs 10\nillum 3\n"
+              "newmtl glow\nKd 1.5 -1 0.5\nKa 2 2 2\nKe 2 0.5 0\nillum 2\nKs 3 0 0\n");
+    std::string obj = "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    for (const char* m : {"kd_only", "ka_zero", "full", "illum1", "illum0", "no_illum", "illum3", "glow"})
+        obj += std::string("o ") + m + "\nusemtl " + m + "\nf 1 2 3\n";
+    const auto by = materials_by_name(load(dir.write("m.obj", obj)));
+    ASSERT_EQ(by.size(), 8u);
+
+    const Material& kd = by.at("kd_only");
+    expect_near(kd.diffuse, {0.5, 0.25, 0.125}, "Kd");
+    expect_near(kd.ambient, {0.5, 0.25, 0.125}, "an absent Ka is Kd");
+    EXPECT_EQ(kd.specular, glm::dvec3(0.0));
+    EXPECT_EQ(kd.emission, glm::dvec3(0.0));
+    EXPECT_EQ(kd.shininess, 0.0);
+    expect_near(by.at("ka_zero").ambient, {0.3, 0.6, 0.9}, "Ka 0 0 0 is Kd");
+
+    const Material& f = by.at("full");
+    expect_near(f.ambient, {0.1, 0.2, 0.3}, "Ka");
+    expect_near(f.diffuse, {0.5, 0.5, 0.5}, "Kd");
+    expect_near(f.specular, {0.9, 0.8, 0.7}, "Ks with illum 2");
+    EXPECT_EQ(f.shininess, 250.0) << "Ns with illum 2, no limit of 128";
+    EXPECT_EQ(f.emission, glm::dvec3(0.0));
+
+    for (const char* m : {"illum1", "illum0", "no_illum"}) {
+        SCOPED_TRACE(m);
+        EXPECT_EQ(by.at(m).specular, glm::dvec3(0.0)) << "illum 0 and 1 have no highlight";
+        EXPECT_EQ(by.at(m).shininess, 0.0);
+    }
+    expect_near(by.at("illum3").specular, {1, 1, 1}, "illum 3 has a highlight");
+    EXPECT_EQ(by.at("illum3").shininess, 10.0);
+
+    const Material& g = by.at("glow");
+    expect_near(g.diffuse, {1, 0, 0.5}, "Kd clamped to [0, 1]");
+    expect_near(g.ambient, {1, 1, 1}, "Ka clamped to [0, 1]");
+    expect_near(g.specular, {1, 0, 0}, "Ks clamped to [0, 1]");
+    expect_near(g.emission, {2, 0.5, 0}, "Ke is the emission (an intensity, not clamped to 1)");
+}
+
+TEST(Import, ObjMtlBadValuesAreRefused) {
+    TempDir dir;
+    const auto refused = [&](const std::string& mtl, const std::string& expect) {
+        SCOPED_TRACE(mtl);
+        dir.write("bad.mtl", "newmtl bad\n" + mtl);
+        try {
+            load(dir.write("bad.obj", "mtllib bad.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl bad\nf 1 2 3\n"));
+            ADD_FAILURE() << "no InputError";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("material 'bad': " + expect), std::string::npos) << e.what();
+        }
+    };
+    refused("Ns -1\nillum 2\n", "Ns must be >= 0");
+    // tinyobjloader reads "nan" and "inf" as 0; a number beyond float's range is infinite.
+    refused("Ks 1e39 0 0\nillum 2\n", "Ks is not finite");
+    refused("Ke 0 1e39 0\n", "Ke is not finite");
+    refused("Ka 0 0 -1e39\n", "Ka is not finite");
+    refused("Kd 1e39 0 0\n", "Kd is not finite");
+    refused("Ns 1e39\nillum 2\n", "Ns is not finite");
+}
+
+// The models of assets/ keep the material they always had: ambient = diffuse = Kd, nothing else.
+TEST(Import, ObjAssetsKeepTheirOldColours) {
+    for (const char* rel : {"obj-edge/cube.obj", "obj-edge/cornell_box.obj", "obj-edge/concave_polygon.obj"}) {
+        SCOPED_TRACE(rel);
+        for (const Draw& d : load(model_path(rel)).draws) EXPECT_EQ(d.material, Material::colored(d.material.diffuse));
+    }
+}

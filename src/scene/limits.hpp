@@ -14,7 +14,7 @@
 namespace lambert {
 
 // The lights one pipeline holds (the shaders' LAMBERT_MAX_LIGHTS; render/ asserts they agree).
-inline constexpr std::size_t kMaxLights = 8;
+inline constexpr std::size_t kMaxLights = 256;
 // Vertices stored by one scene, all meshes together (the renderer addresses them with int32).
 inline constexpr uint64_t kMaxSceneVertices = (uint64_t{1} << 31) - 1;
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <limits>
+#include <utility>
 
 #include "scene/gltf_import.hpp"
 #include "scene/input_error.hpp"
@@ -36,7 +37,7 @@ std::uint64_t max_model_bytes(const std::filesystem::path& path) {
 }
 
 void import_model(InputFiles& files, const InputFile& file, const std::filesystem::path& path, ModelStack& stack,
-                  Scene& scene, std::optional<glm::dvec3> color, const ImportOptions& options) {
+                  Scene& scene, std::optional<Material> material, const ImportOptions& options) {
     const std::string ext = model_extension(path);
 
     // Import into a scratch scene so that a throw leaves `scene` untouched; the importers keep
@@ -45,9 +46,9 @@ void import_model(InputFiles& files, const InputFile& file, const std::filesyste
     part.lighting.lights.clear();
     const std::size_t depth = stack.depth();
     if (ext == ".gltf" || ext == ".glb") {
-        import_gltf(files, file, stack, part, color, options.max_draws);
+        import_gltf(files, file, stack, part, material, options.max_draws);
     } else if (ext == ".obj") {
-        import_obj(files, file, part, stack.top(), color, options);
+        import_obj(files, file, part, stack.top(), material, options);
     } else {
         throw InputError(file.name + ": unknown model format '" + quote_input(ext) + "' (expected .gltf, .glb or .obj)");
     }
@@ -73,10 +74,10 @@ void import_model(InputFiles& files, const InputFile& file, const std::filesyste
 namespace lambert {
 
 void import_model(const std::filesystem::path& path, ModelStack& stack, Scene& scene,
-                  std::optional<glm::dvec3> color, const ImportOptions& options) {
+                  std::optional<Material> material, const ImportOptions& options) {
     InputFiles files;
     const InputFile& file = files.open(path, max_model_bytes(path));
-    import_model(files, file, path, stack, scene, color, options);
+    import_model(files, file, path, stack, scene, std::move(material), options);
 }
 
 }  // namespace lambert

@@ -5,11 +5,14 @@
 //    the whole file an InputError (lambert draws triangles only); OBJ `l` and `p` elements are
 //    skipped, and a file with no faces at all is an InputError ("no faces").
 //  - A file that yields nothing to draw is an InputError.
-//  - Textures, UVs, vertex colours, skins (bind pose is drawn), morph targets, cameras and
-//    point/spot lights are ignored without error. A glTF extensionsRequired entry that would
-//    change the geometry (Draco, meshopt, ...) is an InputError.
-//  - Colour: glTF baseColorFactor (rgb, clamped to [0, 1]) or OBJ Kd; a primitive or face
-//    without a material gets the default Draw{}.material. doubleSided only comes from glTF.
+//  - Textures, UVs, vertex colours, skins (bind pose is drawn), morph targets and cameras are
+//    ignored without error. A glTF extensionsRequired entry that would change the geometry
+//    (Draco, meshopt, ...) is an InputError.
+//  - Material: glTF baseColorFactor (rgb, clamped to [0, 1]) as ambient and diffuse,
+//    emissiveFactor (x KHR_materials_emissive_strength) as emission, KHR_materials_unlit as
+//    emission only; OBJ Ka, Kd, Ks, Ns, Ke. A primitive or face without a material gets the
+//    default Draw{}.material. doubleSided only comes from glTF.
+//  - Lights: glTF KHR_lights_punctual directional, point and spot lights (docs/models.md).
 //  - OBJ: a missing or unreadable .mtl is not an error; the affected faces get the default
 //    colour. There is no warning channel, so this is silent.
 //  - glTF node graphs must be trees: cycles, nodes with two parents and hierarchies deeper than
@@ -39,18 +42,20 @@ struct ImportOptions {
 // extension of `path`, the name the file was opened as (case-insensitive). Appends the file's meshes to scene.meshes and one Draw per mesh primitive
 // instance to scene.draws, with model = stack.top() * (the file's node transforms), walking the
 // file's node hierarchy with the given ModelStack push/pop (the stack is left as it was).
-// `color` (if set) overrides the file's colours. glTF KHR_lights_punctual directional lights are
-// appended to scene.lighting.lights (direction = unit vector towards the light in world space,
-// the node's +Z axis; diffuse = color * intensity).
+// `material` (if set) replaces the file's materials. glTF KHR_lights_punctual lights are
+// appended to scene.lighting.lights in world space: a directional light's direction is the unit
+// vector towards the light (the node's +Z axis), a point or spot light sits at the node's origin,
+// a spot's axis is the node's -Z axis; diffuse = specular = color * intensity. More than
+// kMaxLights lights in one file is an InputError, raised before they are built.
 // Throws InputError naming the file and the reason (and field/line where known) for anything
 // unusable; on a throw, `scene` and `stack` are unchanged (strong guarantee).
 // More draws than options.max_draws is an InputError, raised before they are built.
 void import_model(InputFiles& files, const InputFile& file, const std::filesystem::path& path, ModelStack& stack,
-                  Scene& scene, std::optional<glm::dvec3> color, const ImportOptions& options);
+                  Scene& scene, std::optional<Material> material, const ImportOptions& options);
 
 // The same for a model at `path`, opened with the default InputLimits (tests, fuzzing).
 void import_model(const std::filesystem::path& path, ModelStack& stack, Scene& scene,
-                  std::optional<glm::dvec3> color, const ImportOptions& options);
+                  std::optional<Material> material, const ImportOptions& options);
 
 // The extension of `path`, lower-cased (".gltf", ".obj", ...): how formats are told apart.
 std::string model_extension(const std::filesystem::path& path);

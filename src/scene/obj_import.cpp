@@ -291,10 +291,51 @@ void ObjBuilder::add_shape(const tinyobj::shape_t& shape, std::vector<Bucket>& o
     }
 }
 
+// One .mtl colour statement: finite, each component clamped to [0, hi].
+glm::dvec3 mtl_colour(const tinyobj::real_t* v, const char* key, double hi, const tinyobj::material_t& mat,
+                      const std::string& file) {
+    glm::dvec3 out;
+    for (int c = 0; c < 3; ++c) {
+        if (!std::isfinite(v[c])) throw InputError(file + ": material '" + quote_input(mat.name) + "': " + key + " is not finite");
+        out[c] = std::clamp(static_cast<double>(v[c]), 0.0, hi);
+    }
+    return out;
+}
+
+// The classic material of an .mtl material:
+//  - Kd is the diffuse colour. tinyobjloader leaves Kd at 0 when absent: a black material with a
+//    diffuse texture (which is ignored) most likely means "colour from the texture", so it keeps
+//    the default.
+//  - Ka is the ambient colour, except that an all-zero Ka means ambient = Kd: tinyobjloader reads
+//    an absent Ka as 0 0 0, and exporters write "Ka 0 0 0" by habit, so this keeps the colour
+//    (ambient = diffuse) that lambert has always drawn.
+//  - Ks and Ns (the specular colour and exponent) only count when illum >= 2: illum 0 and 1 mean
+//    no highlight in the MTL specification (and tinyobjloader's default illum is 0).
+//  - Ke is the emission.
+// Ka, Kd, Ks are clamped to [0, 1], Ke to [0, 1e6] (an intensity, as in scene files); every value
+// must be finite and Ns >= 0.
+Material mtl_material(const tinyobj::material_t& mat, const std::string& file) {
+    Material m;
+    const bool textured_only = mat.diffuse[0] == 0 && mat.diffuse[1] == 0 && mat.diffuse[2] == 0 &&
+                               !mat.diffuse_texname.empty();
+    if (!textured_only) m.diffuse = mtl_colour(mat.diffuse, "Kd", 1.0, mat, file);
+    m.ambient = mtl_colour(mat.ambient, "Ka", 1.0, mat, file);
+    if (m.ambient == glm::dvec3(0.0)) m.ambient = m.diffuse;
+    const glm::dvec3 ks = mtl_colour(mat.specular, "Ks", 1.0, mat, file);
+    if (!std::isfinite(mat.shininess)) throw InputError(file + ": material '" + quote_input(mat.name) + "': Ns is not finite");
+    if (mat.shininess < 0) throw InputError(file + ": material '" + quote_input(mat.name) + "': Ns must be >= 0");
+    if (mat.illum >= 2) {
+        m.specular = ks;
+        m.shininess = static_cast<double>(mat.shininess);
+    }
+    m.emission = mtl_colour(mat.emission, "Ke", 1e6, mat, file);
+    return m;
+}
+
 }  // namespace
 
 void import_obj(InputFiles& files, const InputFile& obj, Scene& out, const glm::dmat4& model,
-                std::optional<glm::dvec3> color, const ImportOptions& options) {
+                std::optional<Material> material, const ImportOptions& options) {
     const std::string& file = obj.name;
     std::string_view text = *obj.bytes;
     if (text.size() >= 2 && ((text[0] == '\xFE' && text[1] == '\xFF') || (text[0] == '\xFF' && text[1] == '\xFE')))
@@ -350,18 +391,9 @@ void import_obj(InputFiles& files, const InputFile& obj, Scene& out, const glm::
         if (b.material >= 0 && static_cast<std::size_t>(b.material) < materials.size()) {
             const tinyobj::material_t& mat = materials[static_cast<std::size_t>(b.material)];
             b.mesh.name += (b.mesh.name.empty() ? "" : "/") + mat.name;
-            // tinyobjloader leaves Kd at 0 when absent: a black material with a diffuse texture
-            // (which is ignored) most likely means "colour from the texture", so keep the default.
-            const bool textured_only = mat.diffuse[0] == 0 && mat.diffuse[1] == 0 && mat.diffuse[2] == 0 &&
-                                       !mat.diffuse_texname.empty();
-            glm::dvec3 kd = d.material.diffuse;
-            for (int c = 0; c < 3 && !textured_only; ++c) {
-                if (!std::isfinite(mat.diffuse[c])) throw InputError(file + ": material '" + quote_input(mat.name) + "': Kd is not finite");
-                kd[c] = std::clamp(static_cast<double>(mat.diffuse[c]), 0.0, 1.0);
-            }
-            d.material = Material::colored(kd);
+            d.material = mtl_material(mat, file);
         }
-        if (color) d.material = Material::colored(*color);
+        if (material) d.material = *material;
         if (b.mesh.name.empty()) b.mesh.name = std::filesystem::path(file).stem().string();
         d.mesh = static_cast<uint32_t>(out.meshes.size());
         out.meshes.push_back(std::move(b.mesh));

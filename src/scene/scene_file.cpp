@@ -14,6 +14,7 @@
 #include "scene/bounds.hpp"
 #include "scene/input_files.hpp"
 #include "scene/json_reader.hpp"
+#include "scene/limits.hpp"
 #include "scene/procedural.hpp"
 
 namespace lambert {
@@ -34,6 +35,117 @@ struct CachedModel {
     std::optional<uint32_t> base;    // index of its first mesh in the scene, once appended
 };
 
+// A direction given in the file: finite, not zero (normalized where it is used).
+glm::dvec3 direction_of(const JsonReader& v) {
+    const glm::dvec3 d = v.vec3();
+    const double len = glm::length(d);
+    if (!(len > 0.0)) v.fail("must not be the zero vector");
+    if (!std::isfinite(len)) v.fail("its length must be finite (it overflows)");
+    return d;
+}
+
+// A number >= 0 (finite), with the same words for every key that has no upper bound.
+double non_negative(const JsonReader& v) {
+    const double x = v.number();
+    if (!(x >= 0.0)) v.fail("must be >= 0, got " + v.value().dump());
+    return x;
+}
+
+const char* type_name(LightType t) {
+    switch (t) {
+        case LightType::Directional: return "directional";
+        case LightType::Point: return "point";
+        default: return "spot";
+    }
+}
+
+// One light of "lights" (docs/scene-format.md#lights). Keys of another type are refused by name.
+Light read_light(const JsonReader& l) {
+    l.allow_keys({"type", "direction", "position", "ambient", "diffuse", "specular", "attenuation", "range",
+                  "spot_direction", "spot_cutoff", "spot_exponent", "spot_inner_cutoff"});
+    Light light;
+    if (l.has("type")) {
+        const JsonReader t = l.at("type");
+        const std::string name = t.string();
+        if (name == "directional") light.type = LightType::Directional;
+        else if (name == "point") light.type = LightType::Point;
+        else if (name == "spot") light.type = LightType::Spot;
+        else t.fail("unknown light type \"" + name + "\" (allowed: directional, point, spot)");
+    }
+    const bool positional = light.type != LightType::Directional;
+    const bool spot = light.type == LightType::Spot;
+    struct Applies {
+        const char* key;
+        bool applies;
+        const char* used_by;
+    };
+    const Applies keys[] = {{"direction", !positional, "directional lights"},
+                            {"position", positional, "point and spot lights"},
+                            {"attenuation", positional, "point and spot lights"},
+                            {"range", positional, "point and spot lights"},
+                            {"spot_direction", spot, "spot lights"},
+                            {"spot_cutoff", spot, "spot lights"},
+                            {"spot_exponent", spot, "spot lights"},
+                            {"spot_inner_cutoff", spot, "spot lights"}};
+    for (const Applies& k : keys)
+        if (!k.applies && l.has(k.key))
+            l.at(k.key).fail(std::string("does not apply to a ") + type_name(light.type) + " light (only " + k.used_by +
+                             " have it)");
+
+    if (positional) {
+        light.position = l.at("position").vec3();
+    } else {
+        light.direction = direction_of(l.at("direction"));
+    }
+    light.ambient = l.has("ambient") ? l.at("ambient").vec3_in(0.0, 1e6) : glm::dvec3(0.0);
+    light.diffuse = l.has("diffuse") ? l.at("diffuse").vec3_in(0.0, 1e6) : glm::dvec3(1.0);
+    light.specular = l.has("specular") ? l.at("specular").vec3_in(0.0, 1e6) : light.diffuse;
+    if (l.has("attenuation")) {
+        const JsonReader a = l.at("attenuation");
+        a.vec3();  // the shape, with its own message
+        for (int c = 0; c < 3; ++c) light.attenuation[c] = non_negative(a.element(std::size_t(c)));
+        if (light.attenuation == glm::dvec3(0.0))
+            a.fail("must not be all zero (k0 + k1 d + k2 d^2 would be 0: infinitely bright)");
+    }
+    if (l.has("range")) {
+        const JsonReader r = l.at("range");
+        light.range = r.number();
+        if (!(light.range > 0.0)) r.fail("must be > 0, got " + r.value().dump());
+    }
+    if (spot) {
+        light.spot_direction = direction_of(l.at("spot_direction"));
+        if (l.has("spot_cutoff")) {
+            const JsonReader c = l.at("spot_cutoff");
+            light.spot_cutoff = c.number();
+            if (!((light.spot_cutoff >= 0.0 && light.spot_cutoff <= 90.0) || light.spot_cutoff == 180.0))
+                c.fail("must be in [0, 90] (degrees) or exactly 180 (no cone), got " + c.value().dump());
+        }
+        if (l.has("spot_exponent")) light.spot_exponent = non_negative(l.at("spot_exponent"));
+        if (l.has("spot_inner_cutoff")) {
+            const JsonReader c = l.at("spot_inner_cutoff");
+            light.spot_inner_cutoff = c.number();
+            if (!(light.spot_inner_cutoff >= 0.0 && light.spot_inner_cutoff < light.spot_cutoff))
+                c.fail("must be in [0, spot_cutoff) = [0, " + nlohmann::json(light.spot_cutoff).dump() +
+                       ") (degrees), got " + c.value().dump());
+        }
+    }
+    return light;
+}
+
+// A material, named in "materials" or inline as a node's "material" (docs/scene-format.md#materials).
+// "color" sets ambient and diffuse; an explicit "ambient" or "diffuse" wins over it.
+Material read_material(const JsonReader& m) {
+    m.allow_keys({"color", "ambient", "diffuse", "specular", "emission", "shininess"});
+    Material mat;
+    if (m.has("color")) mat = Material::colored(m.at("color").vec3_in(0.0, 1.0));
+    if (m.has("ambient")) mat.ambient = m.at("ambient").vec3_in(0.0, 1.0);
+    if (m.has("diffuse")) mat.diffuse = m.at("diffuse").vec3_in(0.0, 1.0);
+    if (m.has("specular")) mat.specular = m.at("specular").vec3_in(0.0, 1.0);
+    if (m.has("emission")) mat.emission = m.at("emission").vec3_in(0.0, 1e6);
+    if (m.has("shininess")) mat.shininess = non_negative(m.at("shininess"));
+    return mat;
+}
+
 class Loader {
 public:
     Loader(const std::filesystem::path& path, const SceneFileOptions& options)
@@ -45,11 +157,11 @@ private:
     void read_camera(const JsonReader& j, bool& fit, glm::dvec3& fit_direction);
     void read_lights(const JsonReader& j);
     void read_materials(const JsonReader& j);
-    void walk(const JsonReader& node, std::optional<glm::dvec3> inherited);
+    void walk(const JsonReader& node, std::optional<Material> inherited);
     void apply_transform(const JsonReader& op);
-    void draw_mesh(const JsonReader& mesh, const JsonReader& node, std::optional<glm::dvec3> color, bool double_sided);
+    void draw_mesh(const JsonReader& mesh, const JsonReader& node, const std::optional<Material>& material, bool double_sided);
     uint32_t procedural(const JsonReader& mesh, const std::string& type);
-    void instance_file(const JsonReader& mesh, std::optional<glm::dvec3> color);
+    void instance_file(const JsonReader& mesh, const std::optional<Material>& material);
 
     std::filesystem::path path_;
     std::string file_;
@@ -59,7 +171,7 @@ private:
     const nlohmann::json* groups_ = nullptr;
     Scene scene_;
     ModelStack stack_;
-    std::map<std::string, glm::dvec3> materials_;
+    std::map<std::string, Material> materials_;
     std::map<std::string, uint32_t> procedural_cache_;
     std::map<std::pair<std::pair<uint64_t, uint64_t>, bool>, CachedModel> file_cache_;  // (file id, flat normals)
     std::set<std::string> active_groups_;
@@ -78,12 +190,27 @@ Scene Loader::load() {
         throw InputError(file_ + ": not valid JSON: " + quote_input(e.what()));
     }
     const JsonReader root(doc, file_);
-    root.allow_keys({"lambert", "name", "camera", "ambient", "background", "lights", "materials", "groups", "nodes"});
+    root.allow_keys({"lambert", "name", "camera", "ambient", "background", "lights", "materials", "groups", "nodes",
+                     "specular_model", "viewer"});
     if (root.has("lambert") && root.at("lambert").integer_in(1, 1) != 1) root.at("lambert").fail("unsupported version");
     scene_.name = root.has("name") ? root.at("name").string() : path_.stem().string();
     scene_.lighting.ambient = root.has("ambient") ? root.at("ambient").vec3_in(0.0, 1e6) : glm::dvec3(0.1);
     scene_.background = root.has("background") ? root.at("background").vec3_in(0.0, 1.0) : glm::dvec3(0.0);
     scene_.lighting.lights.clear();
+    if (root.has("specular_model")) {
+        const JsonReader m = root.at("specular_model");
+        const std::string v = m.string();
+        if (v == "blinn-phong") scene_.lighting.specular_model = SpecularModel::BlinnPhong;
+        else if (v == "phong") scene_.lighting.specular_model = SpecularModel::Phong;
+        else m.fail("must be \"blinn-phong\" or \"phong\", got \"" + v + "\"");
+    }
+    if (root.has("viewer")) {
+        const JsonReader m = root.at("viewer");
+        const std::string v = m.string();
+        if (v == "local") scene_.lighting.viewer = ViewerModel::Local;
+        else if (v == "infinite") scene_.lighting.viewer = ViewerModel::Infinite;
+        else m.fail("must be \"local\" or \"infinite\", got \"" + v + "\"");
+    }
     if (root.has("lights")) read_lights(root.at("lights"));
     if (root.has("materials")) read_materials(root.at("materials"));
     if (root.has("groups")) {
@@ -147,27 +274,18 @@ void Loader::read_camera(const JsonReader& j, bool& fit, glm::dvec3& fit_directi
 }
 
 void Loader::read_lights(const JsonReader& j) {
-    for (std::size_t i = 0; i < j.array_size(); ++i) {
-        const JsonReader l = j.element(i);
-        l.allow_keys({"direction", "diffuse"});
-        Light light;
-        light.direction = l.at("direction").vec3();
-        if (!(glm::length(light.direction) > 0.0)) l.at("direction").fail("must not be the zero vector");
-        light.diffuse = l.has("diffuse") ? l.at("diffuse").vec3_in(0.0, 1e6) : glm::dvec3(1.0);
-        scene_.lighting.lights.push_back(light);
-    }
+    const std::size_t n = j.array_size();
+    if (n > kMaxLights)  // before any is read (the same words as validate())
+        j.fail("the scene has " + std::to_string(n) + " lights; at most " + std::to_string(kMaxLights) + " are supported");
+    for (std::size_t i = 0; i < n; ++i) scene_.lighting.lights.push_back(read_light(j.element(i)));
 }
 
 void Loader::read_materials(const JsonReader& j) {
     j.require_object();
-    for (const auto& item : j.value().items()) {
-        const JsonReader m = j.at(item.key());
-        m.allow_keys({"color"});
-        materials_[item.key()] = m.at("color").vec3_in(0.0, 1.0);
-    }
+    for (const auto& item : j.value().items()) materials_[item.key()] = read_material(j.at(item.key()));
 }
 
-void Loader::walk(const JsonReader& node, std::optional<glm::dvec3> inherited) {
+void Loader::walk(const JsonReader& node, std::optional<Material> inherited) {
     node.allow_keys({"name", "transform", "mesh", "material", "color", "double_sided", "children", "group"});
     if (++depth_ > kMaxDepth) node.fail("nodes nested deeper than " + std::to_string(kMaxDepth));
     if (++nodes_visited_ > kMaxNodeVisits)
@@ -175,14 +293,20 @@ void Loader::walk(const JsonReader& node, std::optional<glm::dvec3> inherited) {
                   " nodes (each use of a group counts its nodes again)");
     if (node.has("name")) node.at("name").string();
 
-    std::optional<glm::dvec3> color = inherited;
+    std::optional<Material> material = std::move(inherited);
     if (node.has("material")) {
-        const std::string name = node.at("material").string();
-        const auto it = materials_.find(name);
-        if (it == materials_.end()) node.at("material").fail("no material named \"" + name + "\"");
-        color = it->second;
+        const JsonReader m = node.at("material");
+        if (m.is_object()) {
+            material = read_material(m);
+        } else {
+            const std::string name = m.string();
+            const auto it = materials_.find(name);
+            if (it == materials_.end()) m.fail("no material named \"" + name + "\"");
+            material = it->second;
+        }
     }
-    if (node.has("color")) color = node.at("color").vec3_in(0.0, 1.0);
+    // The shorthand {"material": {"color": c}}; on the same node it wins over "material".
+    if (node.has("color")) material = Material::colored(node.at("color").vec3_in(0.0, 1.0));
     const bool double_sided = node.has("double_sided") && node.at("double_sided").boolean();
 
     stack_.push();
@@ -190,19 +314,19 @@ void Loader::walk(const JsonReader& node, std::optional<glm::dvec3> inherited) {
         const JsonReader ops = node.at("transform");
         for (std::size_t i = 0; i < ops.array_size(); ++i) apply_transform(ops.element(i));
     }
-    if (node.has("mesh")) draw_mesh(node.at("mesh"), node, color, double_sided);
+    if (node.has("mesh")) draw_mesh(node.at("mesh"), node, material, double_sided);
     if (node.has("group")) {
         const JsonReader g = node.at("group");
         const std::string name = g.string();
         if (!groups_ || !groups_->contains(name)) g.fail("no group named \"" + name + "\"");
         if (!active_groups_.insert(name).second) g.fail("group \"" + name + "\" contains itself (a cycle)");
         const JsonReader members(groups_->at(name), file_, "groups." + name);
-        for (std::size_t i = 0; i < members.array_size(); ++i) walk(members.element(i), color);
+        for (std::size_t i = 0; i < members.array_size(); ++i) walk(members.element(i), material);
         active_groups_.erase(name);
     }
     if (node.has("children")) {
         const JsonReader children = node.at("children");
-        for (std::size_t i = 0; i < children.array_size(); ++i) walk(children.element(i), color);
+        for (std::size_t i = 0; i < children.array_size(); ++i) walk(children.element(i), material);
     }
     stack_.pop();
     --depth_;
@@ -239,17 +363,18 @@ void Loader::apply_transform(const JsonReader& op) {
             if (!std::isfinite(top[c][r])) op.fail("the composed transform overflows to a non-finite value");
 }
 
-void Loader::draw_mesh(const JsonReader& mesh, const JsonReader& node, std::optional<glm::dvec3> color, bool double_sided) {
+void Loader::draw_mesh(const JsonReader& mesh, const JsonReader& node, const std::optional<Material>& material,
+                       bool double_sided) {
     if (mesh.has("file")) {
         if (node.has("double_sided")) node.at("double_sided").fail("not used with a file mesh (the file decides)");
-        instance_file(mesh, color);
+        instance_file(mesh, material);
         return;
     }
     const std::string type = mesh.is_string() ? mesh.string() : mesh.at("type").string();
     const uint32_t index = procedural(mesh, type);
     const std::size_t max_draws = options_.limits.max_draws;
     if (scene_.draws.size() + 1 > max_draws) mesh.fail("the scene has more than " + std::to_string(max_draws) + " draws");
-    scene_.draws.push_back({index, stack_.top(), Material::colored(color.value_or(glm::dvec3(kDefaultGrey))), double_sided});
+    scene_.draws.push_back({index, stack_.top(), material.value_or(Material::colored(glm::dvec3(kDefaultGrey))), double_sided});
 }
 
 uint32_t Loader::procedural(const JsonReader& mesh, const std::string& type) {
@@ -312,7 +437,7 @@ uint32_t Loader::procedural(const JsonReader& mesh, const std::string& type) {
     return index;
 }
 
-void Loader::instance_file(const JsonReader& mesh, std::optional<glm::dvec3> color) {
+void Loader::instance_file(const JsonReader& mesh, const std::optional<Material>& material) {
     mesh.allow_keys({"file", "flat_normals"});
     const JsonReader name = mesh.at("file");
     const std::string rel = name.string();
@@ -342,13 +467,33 @@ void Loader::instance_file(const JsonReader& mesh, std::optional<glm::dvec3> col
         Draw copy = d;
         copy.mesh += *model.base;
         copy.model = stack_.top() * d.model;
-        if (color) copy.material = Material::colored(*color);
+        if (material) copy.material = *material;
         scene_.draws.push_back(copy);
     }
-    const glm::dmat3 a(stack_.top());
+    // The file's lights under this node: positions by the whole matrix, directions by its 3x3
+    // and normalized. A light whose direction the transform flattens to nothing (a scale of 0) is
+    // left out. Attenuation, range and cone angles are not scaled (as in glTF).
+    const glm::dmat4& m = stack_.top();
+    const glm::dmat3 a(m);
+    const auto turned = [&](const glm::dvec3& d, glm::dvec3& out) {
+        const glm::dvec3 t = a * d;
+        const double len = glm::length(t);
+        if (!(len > 0.0) || !std::isfinite(len)) return false;
+        out = t / len;
+        return true;
+    };
     for (const Light& l : model.fragment.lighting.lights) {
-        const glm::dvec3 dir = a * l.direction;
-        if (glm::length(dir) > 0.0) scene_.lighting.lights.push_back(Light::directional(glm::normalize(dir), l.diffuse));
+        Light w = l;
+        if (l.type == LightType::Directional) {
+            if (!turned(l.direction, w.direction)) continue;
+        } else {
+            w.position = glm::dvec3(m * glm::dvec4(l.position, 1.0));
+            if (l.type == LightType::Spot && !turned(l.spot_direction, w.spot_direction)) continue;
+        }
+        if (scene_.lighting.lights.size() + 1 > kMaxLights)
+            mesh.fail("the scene has more than " + std::to_string(kMaxLights) +
+                      " lights with those of this model file; at most " + std::to_string(kMaxLights) + " are supported");
+        scene_.lighting.lights.push_back(w);
     }
 }
 

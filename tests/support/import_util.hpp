@@ -27,10 +27,11 @@ namespace fs = std::filesystem;
 inline fs::path model_path(const std::string& rel) { return fs::path(LAMBERT_SOURCE_DIR) / "assets/models" / rel; }
 inline fs::path bad_dir() { return fs::path(LAMBERT_SOURCE_DIR) / "tests/data/bad"; }
 
+// `color`, when set, overrides the file's materials with Material::colored(color).
 inline Scene load(const fs::path& p, std::optional<glm::dvec3> color = {}, ImportOptions options = {}) {
     Scene s;
     ModelStack stack;
-    import_model(p, stack, s, color, options);
+    import_model(p, stack, s, color ? std::optional<Material>(Material::colored(*color)) : std::nullopt, options);
     EXPECT_EQ(stack.depth(), 0u);
     return s;
 }
