@@ -376,6 +376,32 @@ TEST(SceneFile, ModelFileLightsCountAgainstTheLimit) {
     }
 }
 
+// The lighting example of docs/scene-format.md loads, and means what the text says.
+TEST(SceneFile, TheDocsLightingExampleLoads) {
+    const std::string doc = test::read_text(std::filesystem::path(LAMBERT_SOURCE_DIR) / "docs" / "scene-format.md");
+    const std::size_t heading = doc.find("## An example of the lighting model");
+    ASSERT_NE(heading, std::string::npos);
+    const std::size_t from = doc.find("```json\n", heading);
+    ASSERT_NE(from, std::string::npos);
+    const std::size_t to = doc.find("```", from + 8);
+    ASSERT_NE(to, std::string::npos);
+    test::TempDir dir;
+    const Scene s = load_text(dir, doc.substr(from + 8, to - from - 8));
+    ASSERT_EQ(s.lighting.lights.size(), 3u);
+    EXPECT_EQ(s.lighting.lights[0].specular, glm::dvec3(0.0));
+    EXPECT_EQ(s.lighting.lights[1].type, LightType::Point);
+    EXPECT_EQ(s.lighting.lights[1].specular, s.lighting.lights[1].diffuse);
+    const Light& spot = s.lighting.lights[2];
+    EXPECT_EQ(spot.type, LightType::Spot);
+    // "on the floor, 4 units below it, it lights with 2 / (0.125 * 4^2) = 1"
+    EXPECT_EQ(spot.diffuse.x / (spot.attenuation.z * 16.0), 1.0);
+    EXPECT_EQ(spot.spot_cutoff, 30.0);
+    EXPECT_EQ(spot.spot_inner_cutoff, 20.0);
+    ASSERT_EQ(s.draws.size(), 4u);
+    EXPECT_EQ(s.draws[2].material.emission, glm::dvec3(1, 0.8, 0.3));
+    EXPECT_EQ(s.draws[3].material.shininess, 200.0);
+}
+
 struct KeyError {
     const char* extra;     // spliced into the scene (top level)
     const char* expect;    // a fragment: the JSON path and the reason

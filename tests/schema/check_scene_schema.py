@@ -20,6 +20,7 @@ SCHEMA_LEVEL_BAD = [
     "unknown-key.json", "wrong-type.json", "zero-segments.json", "negative-segments.json",
     "colour-out-of-range.json", "future-version.json", "unknown-transform.json", "short-matrix.json",
     "no-nodes.json", "not-an-object.json", "zero-fov.json", "negative-diffuse.json", "unknown-mesh.json",
+    "too-many-lights.json", "light-key-of-other-type.json", "spot-cutoff-out-of-range.json", "negative-shininess.json",
 ]
 
 
