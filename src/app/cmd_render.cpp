@@ -22,6 +22,7 @@
 #include "render/frame_loop.hpp"
 #include "render/png_sink.hpp"
 #include "render/renderer.hpp"
+#include "render/shader_features.hpp"
 #include "scene/scene_source.hpp"
 #include "vk/context.hpp"
 
@@ -88,6 +89,11 @@ int render_frames(const RenderArgs& args, const Scene& scene, Extent extent, std
     if (args.explain) {
         std::printf("device: %s\nvariant: %s (%s)\n", ctx.properties().deviceName, info(renderer.variant().variant).name,
                     renderer.variant().reason.c_str());
+        const ShaderFeatures& f = renderer.features().features;
+        const ModulePair modules = shader_modules(f);
+        std::printf("shader modules: %s + %s, %u push-constant bytes\nterms and inputs (+ kept, - left out):\n",
+                    modules.vertex, modules.fragment, push_constant_bytes(f));
+        for (const std::string& line : renderer.features().explain) std::printf("%s\n", line.c_str());
         uint32_t two_sided = 0;
         for (const Draw& d : scene.draws) two_sided += d.double_sided ? 1u : 0u;
         if (two_sided != 0)

@@ -119,7 +119,7 @@ FeatureChoice choose_features(const DrawList& list, const Lighting& lighting, st
         if (l.type == LightType::Spot) f.smooth_cone = f.smooth_cone || l.spot_inner_cutoff < l.spot_cutoff;
     }
     auto& e = out.explain;
-    e.push_back("lights: " + std::to_string(f.directional) + " directional, " + std::to_string(f.point) + " point, " +
+    e.push_back("  lights: " + std::to_string(f.directional) + " directional, " + std::to_string(f.point) + " point, " +
                 std::to_string(f.spot) + " spot");
     f.emission = mat_emission;
     e.push_back(on_off(f.emission, "emission", f.emission ? "a material emits" : "no material emits"));

@@ -28,7 +28,8 @@ namespace lambert {
 const char* viewer_keys_help() {
     return "lambert view keys:\n"
            "  left drag: orbit   middle drag: pan   right drag / wheel: zoom\n"
-           "  a: toggle ambient  d: toggle diffuse  arrows: move the light\n"
+           "  a: toggle ambient  d: toggle diffuse  p: toggle specular\n"
+           "  arrows: turn the lights (directions, and point and spot lights about the scene's centre)\n"
            "  c: reset camera    r: reload scene and shaders   s: screenshot   h: this help   Esc: quit\n";
 }
 
@@ -39,16 +40,22 @@ constexpr uint32_t kFramesInFlight = 2;
 
 // What the keys change on top of the scene's own lighting.
 struct LightControls {
-    bool ambient = true, diffuse = true;
-    double yaw = 0.0, pitch = 0.0;  // rotation of every light direction, radians
+    bool ambient = true, diffuse = true, specular = true;
+    double yaw = 0.0, pitch = 0.0;  // rotation of every light, radians
 
-    Lighting apply(const Lighting& base) const {
+    // Turns directions, and point and spot lights about `centre`; switches terms off. Ambient
+    // off clears the scene's and every light's ambient.
+    Lighting apply(const Lighting& base, const glm::dvec3& centre) const {
         Lighting l = base;
         if (!ambient) l.ambient = glm::dvec3(0.0);
-        const glm::dmat4 r = glm::rotate(glm::rotate(glm::dmat4(1.0), yaw, {0.0, 1.0, 0.0}), pitch, {1.0, 0.0, 0.0});
+        const glm::dmat3 r(glm::rotate(glm::rotate(glm::dmat4(1.0), yaw, {0.0, 1.0, 0.0}), pitch, {1.0, 0.0, 0.0}));
         for (Light& d : l.lights) {
-            d.direction = glm::dvec3(r * glm::dvec4(d.direction, 0.0));
+            d.direction = r * d.direction;
+            d.position = centre + r * (d.position - centre);
+            d.spot_direction = r * d.spot_direction;
+            if (!ambient) d.ambient = glm::dvec3(0.0);
             if (!diffuse) d.diffuse = glm::dvec3(0.0);
+            if (!specular) d.specular = glm::dvec3(0.0);
         }
         return l;
     }
@@ -131,7 +138,7 @@ void Viewer::save_screenshot(const FrameImages& images, const std::filesystem::p
 // Records, submits and presents one frame through the frame loop. Returns false when nothing
 // was drawn (swapchain out of date); a screenshot waits for its frame and saves it.
 bool Viewer::draw_frame(bool screenshot) {
-    renderer_.set_lighting(lights_.apply(scene_.lighting));
+    renderer_.set_lighting(lights_.apply(scene_.lighting, scene_.camera.target));
     presenter_.set_readback(screenshot);
     const bool drawn = loop_.submit(renderer_, orbit_.camera());
     if (presenter_.out_of_date()) needs_recreate_ = true;
@@ -175,6 +182,7 @@ void Viewer::handle(const Input& in, bool& quit, bool& screenshot) {
             case Key::Help: std::fputs(viewer_keys_help(), stdout); break;
             case Key::ToggleAmbient: lights_.ambient = !lights_.ambient; break;
             case Key::ToggleDiffuse: lights_.diffuse = !lights_.diffuse; break;
+            case Key::ToggleSpecular: lights_.specular = !lights_.specular; break;
             case Key::LightLeft: lights_.yaw -= step; break;
             case Key::LightRight: lights_.yaw += step; break;
             case Key::LightUp: lights_.pitch -= step; break;

@@ -71,6 +71,7 @@ void Window::on_key(GLFWwindow* w, int key, int, int action, int) {
         case GLFW_KEY_H: in.keys.push_back(Key::Help); break;
         case GLFW_KEY_A: in.keys.push_back(Key::ToggleAmbient); break;
         case GLFW_KEY_D: in.keys.push_back(Key::ToggleDiffuse); break;
+        case GLFW_KEY_P: in.keys.push_back(Key::ToggleSpecular); break;
         case GLFW_KEY_LEFT: in.keys.push_back(Key::LightLeft); break;
         case GLFW_KEY_RIGHT: in.keys.push_back(Key::LightRight); break;
         case GLFW_KEY_UP: in.keys.push_back(Key::LightUp); break;
