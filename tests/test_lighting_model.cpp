@@ -282,6 +282,43 @@ TEST_F(LightingModel, MirroredScaledAndBackFacesMatchTheReference) {
     check(quad_scene(shiny(24.0), l, std::numbers::pi - 0.3, {1.5, 1.1, 1.0}, true), "back face");
 }
 
+// Leaving a term out changes no pixel: the chosen pipeline and the widest one (every term,
+// input and buffer field on, the unused ones fed zeros) draw identical images.
+TEST_F(LightingModel, TheChosenPipelineDrawsWhatTheWidestDraws) {
+    Lighting spotlit = one_light(point_at({0.3, 0.2, 1.5}, {1.0, 0.1, 0.1}));
+    spotlit.lights[0].type = LightType::Spot;
+    spotlit.lights[0].spot_cutoff = 40.0;
+    spotlit.lights[0].spot_exponent = 3.0;
+    Scene sphere = quad_scene(Material::colored({0.7, 0.5, 0.3}), one_light(Light::directional({0.4, 0.6, 1.0}, {0.8, 0.8, 0.8})));
+    sphere.meshes[0] = make_sphere(32, 16);
+    const Scene cases[] = {
+        quad_scene(Material::colored({0.8, 0.6, 0.4}), one_light(Light::directional({0.3, 0.4, 1.0}, {0.9, 0.8, 0.7}))),
+        quad_scene(shiny(24.0), one_light(point_at({0.5, -0.4, 1.3}, {1.0, 0.2, 0.05}))),
+        quad_scene(shiny(12.0), spotlit),
+        sphere,
+    };
+    for (const Scene& s : cases)
+        for (const std::optional<Variant> force : {std::optional<Variant>(), std::optional<Variant>(Variant::Gouraud)}) {
+            SCOPED_TRACE(force ? "gouraud" : "chosen variant");
+            ShaderFeatures chosen, widest;
+            const RgbaImage a = render_with(s, kSize, [&](Renderer& r) { r.set_scene(s, force); },
+                                            [&](const Renderer& r) { chosen = r.features().features; });
+            const RgbaImage b = render_with(
+                s, kSize,
+                [&](Renderer& r) {
+                    r.set_all_terms(true);
+                    r.set_scene(s, force);
+                },
+                [&](const Renderer& r) { widest = r.features().features; });
+            EXPECT_FALSE(chosen == widest);
+            EXPECT_TRUE(widest.material_buffer && widest.emission && widest.light_ambient && widest.attenuation);
+            int lit = 0;
+            for (std::size_t i = 0; i < a.pixels.size(); i += 4) lit += a.pixels[i] > 0;
+            EXPECT_GT(lit, 1000);
+            EXPECT_EQ(a.pixels, b.pixels);
+        }
+}
+
 // What the choice leaves out for the lecture's scene: no specular, no position, no buffer.
 TEST(LightingModelFeatures, TheLecturesSceneUsesOnlyAmbientAndDiffuse) {
     const Scene s = quad_scene(Material::colored({0.8, 0.6, 0.4}), one_light(Light::directional({0, 0, 1}, {1, 1, 1})));

@@ -106,6 +106,7 @@ void Renderer::set_lighting(const Lighting& lighting) {
     check_light_count(lighting, "(lighting)");
     FeatureChoice choice = choose_features(draws_, lighting, uploaded_.variant);
     choice.variant = choice_.variant;  // the variant and its reason stay those of set_scene
+    if (all_terms_) widen_to_all_terms(choice.features);
     keep_material_layout(choice.features, uploaded_);
     choice_ = std::move(choice);
     lighting_ = lighting;
@@ -134,6 +135,10 @@ void Renderer::set_scene(const Scene& scene, std::optional<Variant> force) {
                                         " of " + std::to_string(scene.meshes.size()));
     DrawList draws = prepare_draws(scene);
     FeatureChoice choice = choose_features(draws, scene.lighting, force);
+    if (all_terms_) {
+        widen_to_all_terms(choice.features);
+        choice.explain.push_back("  every term on: widened on request (Renderer::set_all_terms)");
+    }
     const VariantInfo& vi = info(choice.features.variant);
 
     auto meshes = std::make_unique<GpuMeshes>(ctx_, scene.meshes, vi.normals);

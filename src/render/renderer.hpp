@@ -62,6 +62,10 @@ public:
     // The terms and inputs kept and left out, and why (render/shader_features.hpp).
     const FeatureChoice& features() const { return choice_; }
 
+    // Every term on for the next set_scene, used or not (widen_to_all_terms): for tests and
+    // benches that compare the widest pipeline with the chosen one.
+    void set_all_terms(bool on) { all_terms_ = on; }
+
     // Replaces the lighting of the current scene (the viewer's toggles and light moves). The
     // variant and the uploaded materials stay: a term the scene was uploaded without stays off
     // (keep_material_layout). More than LAMBERT_MAX_LIGHTS lights is a std::logic_error
@@ -119,6 +123,7 @@ private:
     // changes them makes record() build a new one; the old ones may still be used by frames in
     // flight, so they are kept until set_scene.
     ShaderFeatures pipeline_features_;
+    bool all_terms_ = false;
     std::vector<std::pair<vk::UniquePipeline, vk::UniquePipelineLayout>> retired_;
     std::map<std::string, std::vector<uint32_t>> overrides_;
     std::unique_ptr<GpuMeshes> meshes_;

@@ -180,6 +180,16 @@ void keep_material_layout(ShaderFeatures& f, const ShaderFeatures& up) {
     f.mat_emission = up.mat_emission;
 }
 
+void widen_to_all_terms(ShaderFeatures& f) {
+    const VariantInfo& vi = info(f.variant);
+    f.ambient = f.light_ambient = f.emission = f.attenuation = f.range = f.smooth_cone = true;
+    f.diffuse = f.specular = f.local_viewer = vi.normals;  // without normals there is no n
+    f.world_position = !vi.per_vertex;
+    f.material_buffer = true;
+    f.shared_ambient = false;
+    set_material_layout(f);
+}
+
 std::vector<uint32_t> specialization_constants(const ShaderFeatures& f) {
     const LightLayout l = light_layout(f);
     std::vector<uint32_t> c(LAMBERT_SC_COUNT, 0);

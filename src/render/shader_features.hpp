@@ -50,6 +50,11 @@ FeatureChoice choose_features(const DrawList& draws, const Lighting& lighting, s
 // switched off this way, not on beyond what the scene was uploaded with.
 void keep_material_layout(ShaderFeatures& f, const ShaderFeatures& uploaded);
 
+// Every term, input and buffer field switched on, whatever the scene uses (light counts and the
+// variant stay): the widest pipeline that can draw the scene. It must draw the same pixels as
+// the choice it widens; tests and benches use it to show that leaving terms out changes nothing.
+void widen_to_all_terms(ShaderFeatures& f);
+
 // The specialization constants, indexed by the LAMBERT_SC_* ids.
 std::vector<uint32_t> specialization_constants(const ShaderFeatures& f);
 
