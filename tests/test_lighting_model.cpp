@@ -4,6 +4,7 @@
 // pixel must be within 1 of round(255 * clamp(c)). Pixels where the reference itself jumps by
 // more than 1 within a hundredth of a pixel (a spot cone's hard edge) are not compared.
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <numbers>
 
@@ -112,6 +113,8 @@ protected:
         const Comparison c = compare(img, s);
         EXPECT_GE(c.compared, min_compared) << what;
         EXPECT_LE(c.max_error, 1) << what << ": rms " << c.rms();
+        std::printf("[lighting-model] %s: %d pixels compared, max error %d, RMS %.3f, %d edge pixels skipped\n", what,
+                    c.compared, c.max_error, c.rms(), c.skipped_edges);
         return c;
     }
     // The brightest pixel's position and value (channel 0).
