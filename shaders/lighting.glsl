@@ -178,6 +178,9 @@ vec3 lambert_shade(SurfaceMaterial m, vec3 p, vec3 n) {
         uint rec = i * DIR_STRIDE;
         c += light_terms(m, rec, lights.light[rec].xyz, n, v);
     }
+    // Positioned lights need the position: a fragment stage without it has no code for them
+    // (their counts are 0 there), which also keeps its pipeline quick to build.
+#if WORLD_POS == 1 || SHADING == LAMBERT_SHADING_VERTEX
     for (uint i = 0u; i < N_POINT; ++i) {
         uint rec = POINT_BASE + i * POINT_STRIDE;
         vec3 l;
@@ -194,6 +197,7 @@ vec3 lambert_shade(SurfaceMaterial m, vec3 p, vec3 n) {
         float f = light_factor(rec, l, d, true);
         if (f > 0.0) c += f * light_terms(m, rec, l, n, v);
     }
+#endif
     return c;
 }
 
