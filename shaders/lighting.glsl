@@ -103,12 +103,14 @@ SurfaceMaterial buffer_material(uint index) {
 }
 #endif
 
-// S of the model: Blinn-Phong max(n.h, 0)^shininess (0 when L + v = 0) or Phong max(r.v, 0)^shininess.
+// S of the model: Blinn-Phong max(n.h, 0)^shininess or Phong max(r.v, 0)^shininess. Blinn-Phong
+// is 0 when |L + v| <= 1e-6 (L and v opposite to within 1e-6 rad): the half vector has no
+// direction there, and two float unit vectors that should cancel leave ~1e-7 of rounding noise.
 float specular_power(vec3 n, vec3 l, vec3 v, float n_dot_l, float shininess) {
     if (PHONG) return pow_gl(max(dot(2.0 * n_dot_l * n - l, v), 0.0), shininess);
     vec3 h = l + v;
     float len2 = dot(h, h);
-    if (!(len2 > 1e-30)) return 0.0;
+    if (!(len2 > 1e-12)) return 0.0;
     return pow_gl(max(dot(n, h * inversesqrt(len2)), 0.0), shininess);
 }
 

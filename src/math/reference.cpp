@@ -14,11 +14,22 @@ namespace {
 // x^e with GL's convention pow(0, 0) = 1 (std::pow agrees; stated here because it is the contract).
 double gl_pow(double x, double e) { return e == 0.0 ? 1.0 : std::pow(x, e); }
 
-// Unit vector along v, or zero when v has no usable direction (zero, NaN or infinite length).
-glm::dvec3 unit_or_zero(const glm::dvec3& v) {
-    const double len = glm::length(v);
-    return (len > 0.0 && std::isfinite(len)) ? v / len : glm::dvec3(0.0);
+// Length of v and the unit vector along it, scaled by the largest component first so that
+// neither 1e200 nor 1e-200 loses its direction to overflow or underflow; the unit vector is zero
+// when v has no usable direction (zero, NaN or infinite components).
+struct Direction {
+    glm::dvec3 unit{0.0};
+    double length = 0.0;
+};
+Direction direction_of(const glm::dvec3& v) {
+    const double big = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    if (!(big > 0.0) || !std::isfinite(big)) return {glm::dvec3(0.0), big};
+    const glm::dvec3 s = v / big;
+    const double len = glm::length(s);
+    return {s / len, big * len};
 }
+
+glm::dvec3 unit_or_zero(const glm::dvec3& v) { return direction_of(v).unit; }
 
 double cos_degrees(double deg) { return std::cos(deg * std::numbers::pi / 180.0); }
 
@@ -33,9 +44,9 @@ Incidence incidence(const Light& l, const glm::dvec3& p) {
         in.to_light = unit_or_zero(l.direction);
         return in;
     }
-    const glm::dvec3 lv = l.position - p;
-    const double d = glm::length(lv);
-    in.to_light = unit_or_zero(lv);
+    const Direction lv = direction_of(l.position - p);
+    const double d = lv.length;
+    in.to_light = lv.unit;
     const double k = l.attenuation.x + l.attenuation.y * d + l.attenuation.z * d * d;
     // k > 0 unless k0 = 0 and d = 0; the factor is kept finite there so that 0 * factor is 0.
     in.factor = std::min(1.0 / k, std::numeric_limits<double>::max());
@@ -73,8 +84,10 @@ glm::dvec3 shade(const Material& m, const Lighting& lighting, const SurfacePoint
             double s = 0.0;
             if (lighting.specular_model == SpecularModel::BlinnPhong) {
                 const glm::dvec3 h = L + v;
+                // |L + v| <= 1e-6: L and v opposite to within 1e-6 rad, where the half vector's
+                // direction is not defined (in float, only rounding noise): S = 0.
                 const double len = glm::length(h);
-                if (len > 0.0) s = gl_pow(std::max(glm::dot(n, h / len), 0.0), m.shininess);
+                if (len > 1e-6) s = gl_pow(std::max(glm::dot(n, h / len), 0.0), m.shininess);
             } else {
                 const glm::dvec3 r = 2.0 * n_dot_l * n - L;
                 s = gl_pow(std::max(glm::dot(r, v), 0.0), m.shininess);

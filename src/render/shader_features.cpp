@@ -85,6 +85,14 @@ glm::vec4 v4(const glm::dvec3& v, double w = 0.0) { return glm::vec4(glm::vec3(v
 
 double cos_degrees(double deg) { return std::cos(deg * std::numbers::pi / 180.0); }
 
+// Unit vector along v, or zero when v has no usable direction (zero, NaN or infinite length), as
+// the reference does (math/reference.cpp): the shader then sees n.L = 0 or a spot t = 0, never the
+// NaN that glm::normalize would give (a NaN in max(n.L, 0) is undefined in GLSL).
+glm::dvec3 unit_or_zero(const glm::dvec3& v) {
+    const double len = glm::length(v);
+    return (len > 0.0 && std::isfinite(len)) ? v / len : glm::dvec3(0.0);
+}
+
 }  // namespace
 
 FeatureChoice choose_features(const DrawList& list, const Lighting& lighting, std::optional<Variant> force) {
@@ -262,7 +270,7 @@ std::vector<glm::vec4> pack_lights(const Lighting& lighting, const ShaderFeature
             if (l.type != kind) continue;
             const std::size_t rec = out.size();
             out.resize(rec + stride, glm::vec4(0.0f));
-            out[rec] = kind == LightType::Directional ? v4(glm::normalize(l.direction)) : v4(l.position - camera.eye);
+            out[rec] = kind == LightType::Directional ? v4(unit_or_zero(l.direction)) : v4(l.position - camera.eye);
             if (f.light_ambient) out[rec + lay.ambient] = v4(l.ambient);
             if (f.diffuse) out[rec + lay.diffuse] = v4(l.diffuse);
             if (f.specular) out[rec + lay.specular] = v4(l.specular);
@@ -272,7 +280,7 @@ std::vector<glm::vec4> pack_lights(const Lighting& lighting, const ShaderFeature
             if (kind != LightType::Spot) continue;
             // GL: cutoff 180 is no cone at all, whatever the exponent (cos -2: every t passes, x^0 = 1).
             const bool cone = l.spot_cutoff != 180.0;
-            out[rec + lay.spot] = v4(glm::normalize(l.spot_direction), cone ? cos_degrees(l.spot_cutoff) : -2.0);
+            out[rec + lay.spot] = v4(unit_or_zero(l.spot_direction), cone ? cos_degrees(l.spot_cutoff) : -2.0);
             double scale = 0.0, offset = 1.0;  // no smooth edge: clamp(t * 0 + 1) = 1
             if (l.spot_inner_cutoff < l.spot_cutoff) {
                 const double co = cos_degrees(l.spot_cutoff), ci = cos_degrees(l.spot_inner_cutoff);
