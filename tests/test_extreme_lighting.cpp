@@ -238,15 +238,20 @@ TEST_F(ExtremeLighting, PointLightAlmostOnTheSurface) {
 }
 
 TEST_F(ExtremeLighting, PointLightExactlyAtAVertex) {
-    // Shaded per vertex (Gouraud), the corner (1.5, 1.1, 0) is lit by a light at exactly its
+    // Shaded per vertex (Gouraud), the corner (1.5, 1.125, 0) is lit by a light at exactly its
     // position: d = 0, L has no direction (towards() gives L = 0), so only the light's ambient
     // term is left there, times 1/k0 = 1 or, with k = [0, 0, 1], times the largest finite
     // float (3.4e38, not 1/0: 0 * inf would be NaN in the channel where the light's ambient is 0).
     for (const glm::dvec3 k : {glm::dvec3(1, 0, 0), glm::dvec3(0, 0, 1)}) {
         SCOPED_TRACE(k.z);
-        Light light = point_at({1.5, 1.1, 0.0}, k);
+        // Binary-exact eye, scale and light: the vertex's camera-relative position (1.25, 1, -3)
+        // and the light's come out bit-identical in float, so d is exactly 0 there.
+        Light light = point_at({1.5, 1.125, 0.0}, k);
         light.ambient = {0.3, 0.3, 0.0};
-        const Scene s = quad_scene(shiny(16.0), one_light(light));
+        Scene s = quad_scene(shiny(16.0), one_light(light));
+        s.camera.eye = {0.25, 0.125, 3.0};
+        s.draws[0].model = glm::dmat4(glm::dvec4(1.5, 0, 0, 0), glm::dvec4(0, 1.125, 0, 0), glm::dvec4(0, 0, 1, 0),
+                                      glm::dvec4(0, 0, 0, 1));
         const RgbaImage img = render(s, kSize, Variant::Gouraud);
         const Check c = check_image(img, s, floor_of(s), false, 0.01);
         EXPECT_EQ(c.below_floor, 0) << "a NaN reached the image";
@@ -256,7 +261,7 @@ TEST_F(ExtremeLighting, PointLightExactlyAtAVertex) {
         glm::dvec3 corner_ndc;
         {
             const glm::dvec4 clip = projection(s.camera, kSize.aspect()) * view_rotation(s.camera) *
-                                    glm::dvec4(glm::dvec3(1.5, 1.1, 0.0) - s.camera.eye, 1.0);
+                                    glm::dvec4(glm::dvec3(1.5, 1.125, 0.0) - s.camera.eye, 1.0);
             corner_ndc = glm::dvec3(clip) / clip.w;
         }
         // Two pixels inwards from the corner (top right in the image): on the quad.
