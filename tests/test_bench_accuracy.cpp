@@ -85,6 +85,9 @@ TEST(BenchAccuracy, QuickRunWritesAnHonestReport) {
         for (const char* config : {"frag-d-s16-1x", "frag-d-s16-4x", "vert-d-s16-1x", "frag-d-s64-1x", "frag-d-s64-4x",
                                    "vert-d-s64-1x", "vert-d-s64-4x", "frag-a-s64-1x", "frag-b-s64-1x", "frag-c-s64-1x"})
             expected.insert(std::string(scene) + "/" + config);
+    for (const char* scene : {"specular-8", "specular-32", "specular-128"})  // the tessellation sweep only
+        for (const char* config : {"frag-d-s16-1x", "vert-d-s16-1x", "frag-d-s64-1x", "vert-d-s64-1x"})
+            expected.insert(std::string(scene) + "/" + config);
     std::set<std::string> got;
     for (const auto& [key, row] : rows) got.insert(key);
     ASSERT_EQ(got, expected);
@@ -104,6 +107,23 @@ TEST(BenchAccuracy, QuickRunWritesAnHonestReport) {
         std::printf("[bench] %s edge rms: 1x %.3f, 4x %.3f\n", scene, one, four);
         EXPECT_LT(four, 0.8 * one) << scene;
     }
+    // A highlight is what per-vertex shading gets wrong: at 64 segments per-fragment shading is
+    // within a few LSB of the reference at every shininess, per-vertex falls behind as the
+    // highlight narrows (measured at 160x90: interior RMS 0.43 / 0.32 / 0.28 per fragment against
+    // 1.06 / 1.56 / 2.62 per vertex at shininess 8 / 32 / 128).
+    for (const char* scene : {"specular-8", "specular-32", "specular-128"}) {
+        const CsvRow& frag = rows.at(std::string(scene) + "/frag-d-s64-1x");
+        const CsvRow& vert = rows.at(std::string(scene) + "/vert-d-s64-1x");
+        std::printf("[bench] %s interior rms at 64 segments: per fragment %s, per vertex %s\n", scene,
+                    frag.at("interior_rms").c_str(), vert.at("interior_rms").c_str());
+        EXPECT_LT(number(frag, "interior_rms"), number(vert, "interior_rms")) << scene;
+        EXPECT_LE(number(frag, "interior_max"), 3) << scene;
+    }
+    const CsvRow& frag128 = rows.at("specular-128/frag-d-s64-1x");
+    const CsvRow& vert128 = rows.at("specular-128/vert-d-s64-1x");
+    EXPECT_GT(number(vert128, "interior_rms"), 3 * number(frag128, "interior_rms"));
+    EXPECT_GT(number(vert128, "interior_max"), 10);
+    EXPECT_GT(number(vert128, "interior_rms"), number(rows.at("specular-8/vert-d-s64-1x"), "interior_rms"));
     fs::remove_all(dir);
 }
 

@@ -52,7 +52,7 @@ TEST(BenchPerf, QuickRunWritesFiniteResults) {
     ASSERT_TRUE(std::getline(csv, line));
     EXPECT_EQ(line, "group,case,value,unit,baseline,baseline_value,ratio,note");
     int rows = 0;
-    bool groups[4] = {false, false, false, false};  // frame, overhead, capture, load
+    bool groups[5] = {false, false, false, false, false};  // frame, overhead, capture, load, term
     while (std::getline(csv, line)) {
         const std::vector<std::string> c = cells(line);
         ASSERT_EQ(c.size(), 8u) << line;
@@ -61,8 +61,8 @@ TEST(BenchPerf, QuickRunWritesFiniteResults) {
         if (!c[6].empty()) {
             EXPECT_TRUE(std::isfinite(std::strtod(c[6].c_str(), nullptr))) << line;
         }
-        const char* names[4] = {"frame", "overhead", "capture", "load"};
-        for (int k = 0; k < 4; ++k) groups[k] = groups[k] || c[0] == names[k];
+        const char* names[5] = {"frame", "overhead", "capture", "load", "term"};
+        for (int k = 0; k < 5; ++k) groups[k] = groups[k] || c[0] == names[k];
         ++rows;
     }
     EXPECT_GE(rows, 8) << output;

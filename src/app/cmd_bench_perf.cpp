@@ -26,6 +26,7 @@ struct PerfArgs {
     int runs = 5;
     bool quick = false;
     bool no_culling = false;
+    bool terms_only = false;
     std::string model;  // empty: the 1M-triangle glb (--quick: Box.glb) of the assets folder
     std::string out = "bench-results";
     bool validation = false;
@@ -51,6 +52,7 @@ int run_perf(const PerfArgs& a) {
     o.runs = a.quick ? 1 : a.runs;
     o.capture_frames = a.quick ? 3 : 24;
     o.culling = !a.no_culling;
+    o.terms_only = a.terms_only;
     o.validation = a.validation;
     o.device = a.device;
     o.lambert = running_executable();
@@ -101,6 +103,8 @@ Action add_bench_perf_command(CLI::App& bench, CLI::App** command) {
     cmd->add_option("--model", a->model, "glTF/glb for the one-shot, load and memory rows (default: the 1M-triangle "
                                          "models/metal-rough-spheres-notex glb of lambert's assets folder, "
                                          "share/lambert/assets when installed)");
+    cmd->add_flag("--terms-only", a->terms_only,
+                  "Only the rows of the cost of each lighting term (sphere scene, paired against the lecture's model)");
     cmd->add_flag("--no-culling", a->no_culling, "Turn frustum culling off in every case (for before/after rows)");
     cmd->add_option("--out", a->out, "Output folder for perf.csv and perf.md")->capture_default_str();
     cmd->add_flag("--validation", a->validation, "Enable the Khronos validation layer; any message fails the run");

@@ -32,16 +32,17 @@ const char* method_name(const std::string& method) {
     return "(d) lambert normal matrix";
 }
 
-std::vector<Config> config_grid(bool quick) {
+std::vector<Config> config_grid(bool quick, bool normal_methods) {
     const std::initializer_list<uint32_t> sweep = {8, 16, 32, 64, 128, 256, 512, 1024};
     const std::initializer_list<uint32_t> quick_sweep = {16, 64};
     const uint32_t mid = quick ? 64 : 128;
     std::vector<Config> grid;
     for (uint32_t s : quick ? quick_sweep : sweep) {
         grid.push_back({s, Variant::Full, 1});
-        grid.push_back({s, Variant::Full, 4});
+        if (normal_methods) grid.push_back({s, Variant::Full, 4});
         grid.push_back({s, Variant::Gouraud, 1});
     }
+    if (!normal_methods) return grid;
     grid.push_back({mid, Variant::Gouraud, 4});
     for (Variant v : {Variant::Rigid, Variant::FloatInverse, Variant::ShaderInverse}) grid.push_back({mid, v, 1});
     return grid;

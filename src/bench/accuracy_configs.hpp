@@ -35,7 +35,9 @@ struct Config {
 const char* method_name(const std::string& method);
 
 // The full grid, or with `quick` a handful of configurations at low tessellation (for tests).
-// Every normal method, both shadings and both sample counts appear in either.
-std::vector<Config> config_grid(bool quick);
+// Every normal method, both shadings and both sample counts appear in either. Without
+// `normal_methods` (the specular scenes) only the tessellation sweep of per-fragment and
+// per-vertex shading at 1x, in the same order, is left.
+std::vector<Config> config_grid(bool quick, bool normal_methods = true);
 
 }  // namespace lambert::bench

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 
 #include "math/raycast.hpp"
 #include "math/reference.hpp"
@@ -27,7 +28,12 @@ Sample cast(const BenchScene& scene, const Ray& ray) {
         if (!hit || (best.id >= 0 && hit->t >= best_t)) continue;
         best_t = hit->t;
         best.id = int(8 * i) + hit->face;
-        best.value = glm::clamp(shade(o.color, scene.lighting.ambient, scene.lighting.lights, hit->normal), 0.0, 1.0);
+        SurfacePoint p;
+        p.position = ray.origin + hit->t * ray.direction;
+        p.normal = hit->normal;
+        p.to_viewer = scene.lighting.viewer == ViewerModel::Local ? glm::normalize(scene.camera.eye - p.position)
+                                                                  : glm::normalize(scene.camera.eye - scene.camera.target);
+        best.value = glm::clamp(shade(o.material, scene.lighting, p), 0.0, 1.0);
     }
     if (best.id < 0) best.value = glm::clamp(scene.background, 0.0, 1.0);
     return best;

@@ -1,6 +1,7 @@
 // The reference image of a bench scene, independent of the renderer: every shape ray-cast
-// analytically in double (math/raycast.hpp), normal = normalize(M^-T n), the lecture's formula
-// in double (math/reference.hpp), each value clamped to [0, 1] and rounded to 8 bits last.
+// analytically in double (math/raycast.hpp), normal = normalize(M^-T n), the classic model in
+// double (math/reference.hpp: the object's Material, the scene's whole Lighting, v from the camera
+// for the local viewer), each value clamped to [0, 1] and rounded to 8 bits last.
 //
 // Pixel classes:
 //   Edge        the pixel's coverage is partial (its supersamples do not all hit the same

@@ -67,9 +67,8 @@ BenchResult run_accuracy_bench(const vk::Context& ctx, const BenchOptions& optio
     result.load_before = load_average();
     FrameTimer timer(ctx);
     result.time_source = timer.has_timestamps() ? "Vulkan timestamps" : "fence wall time";
-    const std::vector<Config> grid = config_grid(options.quick);
-
     for (const BenchScene& scene : bench_scenes()) {
+        const std::vector<Config> grid = config_grid(options.quick, scene.normal_methods);
         std::map<uint32_t, Scene> meshes;  // tessellations of this scene, by segments
         for (const Extent& size : options.sizes) {
             const ReferenceImage reference = make_reference(scene, size);

@@ -1,5 +1,5 @@
 // The fixed scenes of `lambert bench accuracy`: ellipsoids and boxes under non-uniform scale (and
-// shear), lit by several coloured lights. Each scene is described once, analytically: the
+// shear), lit by several coloured lights, and a specular ellipsoid at three shininesses. Each scene is described once, analytically: the
 // renderer gets it tessellated (tessellate), the reference ray-casts the same shapes in double
 // (accuracy_reference.hpp), so neither side sees the other's geometry.
 #pragma once
@@ -24,7 +24,7 @@ enum class Shape {
 struct BenchObject {
     Shape shape = Shape::Ellipsoid;
     glm::dmat4 model{1.0};  // object -> world, double
-    glm::dvec3 color{0.8};
+    Material material;      // Material::colored(c) for the lecture's scenes
 };
 
 struct BenchScene {
@@ -33,11 +33,16 @@ struct BenchScene {
     Lighting lighting;
     Camera camera;
     glm::dvec3 background{0.0};
+    // False for the specular scenes: only the tessellation sweep of per-fragment and per-vertex
+    // shading runs there (config_grid), not the normal-method comparison.
+    bool normal_methods = true;
 };
 
 // The scenes, in report order: "ellipsoid" (one rotated, non-uniformly scaled sphere: the
-// normal-matrix case) and "mixed" (two ellipsoids, a rotated cuboid and a sheared box).
-// Every transform is General (variant `full` when chosen automatically).
+// normal-matrix case), "mixed" (two ellipsoids, a rotated cuboid and a sheared box), and
+// "specular-8", "specular-32", "specular-128" (the ellipsoid with a Blinn-Phong highlight of that
+// shininess from a directional and a point light, local viewer). Every transform is General
+// (variant `full` when chosen automatically).
 std::vector<BenchScene> bench_scenes();
 
 // The Scene the renderer draws: each ellipsoid a UV sphere of `segments` x segments/2 (segments

@@ -1,5 +1,6 @@
 #include "bench/perf_frames.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -230,6 +231,33 @@ void run_frame_rows(const vk::Context& ctx, const PerfOptions& o, PerfResult& re
                                    std::to_string(on.gpu) + " vs " + std::to_string(off.gpu) + " ms"});
         std::fprintf(log, "closed-mesh back faces: %.2f ms (culled) vs %.2f ms (drawn), %u draws\n", on.wall, off.wall,
                      c.renderer.back_culled_draws());
+    }
+}
+
+void run_term_rows(const vk::Context& ctx, const PerfOptions& o, PerfResult& result, std::FILE* log) {
+    const std::vector<TermScene> scenes = term_scenes(o.quick ? 2000 : 100000);
+    Case base(ctx, scenes.front().scene, o);
+    const std::string at = ", sphere " + tris_label(triangle_count(base.scene)) + " at " + size_text(o.size);
+    const int rounds = std::max(1, o.quick ? 1 : o.term_rounds);
+    for (std::size_t i = 1; i < scenes.size(); ++i) {
+        Case c(ctx, scenes[i].scene, o);
+        std::vector<double> ratios, gpu_ratios, walls, base_walls;
+        for (int r = 0; r < rounds; ++r) {
+            const auto [b, m] = paired(ctx, base, c, o);
+            ratios.push_back(ratio_of(m.wall, b.wall));
+            gpu_ratios.push_back(ratio_of(m.gpu, b.gpu));
+            walls.push_back(m.wall);
+            base_walls.push_back(b.wall);
+        }
+        const auto [lo, hi] = std::minmax_element(ratios.begin(), ratios.end());
+        const double ratio = median(ratios);
+        char note[160];
+        std::snprintf(note, sizeof note, "ratio range %.3f-%.3f over %d paired rounds; GPU-time ratio %.3f", *lo, *hi,
+                      rounds, median(gpu_ratios));
+        result.rows.push_back({"term", scenes[i].name + at, median(walls), "lecture (ambient + 1 directional diffuse)",
+                               median(base_walls), ratio, "ms", note});
+        std::fprintf(log, "term %-9s %.2f ms vs lecture %.2f ms: ratio %.3f (%.3f-%.3f), GPU %.3f\n",
+                     scenes[i].name.c_str(), median(walls), median(base_walls), ratio, *lo, *hi, median(gpu_ratios));
     }
 }
 

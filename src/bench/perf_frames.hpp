@@ -20,6 +20,12 @@ void run_load_rows(const PerfOptions& options, PerfResult& result, std::FILE* lo
 // time of the same frames from timestamp queries where the queue supports them.
 void run_frame_rows(const vk::Context& ctx, const PerfOptions& options, PerfResult& result, std::FILE* log);
 
+// The cost of each term of the classic model: the sphere scene lit by the lecture's model (scene
+// ambient + one directional diffuse light) against the same scene with one term added (specular,
+// a point light instead, a spot light instead, emission, 8 lights), paired frame by frame,
+// options.term_rounds times; the median ratio and its range over the rounds.
+void run_term_rows(const vk::Context& ctx, const PerfOptions& options, PerfResult& result, std::FILE* log);
+
 // `render --frames N` throughput against render-only and encode-only throughput.
 void run_capture_rows(const vk::Context& ctx, const PerfOptions& options, PerfResult& result, std::FILE* log);
 

@@ -12,7 +12,7 @@
 namespace lambert::bench {
 
 uint32_t run_perf_bench(const PerfOptions& o, PerfResult& result, std::FILE* log) {
-    run_load_rows(o, result, log);
+    if (!o.terms_only) run_load_rows(o, result, log);
     std::shared_ptr<const vk::MessageCounter> messages;
     {
         vk::ContextOptions co;
@@ -26,11 +26,12 @@ uint32_t run_perf_bench(const PerfOptions& o, PerfResult& result, std::FILE* log
                                      "and after the readback copy)"
                                    : "none: the queue has no timestamps (CPU wall time only)";
         std::fprintf(log, "device: %s%s\n", result.device.c_str(), ctx.validation_enabled() ? ", validation layer on" : "");
-        run_frame_rows(ctx, o, result, log);
-        run_capture_rows(ctx, o, result, log);
+        if (!o.terms_only) run_frame_rows(ctx, o, result, log);
+        run_term_rows(ctx, o, result, log);
+        if (!o.terms_only) run_capture_rows(ctx, o, result, log);
         messages = ctx.message_counter();
     }  // messages sent while the device is destroyed count too
-    run_peer_rows(o, result, log);
+    if (!o.terms_only) run_peer_rows(o, result, log);
     write_perf_csv(o.out / "perf.csv", result);
     write_perf_markdown(o.out / "perf.md", result);
     for (const std::string& s : result.skipped) std::fprintf(log, "skipped: %s\n", s.c_str());

@@ -1,5 +1,7 @@
 #include "bench/perf_scenes.hpp"
 
+#include <cmath>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "scene/procedural.hpp"
@@ -41,6 +43,42 @@ Scene sphere_scene(uint32_t triangles) {
     s.camera.z_near = 0.5;
     s.camera.z_far = 10.0;
     return s;
+}
+
+std::vector<TermScene> term_scenes(uint32_t triangles) {
+    const Scene base = sphere_scene(triangles);
+    std::vector<TermScene> out;
+    out.push_back({"lecture", base});
+    Scene s = base;
+    s.draws[0].material.specular = glm::dvec3(0.5);
+    s.draws[0].material.shininess = 32.0;
+    out.push_back({"specular", s});
+    Light point;
+    point.type = LightType::Point;
+    point.position = {-1.5, 2.0, 2.5};
+    point.attenuation = {1.0, 0.1, 0.02};
+    point.diffuse = point.specular = glm::dvec3(0.85);
+    s = base;
+    s.lighting.lights = {point};
+    out.push_back({"point", s});
+    Light spot = point;
+    spot.type = LightType::Spot;
+    spot.spot_direction = -point.position;
+    spot.spot_cutoff = 30.0;
+    spot.spot_exponent = 8.0;
+    s.lighting.lights = {spot};
+    out.push_back({"spot", s});
+    s = base;
+    s.draws[0].material.emission = {0.05, 0.04, 0.03};
+    out.push_back({"emission", s});
+    s = base;
+    s.lighting.lights.clear();
+    for (int i = 0; i < 8; ++i) {
+        const double a = 2.0 * 3.14159265358979 * i / 8.0;
+        s.lighting.lights.push_back(Light::directional({std::cos(a), 0.5, std::sin(a) + 0.5}, glm::dvec3(0.12)));
+    }
+    out.push_back({"8 lights", s});
+    return out;
 }
 
 Scene sphere_grid_scene(uint32_t side, uint32_t triangles_each) {

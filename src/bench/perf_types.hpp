@@ -26,6 +26,8 @@ struct PerfOptions {
     bool validation = false;
     std::string device;
     bool culling = true;              // frustum culling on in the renderer (for before/after rows)
+    bool terms_only = false;          // only the "term" rows (the cost of each lighting term)
+    int term_rounds = 5;              // paired rounds per lighting term (median and range reported)
 };
 
 struct PerfRow {
