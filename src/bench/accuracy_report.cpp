@@ -110,7 +110,7 @@ void write_markdown(const std::filesystem::path& path, const BenchResult& result
        << "wait). The timed frames go round-robin over all configurations of a scene and size, so load from other "
           "processes spreads over all of them.\n"
        << "- **Errors** in 8-bit units against an analytic double-precision ray cast (normal = normalize(M^-T n), "
-          "the lecture's formula, clamped, rounded last). *Interior*: pixels whose reference centre ray hits a surface "
+          "the classic lighting model in double with v from the camera, clamped, rounded last). *Interior*: pixels whose reference centre ray hits a surface "
           "and whose coverage is full; compared with the centre value. *Edge*: partial coverage at 8x8 jittered "
           "supersampling, or a different surface than a neighbour; compared with the box-filtered average. "
           "`>1`: share of interior + edge pixels off by more than 1.\n"
