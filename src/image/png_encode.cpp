@@ -1,5 +1,6 @@
 #include "image/png_encode.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cstring>
@@ -138,7 +139,12 @@ EncodeOutcome encode_png(std::FILE* out, const ImageView8& image, const std::fun
 
     const std::size_t row_bytes = 1 + 3 * std::size_t(image.width);
     const uint32_t rows_per_block = static_cast<uint32_t>(std::max<std::size_t>(1, kBlockBytes / row_bytes));
-    std::vector<uint8_t> block(row_bytes * rows_per_block);
+    // Zero-padded, and the tail after a short last block zeroed: igzip's vector code may look at
+    // bytes past avail_in (they never reach the stream's content, but they can steer which match
+    // it picks), so every byte it can see is fixed by the image alone. Two encodings of one image
+    // were seen to differ in one compressed byte (same pixels) before this.
+    constexpr std::size_t kTailPad = 256;
+    std::vector<uint8_t> block(row_bytes * rows_per_block + kTailPad, 0);
     std::vector<uint8_t> diff(4 * std::size_t(image.width)), zero_row(4 * std::size_t(image.width), 0);
     Deflater deflater(writer);
     uint32_t in_block = 0;
@@ -149,6 +155,7 @@ EncodeOutcome encode_png(std::FILE* out, const ImageView8& image, const std::fun
         filter_row_up(row, up, image.width, diff.data(), block.data() + in_block * row_bytes);
         const bool last = y + 1 == image.height;
         if (++in_block == rows_per_block || last) {
+            std::fill(block.begin() + static_cast<std::ptrdiff_t>(in_block * row_bytes), block.end(), uint8_t{0});
             deflater.feed(block.data(), in_block * row_bytes, last);
             in_block = 0;
         }
