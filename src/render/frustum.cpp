@@ -35,7 +35,7 @@ bool beyond_near_plane(const MeshBox& box, const glm::dmat4& clip_from_model) {
     if (empty(box)) return false;
     for (int corner = 0; corner < 8; ++corner) {
         const glm::dvec4 c = clip_corner(box, clip_from_model, corner);
-        if (!(c.z > kMargin * magnitude(c))) return false;  // NaN: not beyond
+        if (!(c.w - c.z > kMargin * magnitude(c))) return false;  // NaN: not beyond
     }
     return true;
 }

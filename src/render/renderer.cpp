@@ -214,7 +214,10 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
         throw std::logic_error("Renderer::record: the attachments' sample count differs from the renderer's format, or a "
                                "multisampled target has no resolve image");
     FrameUniforms u{};
-    u.view_proj = glm::mat4(projection(camera, double(target.extent.width) / target.extent.height) * view_rotation(camera));
+    const double aspect = double(target.extent.width) / target.extent.height;
+    u.view_proj = glm::mat4(projection(camera, aspect, depth_mapping_) * view_rotation(camera));
+    // The culling tests read reverse-Z clip space whatever the mapping: both bound the same volume.
+    const glm::dmat4 clip_from_world = projection(camera, aspect) * view_rotation(camera);
     u.ambient = glm::vec4(glm::vec3(lighting_.ambient), 0.0f);
     u.viewer_axis = glm::vec4(glm::vec3(glm::normalize(camera.eye - camera.target)), 0.0f);
     std::memcpy(uniforms_.at(slot).mapped(), &u, sizeof u);
@@ -242,7 +245,9 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
     depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
     depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    depth.clearValue.depthStencil = {1.0f, 0};
+    // Reverse-Z: depth 1 at the near plane, 0 at the far one (or infinity); cleared to the far end.
+    const bool reverse = depth_mapping_ == DepthMapping::Reverse;
+    depth.clearValue.depthStencil = {reverse ? 0.0f : 1.0f, 0};
     VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
     ri.renderArea = {{0, 0}, target.extent};
     ri.layerCount = 1;
@@ -255,6 +260,8 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
     const VkRect2D scissor{{0, 0}, target.extent};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
+    // GREATER, not GREATER_OR_EQUAL: at equal depth the first draw keeps the pixel, as with LESS before.
+    vkCmdSetDepthCompareOp(cmd, reverse ? VK_COMPARE_OP_GREATER : VK_COMPARE_OP_LESS);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &sets_[slot], 0, nullptr);
 
@@ -265,8 +272,6 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
         vkCmdBindVertexBuffers(cmd, 0, normals ? 2 : 1, buffers, offsets);
         vkCmdBindIndexBuffer(cmd, meshes_->indices(), 0, VK_INDEX_TYPE_UINT32);
     }
-    const glm::dmat4 clip_from_world = projection(camera, double(target.extent.width) / target.extent.height) *
-                                       view_rotation(camera);
     culled_ = 0;
     back_culled_ = 0;
     for (std::size_t i = 0; i < draws_.draws.size(); ++i) {

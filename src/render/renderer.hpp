@@ -98,6 +98,12 @@ public:
     // double-sided draws the last record() drew this way.
     void set_closed_back_culling(bool on) { closed_back_culling_ = on; }
     uint32_t back_culled_draws() const { return back_culled_; }
+
+    // The depth mapping of the next record(): projection, compare op and clear value together
+    // (math/camera.hpp). Reverse-Z by default and everywhere lambert draws; Conventional only for
+    // the measurements that compare the two (tests/test_depth_precision.cpp).
+    void set_depth_mapping(DepthMapping m) { depth_mapping_ = m; }
+    DepthMapping depth_mapping() const { return depth_mapping_; }
     // How many of the scene's meshes are closed and outward (only double-sided ones are analysed).
     uint32_t closed_meshes() const;
 
@@ -133,6 +139,7 @@ private:
     uint32_t culled_ = 0;
     bool closed_back_culling_ = true;
     uint32_t back_culled_ = 0;
+    DepthMapping depth_mapping_ = DepthMapping::Reverse;
     DrawList draws_;
     Lighting lighting_;
     glm::dvec3 background_{0.0};

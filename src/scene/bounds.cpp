@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
@@ -33,6 +34,20 @@ std::optional<Bounds> world_bounds(const Scene& scene) {
     return b;
 }
 
+double near_plane_for(const Bounds& bounds, glm::dvec3 eye, glm::dvec3 forward) {
+    const glm::dvec3 f = glm::normalize(forward);
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::dvec3 c((corner & 1) ? bounds.hi.x : bounds.lo.x, (corner & 2) ? bounds.hi.y : bounds.lo.y,
+                           (corner & 4) ? bounds.hi.z : bounds.lo.z);
+        nearest = std::min(nearest, glm::dot(c - eye, f));  // the box's depth is smallest at a corner
+    }
+    const double radius = 0.5 * glm::length(bounds.hi - bounds.lo);
+    const double floor = 1e-5 * (glm::length(bounds.centre() - eye) + radius);
+    const double n = std::max(0.99 * nearest, floor);
+    return n > 0.0 ? n : 1e-12;  // a single point at the eye
+}
+
 Camera fit_camera(const Bounds& bounds, glm::dvec3 direction, glm::dvec3 up, double fov_y_degrees, double aspect) {
     const glm::dvec3 dir = glm::normalize(direction);  // from the target towards the eye
     const glm::dvec3 right = glm::normalize(glm::cross(-dir, up));
@@ -52,7 +67,6 @@ Camera fit_camera(const Bounds& bounds, glm::dvec3 direction, glm::dvec3 up, dou
         const double along = glm::dot(p, dir);
         d = std::max({d, along + std::abs(glm::dot(p, right)) / tan_x, along + std::abs(glm::dot(p, true_up)) / tan_y});
     }
-    const double radius = 0.5 * glm::length(bounds.hi - bounds.lo);
     d = std::max(d * 1.08, 1e-12 * (1.0 + glm::length(centre)));  // a small margin around the image
     if (!(d > 0.0)) d = 1.0;                                       // a single point
     Camera cam;
@@ -60,8 +74,8 @@ Camera fit_camera(const Bounds& bounds, glm::dvec3 direction, glm::dvec3 up, dou
     cam.eye = centre + dir * d;
     cam.up = up;
     cam.fov_y_degrees = fov_y_degrees;
-    cam.z_far = d + 1.01 * radius + 1e-12;
-    cam.z_near = std::max(d - 1.01 * radius, cam.z_far * 1e-5);
+    cam.z_far = std::numeric_limits<double>::infinity();
+    cam.z_near = near_plane_for(bounds, cam.eye, -dir);
     return cam;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
@@ -178,7 +179,7 @@ private:
     std::size_t depth_ = 0;
     std::size_t nodes_visited_ = 0;
     uint64_t procedural_vertices_ = 0;
-    bool explicit_near_far_ = false;
+    bool explicit_near_ = false;  // the camera gave "near" (and maybe "far")
 };
 
 Scene Loader::load() {
@@ -229,12 +230,10 @@ Scene Loader::load() {
     if (!bounds) root.fail("the scene draws nothing");
     if (fit) {
         scene_.camera = fit_camera(*bounds, fit_direction, scene_.camera.up, scene_.camera.fov_y_degrees, options_.aspect);
-    } else if (!explicit_near_far_) {
-        // Near and far planes around the scene as seen from the eye.
-        const double radius = 0.5 * glm::length(bounds->hi - bounds->lo);
-        const double dist = glm::length(bounds->centre() - scene_.camera.eye);
-        scene_.camera.z_far = dist + 1.5 * radius + 1e-6;
-        scene_.camera.z_near = std::max(dist - 1.5 * radius, scene_.camera.z_far * 1e-5);
+    } else if (!explicit_near_) {
+        // The near plane as far out as the scene's bounds allow, seen from the eye; no far plane.
+        scene_.camera.z_far = std::numeric_limits<double>::infinity();
+        scene_.camera.z_near = near_plane_for(*bounds, scene_.camera.eye, scene_.camera.target - scene_.camera.eye);
     }
     return std::move(scene_);
 }
@@ -264,12 +263,15 @@ void Loader::read_camera(const JsonReader& j, bool& fit, glm::dvec3& fit_directi
     cam.target = j.at("target").vec3();
     if (glm::length(cam.target - cam.eye) == 0.0) j.at("target").fail("must differ from eye");
     if (glm::length(glm::cross(cam.target - cam.eye, cam.up)) == 0.0) j.at("up").fail("must not be parallel to the view direction");
-    if (j.has("near") != j.has("far")) j.fail("give both \"near\" and \"far\", or neither");
+    if (j.has("far") && !j.has("near")) j.fail("\"far\" needs \"near\"");
     if (j.has("near")) {
         cam.z_near = j.at("near").number_in(1e-300, 1e300);
-        cam.z_far = j.at("far").number_in(1e-300, 1e300);
-        if (!(cam.z_far > cam.z_near)) j.at("far").fail("must be greater than near");
-        explicit_near_far_ = true;
+        cam.z_far = std::numeric_limits<double>::infinity();  // no "far": an infinite far plane
+        if (j.has("far")) {
+            cam.z_far = j.at("far").number_in(1e-300, 1e300);
+            if (!(cam.z_far > cam.z_near)) j.at("far").fail("must be greater than near");
+        }
+        explicit_near_ = true;
     }
 }
 
