@@ -155,8 +155,8 @@ target_compile_definitions(lambert_core PUBLIC
 set_source_files_properties(src/lambert/headless.cpp PROPERTIES COMPILE_DEFINITIONS LAMBERT_VERSION="${PROJECT_VERSION}")
 lambert_set_warnings(lambert_core)
 
-# ---- analysis: the normal-matrix method comparison of the stability suite (tests only) ----
-add_library(lambert_analysis STATIC src/analysis/normal_methods.cpp)
+# ---- analysis: the normal-matrix and depth comparisons of the stability suite (tests only) ----
+add_library(lambert_analysis STATIC src/analysis/normal_methods.cpp src/analysis/depth_precision.cpp)
 target_link_libraries(lambert_analysis PUBLIC lambert_core)
 lambert_set_warnings(lambert_analysis)
 

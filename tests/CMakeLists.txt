@@ -63,6 +63,9 @@ lambert_add_gtest(test_bench_accuracy gpu test_bench_accuracy.cpp)
 # `lambert bench perf --quick` end to end at a tiny size (likewise one test, times never asserted).
 lambert_add_gtest(test_bench_perf gpu test_bench_perf.cpp)
 lambert_add_gtest(test_frustum gpu test_frustum.cpp)
+# Reverse-Z on the GPU: the nearer of two parallel surfaces wins where the float depths say so.
+lambert_add_gtest(test_depth_precision gpu test_depth_precision.cpp)
+target_link_libraries(test_depth_precision PRIVATE lambert_analysis)
 lambert_add_gtest(test_closed_culling gpu test_closed_culling.cpp)
 lambert_add_gtest(test_bad_corpus gpu test_bad_corpus.cpp)
 lambert_add_gtest(test_models gpu test_models.cpp)

@@ -56,6 +56,31 @@ TEST(FrustumTest, PlaneTestIsConservative) {
     EXPECT_FALSE(outside_frustum(unit, clip_of(c, at({nan, 0, 5}))));     // NaN: drawn
 }
 
+// Reverse-Z (math/camera.hpp): with an infinite far plane nothing in front of the eye is past
+// it, however far; behind the eye and beside the frustum still are. The near-plane test of
+// closed-mesh culling reads the near plane as clip w - z, for finite and infinite far planes.
+TEST(FrustumTest, InfiniteFarPlaneAndTheNearPlaneUnderReverseZ) {
+    const MeshBox unit{glm::dvec3(-1.0), glm::dvec3(1.0)};
+    for (double far : {50.0, std::numeric_limits<double>::infinity()}) {
+        SCOPED_TRACE(far);
+        Camera c = test_camera();
+        c.z_far = far;
+        EXPECT_EQ(outside_frustum(unit, clip_of(c, at({0, 0, -60}))), !std::isinf(far));
+        EXPECT_EQ(outside_frustum(unit, clip_of(c, at({0, 0, -1e30}, 1e20))), !std::isinf(far));
+        EXPECT_TRUE(outside_frustum(unit, clip_of(c, at({0, 0, 5}))));  // behind the eye
+        const double edge = kRightSlope * 11.0 + 1.0;
+        EXPECT_TRUE(outside_frustum(unit, clip_of(c, at({edge + 0.01, 0, -10}))));
+        EXPECT_FALSE(outside_frustum(unit, clip_of(c, at({edge - 0.01, 0, -10}))));
+
+        EXPECT_TRUE(beyond_near_plane(unit, clip_of(c, at({0, 0, -10}))));
+        EXPECT_TRUE(beyond_near_plane(unit, clip_of(c, at({0, 0, -1.2}))));    // nearest face at 0.2 > near 0.1
+        EXPECT_FALSE(beyond_near_plane(unit, clip_of(c, at({0, 0, -1.05}))));  // the near plane (0.1) cuts it
+        EXPECT_FALSE(beyond_near_plane(unit, clip_of(c, at({0, 0, 0}))));      // around the eye
+        EXPECT_FALSE(beyond_near_plane(unit, clip_of(c, at({0, 0, 5}))));      // behind the eye
+        EXPECT_FALSE(beyond_near_plane(MeshBox{}, clip_of(c, at({0, 0, -10}))));
+    }
+}
+
 TEST(FrustumTest, MeshBoxCoversEveryPosition) {
     const Mesh m = make_torus(2.0, 0.5, 24, 12);
     const MeshBox b = mesh_box(m.positions);

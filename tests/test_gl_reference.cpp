@@ -226,12 +226,19 @@ TEST(GlReference, MatricesAgreeWithLambertsCamera) {
         const double aspect = 1.6;
         const glm::dmat4 gl = test::gl_projection_matrix(c, aspect) * test::gl_view_matrix(c);
         const glm::dmat4 vk = projection(c, aspect) * view_rotation(c);
+        const glm::dmat4 conventional = projection(c, aspect, DepthMapping::Conventional) * view_rotation(c);
         for (const glm::dvec3 p : {glm::dvec3(0.3, -0.2, 0.5), glm::dvec3(1.0, 1.0, 1.0), glm::dvec3(-0.7, 0.4, 2.5), c.target}) {
             const glm::dvec4 a = gl * glm::dvec4(p, 1.0);
             const glm::dvec4 b = vk * glm::dvec4(p - c.eye, 1.0);
+            const glm::dvec4 o = conventional * glm::dvec4(p - c.eye, 1.0);
             EXPECT_NEAR(a.x / a.w, b.x / b.w, 1e-12);
-            EXPECT_NEAR(a.y / a.w, -b.y / b.w, 1e-12);             // GL's y points up
-            EXPECT_NEAR(0.5 * (a.z / a.w + 1.0), b.z / b.w, 1e-12);  // depth -1..1 against 0..1
+            EXPECT_NEAR(a.y / a.w, -b.y / b.w, 1e-12);  // GL's y points up
+            // GL's depth -1..1 against reverse-Z's 1..0 and the conventional 0..1.
+            EXPECT_NEAR(1.0 - 0.5 * (a.z / a.w + 1.0), b.z / b.w, 1e-12);
+            EXPECT_NEAR(0.5 * (a.z / a.w + 1.0), o.z / o.w, 1e-12);
+            EXPECT_EQ(b.x, o.x);  // the mapping changes only z
+            EXPECT_EQ(b.y, o.y);
+            EXPECT_EQ(b.w, o.w);
         }
     }
 }

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <glm/mat3x3.hpp>
 
+#include "analysis/depth_precision.hpp"
 #include "analysis/normal_methods.hpp"
 #include "math/model_stack.hpp"
 #include "math/normal_matrix.hpp"
@@ -187,6 +188,80 @@ TEST(Stability, Rank1WithRoundingIsTheZeroMatrix) {
     st.scale({2.5, 0.0, 0.0});
     st.rotate(-1.1, {3.0, -1.0, 2.0});
     EXPECT_EQ(st.normal().matrix, glm::dmat3(0.0));
+}
+
+// ---- depth: which float depth two parallel surfaces get (src/analysis/depth_precision.hpp) ----
+
+constexpr double kAspect = 2.0;  // the GPU test's image (tests/test_depth_precision.cpp)
+const double kInf = std::numeric_limits<double>::infinity();
+
+const DepthRow& depth_row(const std::vector<DepthRow>& rows, DepthMapping m, double n, double f, double z) {
+    for (const DepthRow& r : rows)
+        if (r.mapping == m && r.z_near == n && r.z_far == f && r.distance == z) return r;
+    ADD_FAILURE() << "no depth row " << to_string(m) << " near " << n << " far " << f << " distance " << z;
+    static const DepthRow none{m, n, f, z, std::numeric_limits<double>::quiet_NaN(), 0.0};
+    return none;
+}
+
+TEST(StabilityDepth, TableAndThresholds) {
+    const std::vector<DepthRow> rows = run_depth_table(kAspect);
+    std::cout << "\n## Depth: smallest relative gap between two parallel surfaces whose nearer one wins every pixel\n"
+              << depth_table_markdown(rows) << std::endl;
+    for (const DepthRow& r : rows) {
+        SCOPED_TRACE(::testing::Message() << to_string(r.mapping) << " near " << r.z_near << " far " << r.z_far
+                                          << " distance " << r.distance);
+        // Every gap a few float steps above the bound is resolved, whatever the mapping: the
+        // emulation is as good as the theory (the positions' own rounding is the 2^-23).
+        for (double g : kDepthGaps)
+            if (g >= 8.0 * (r.bound + 0x1.0p-23)) {
+                EXPECT_TRUE(resolves(r.mapping, depth_camera(r.z_near, r.z_far), kAspect, r.distance, g)) << "gap " << g;
+            }
+        if (r.mapping == DepthMapping::Reverse) {
+            // Reverse-Z: a relative gap of 1e-6 at every distance, near plane and far plane; the
+            // bound is the float's relative spacing, independent of the distance.
+            EXPECT_LE(r.smallest, 1e-6);
+            EXPECT_LE(r.bound, 0x1.0p-23 * 1.01);
+        }
+    }
+    // The conventional mapping spends the float's precision near depth 1: with near 1e-2 the
+    // bound grows as 6e-8 z / near, and the emulation agrees within a float step or two.
+    for (double f : {kDepthFiniteFar, kInf}) {
+        SCOPED_TRACE(f);
+        EXPECT_LE(depth_row(rows, DepthMapping::Conventional, 1e-2, f, 1e-2).smallest, 1e-6);
+        EXPECT_GE(depth_row(rows, DepthMapping::Conventional, 1e-2, f, 1e3).smallest, 1e-3);
+        EXPECT_NEAR(depth_row(rows, DepthMapping::Conventional, 1e-2, f, 1e3).bound, 0x1.0p-24 * 1e3 / 1e-2, 1e-3);
+        for (double z : {1e5, 1e6, 1e7}) EXPECT_TRUE(std::isnan(depth_row(rows, DepthMapping::Conventional, 1e-2, f, z).smallest)) << z;
+    }
+    // The example of the issue that asked for reverse-Z: near 0.01, far 1e6, 0.5 units apart at 1,000.
+    EXPECT_FALSE(resolves(DepthMapping::Conventional, depth_camera(1e-2, 1e6), kAspect, 1e3, 5e-4));
+    EXPECT_TRUE(resolves(DepthMapping::Reverse, depth_camera(1e-2, 1e6), kAspect, 1e3, 5e-4));
+}
+
+// The mapping itself: 1 at the near plane, 0 at the far one, n / z with an infinite far plane;
+// the conventional one the other way round. x, y and w do not depend on it.
+TEST(StabilityDepth, ReverseZMapsNearToOneAndFarToZero) {
+    const auto depth = [](DepthMapping m, const Camera& c, double z) {
+        const glm::dvec4 clip = projection(c, 1.5, m) * glm::dvec4(0.0, 0.0, -z, 1.0);
+        return clip.z / clip.w;
+    };
+    for (double n : {1e-3, 0.1, 2.0})
+        for (double f : {50.0, 1e300, kInf}) {
+            Camera c = depth_camera(n, f);
+            SCOPED_TRACE(::testing::Message() << n << " " << f);
+            EXPECT_NEAR(depth(DepthMapping::Reverse, c, n), 1.0, 1e-15);
+            EXPECT_NEAR(depth(DepthMapping::Conventional, c, n), 0.0, 1e-15);
+            EXPECT_NEAR(depth(DepthMapping::Reverse, c, 10.0 * n), std::isinf(f) ? 0.1 : n * (f - 10.0 * n) / (10.0 * n * (f - n)), 1e-15);
+            if (!std::isinf(f)) {
+                EXPECT_NEAR(depth(DepthMapping::Reverse, c, f), 0.0, 1e-12);
+                EXPECT_NEAR(depth(DepthMapping::Conventional, c, f), 1.0, 1e-12);
+            }
+            const glm::dmat4 a = projection(c, 1.5), b = projection(c, 1.5, DepthMapping::Conventional);
+            for (int col = 0; col < 4; ++col) {
+                EXPECT_EQ(a[col].x, b[col].x);
+                EXPECT_EQ(a[col].y, b[col].y);
+                EXPECT_EQ(a[col].w, b[col].w);
+            }
+        }
 }
 
 // The twins keep GLSL's semantics, including the ones that make safe_normalize necessary.
