@@ -112,6 +112,23 @@ TEST_F(DepthPrecisionGpu, RendererDefaultsToReverseZ) {
         }
 }
 
+// At equal depth the first draw keeps the pixel (GREATER, not GREATER_OR_EQUAL), as it did with
+// LESS: scenes that draw a surface twice look as they did before reverse-Z.
+TEST_F(DepthPrecisionGpu, EqualDepthKeepsTheFirstDraw) {
+    for (DepthMapping m : {DepthMapping::Reverse, DepthMapping::Conventional})
+        for (bool red_first : {true, false}) {
+            SCOPED_TRACE(::testing::Message() << analysis::to_string(m) << (red_first ? ", red first" : ", green first"));
+            const RgbaImage img = render_with(pair_scene(1e-2, kInf, 3.0, 0.0, red_first), kExtent,
+                                              [&](Renderer& r) { r.set_depth_mapping(m); });
+            for (uint32_t y = 0; y < img.height; ++y)
+                for (uint32_t x = 0; x < img.width; ++x) {
+                    const uint8_t* p = img.pixel(x, y);
+                    ASSERT_EQ(p[0], red_first ? 255 : 0) << x << "," << y;
+                    ASSERT_EQ(p[1], red_first ? 0 : 255) << x << "," << y;
+                }
+        }
+}
+
 // The near = 1e-2 rows of the table measured on the GPU: the smallest gap of kDepthGaps won in
 // every pixel together with every larger one, next to the CPU emulation's. Reverse-Z must reach
 // 1e-6 at every distance, finite and infinite far plane. The conventional columns are printed,
