@@ -156,6 +156,24 @@ Scene load_text(const test::TempDir& dir, const std::string& text, const std::st
     return load_scene_file(dir.write(name, text), {});
 }
 
+// Reverse-Z depth: without "far" there is no far plane; without "near" the near plane is as far
+// out as the bounds allow (the cube spans z in [-1, 1], so its nearest corner is 4 from the eye).
+TEST(SceneFile, NearAloneOrNeitherGivesAnInfiniteFarPlane) {
+    test::TempDir dir;
+    const std::string cam = R"("camera": {"eye": [0, 0, 5], "target": [0, 0, 0])";
+    const Scene neither = load_text(dir, with(cam + "}"));
+    EXPECT_TRUE(std::isinf(neither.camera.z_far));
+    EXPECT_DOUBLE_EQ(neither.camera.z_near, 0.99 * 4.0);
+    const Scene near_only = load_text(dir, with(cam + R"(, "near": 0.5})"));
+    EXPECT_EQ(near_only.camera.z_near, 0.5);
+    EXPECT_TRUE(std::isinf(near_only.camera.z_far));
+    const Scene both = load_text(dir, with(cam + R"(, "near": 0.5, "far": 7})"));
+    EXPECT_EQ(both.camera.z_far, 7.0);
+    EXPECT_THROW(load_text(dir, with(cam + R"(, "far": 7})")), InputError);
+    const Scene fit = load_scene_file(kScenes / "shapes.json", SceneFileOptions{{}, 16.0 / 9.0});
+    EXPECT_TRUE(std::isinf(fit.camera.z_far));
+}
+
 TEST(SceneFile, DirectionalLightDefaults) {
     test::TempDir dir;
     const Scene s = load_text(dir, with(R"("lights": [{"direction": [0, 2, 0]}, {"type": "directional", "direction": [1, 0, 0], "diffuse": [0.5, 0.25, 2]}])"));

@@ -167,8 +167,13 @@ glm::dmat4 gl_projection_matrix(const Camera& c, double aspect) {
     glm::dmat4 m(0.0);
     m[0][0] = f / aspect;
     m[1][1] = f;
-    m[2][2] = (fa + n) / (n - fa);
     m[2][3] = -1.0;
+    if (std::isinf(fa)) {  // the limit of gluPerspective for an infinite far plane
+        m[2][2] = -1.0;
+        m[3][2] = -2.0 * n;
+        return m;
+    }
+    m[2][2] = (fa + n) / (n - fa);
     m[3][2] = 2.0 * fa * n / (n - fa);
     return m;
 }
