@@ -100,6 +100,7 @@ add_library(lambert_core STATIC
   src/math/camera.cpp
   src/math/reference.cpp
   src/math/raycast.cpp
+  src/math/reference_camera.cpp
   src/vk/barrier.cpp
   src/vk/check.cpp
   src/vk/commands.cpp

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "math/raycast.hpp"
+#include "math/reference_camera.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
 #include "scene/mesh_shape.hpp"
@@ -194,7 +195,7 @@ void expect_only_silhouette_differs(const RgbaImage& a, const RgbaImage& b, cons
             bool hit = false, miss = false;
             for (int dy = -2; dy <= 2; ++dy)
                 for (int dx = -2; dx <= 2; ++dx) {
-                    const bool h = intersect_ellipsoid(pixel_ray(s.camera, kSize, x + dx + 0.5, y + dy + 0.5), model).has_value();
+                    const bool h = intersect_ellipsoid(reference_ray(s.camera, kSize, x + dx + 0.5, y + dy + 0.5), model).has_value();
                     (h ? hit : miss) = true;
                 }
             off_silhouette += (hit && miss) ? 0 : 1;

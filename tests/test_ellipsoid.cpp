@@ -15,6 +15,7 @@
 #include "math/model_stack.hpp"
 #include "math/raycast.hpp"
 #include "math/reference.hpp"
+#include "math/reference_camera.hpp"
 #include "scene/procedural.hpp"
 #include "support/gpu_fixture.hpp"
 
@@ -55,7 +56,7 @@ Errors compare_with_raycast(const RgbaImage& img, const Scene& s) {
     std::vector<std::optional<RayHit>> hits(std::size_t(kSize.width) * kSize.height);
     for (uint32_t y = 0; y < kSize.height; ++y)
         for (uint32_t x = 0; x < kSize.width; ++x)
-            hits[y * kSize.width + x] = intersect_ellipsoid(pixel_ray(s.camera, kSize, x + 0.5, y + 0.5), d.model);
+            hits[y * kSize.width + x] = intersect_ellipsoid(reference_ray(s.camera, kSize, x + 0.5, y + 0.5), d.model);
     Errors e;
     double sum2 = 0;
     for (int y = 2; y < int(kSize.height) - 2; ++y)

@@ -19,6 +19,7 @@
 #include "math/model_stack.hpp"
 #include "math/raycast.hpp"
 #include "math/reference.hpp"
+#include "math/reference_camera.hpp"
 #include "scene/procedural.hpp"
 #include "support/gpu_fixture.hpp"
 
@@ -84,7 +85,7 @@ std::string num(double v) {
 
 glm::dvec3 reference_at(const Scene& s, double px, double py, bool flip = false) {
     const Draw& d = s.draws.at(0);
-    const Ray ray = pixel_ray(s.camera, kSize, px, py);
+    const Ray ray = reference_ray(s.camera, kSize, px, py);
     const auto hit = intersect_quad(ray, d.model);
     if (!hit) return glm::dvec3(-1.0);
     SurfacePoint p;

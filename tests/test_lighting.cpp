@@ -9,6 +9,7 @@
 #include "math/model_stack.hpp"
 #include "math/raycast.hpp"
 #include "math/reference.hpp"
+#include "math/reference_camera.hpp"
 #include "scene/procedural.hpp"
 #include "support/gpu_fixture.hpp"
 
@@ -46,7 +47,7 @@ struct Comparison {
 Comparison compare_with_formula(const RgbaImage& img, const Scene& s) {
     const Draw& d = s.draws.at(0);
     auto covered = [&](int x, int y) {
-        return intersect_quad(pixel_ray(s.camera, kSize, x + 0.5, y + 0.5), d.model).has_value();
+        return intersect_quad(reference_ray(s.camera, kSize, x + 0.5, y + 0.5), d.model).has_value();
     };
     Comparison c;
     for (int y = 2; y < int(kSize.height) - 2; ++y)
@@ -56,7 +57,7 @@ Comparison compare_with_formula(const RgbaImage& img, const Scene& s) {
                 for (int dx = -2; dx <= 2; ++dx) hits += covered(x + dx, y + dy);
             const uint8_t* p = img.pixel(x, y);
             if (hits == 25) {
-                const auto hit = intersect_quad(pixel_ray(s.camera, kSize, x + 0.5, y + 0.5), d.model);
+                const auto hit = intersect_quad(reference_ray(s.camera, kSize, x + 0.5, y + 0.5), d.model);
                 const glm::dvec3 v = shade(d.material.diffuse, s.lighting.ambient, s.lighting.lights, hit->normal);
                 for (int ch = 0; ch < 3; ++ch) c.max_error = std::max(c.max_error, std::abs(int(p[ch]) - int(to_unorm8(v[ch]))));
                 ++c.interior;

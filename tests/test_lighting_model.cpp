@@ -14,6 +14,7 @@
 #include "math/model_stack.hpp"
 #include "math/raycast.hpp"
 #include "math/reference.hpp"
+#include "math/reference_camera.hpp"
 #include "render/shader_features.hpp"
 #include "scene/draw_list.hpp"
 #include "scene/procedural.hpp"
@@ -62,7 +63,7 @@ struct Comparison {
 
 glm::dvec3 reference_at(const Scene& s, double px, double py, bool* hit_front = nullptr) {
     const Draw& d = s.draws.at(0);
-    const Ray ray = pixel_ray(s.camera, kSize, px, py);
+    const Ray ray = reference_ray(s.camera, kSize, px, py);
     const auto hit = intersect_quad(ray, d.model);
     if (!hit) return glm::dvec3(-1.0);
     if (hit_front) *hit_front = hit->front;

@@ -9,6 +9,7 @@
 
 #include "math/raycast.hpp"
 #include "math/reference.hpp"
+#include "math/reference_camera.hpp"
 
 namespace lambert::bench {
 namespace {
@@ -59,7 +60,7 @@ ReferenceImage make_reference(const BenchScene& scene, Extent extent, int supers
     std::vector<Sample> centre(n);
     for (uint32_t y = 0; y < h; ++y)
         for (uint32_t x = 0; x < w; ++x)
-            centre[ref.index(x, y)] = cast(scene, pixel_ray(scene.camera, extent, x + 0.5, y + 0.5));
+            centre[ref.index(x, y)] = cast(scene, reference_ray(scene.camera, extent, x + 0.5, y + 0.5));
 
     // Pixels whose centre differs from a 4-neighbour's, then everything within 2 of them.
     std::vector<uint8_t> differs(n, 0), candidate(n, 0);
@@ -89,7 +90,7 @@ ReferenceImage make_reference(const BenchScene& scene, Extent extent, int supers
                 for (int k = 0; k < ss * ss; ++k) {
                     const double sx = (k % ss + jitter(i, uint64_t(2 * k))) / ss;
                     const double sy = (k / ss + jitter(i, uint64_t(2 * k + 1))) / ss;
-                    const Sample s = cast(scene, pixel_ray(scene.camera, extent, x + sx, y + sy));
+                    const Sample s = cast(scene, reference_ray(scene.camera, extent, x + sx, y + sy));
                     edge = edge || s.id != centre[i].id;
                     sum += s.value;
                 }
