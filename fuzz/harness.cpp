@@ -74,7 +74,7 @@ const fs::path& work_dir() {
     return dir;
 }
 
-bool load_input(Format format, const uint8_t* data, std::size_t size) {
+bool load_input(Format format, const uint8_t* data, std::size_t size, std::string* refusal) {
     const fs::path& dir = work_dir();
     try {
         switch (format) {
@@ -102,7 +102,8 @@ bool load_input(Format format, const uint8_t* data, std::size_t size) {
                 return true;
             }
         }
-    } catch (const InputError&) {
+    } catch (const InputError& e) {
+        if (refusal) *refusal = e.what();
         return false;
     }
     return false;

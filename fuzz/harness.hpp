@@ -29,9 +29,9 @@ Format format_from_name(const std::string& name);
 // ("mtllib fuzz.mtl").
 //
 // Returns true when the input loaded, false when it was refused with InputError (the contract
-// for any input). Any other exception propagates: for the fuzzers that is a finding, like a
-// crash or a sanitizer report.
-bool load_input(Format format, const uint8_t* data, std::size_t size);
+// for any input; the error's message is stored in `refusal` when given). Any other exception
+// propagates: for the fuzzers that is a finding, like a crash or a sanitizer report.
+bool load_input(Format format, const uint8_t* data, std::size_t size, std::string* refusal = nullptr);
 
 // The temporary folder's path (created on first use, removed at exit).
 const std::filesystem::path& work_dir();
