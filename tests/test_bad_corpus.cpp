@@ -1,8 +1,10 @@
 // The whole malformed corpus (tests/data/bad: OBJ, glTF, GLB from other projects' test suites,
 // and tests/data/bad_scenes) through the real command line, `lambert render FILE -o OUT`.
-// Each run must end in one of two ways: a clear refusal (exit 3, the file named in the message,
-// no output file), or — where the file is in fact usable — a PNG that decodes. Never a crash,
-// a hang (each run is limited to 60 s) or a partial output file.
+// Each run must end as expected for its file: a clear refusal (exit 3, the file named in the
+// message, no output file), or, for the few files of the corpus that are in fact usable (the list
+// in support/bad_corpus.hpp, which test_import_bad shares), a PNG that decodes. Never a crash, a
+// hang (each run is limited to 60 s) or a partial output file. A file that renders without being
+// on the list fails: a reader that stopped refusing it (unknown JSON keys accepted, say) is a bug.
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -12,6 +14,7 @@
 #include <unistd.h>
 
 #include "image/png_io.hpp"
+#include "support/bad_corpus.hpp"
 #include "support/cli.hpp"
 
 namespace lambert {
@@ -44,11 +47,13 @@ TEST_P(BadCorpus, RefusedClearlyOrRenderedNeverCrashes) {
     ASSERT_NE(r.exit_code, -1) << "killed by a signal: " << text;
     const int code = r.exit_code;
     ASSERT_NE(code, 124) << "hung (timeout): " << input;
+    const fs::path bad = fs::path(LAMBERT_SOURCE_DIR) / "tests" / "data" / "bad";
+    const bool usable = test::usable_bad_files().count(fs::relative(input, bad).generic_string()) != 0;
+    EXPECT_EQ(code, usable ? 0 : 3) << (usable ? "a usable file of the corpus must render: " : "must be refused: ") << text;
     if (code == 0) {
         EXPECT_NO_THROW(read_png(out)) << input;
         std::printf("[corpus] %s: rendered\n", input.filename().c_str());
     } else {
-        EXPECT_EQ(code, 3) << text;
         EXPECT_NE(text.find(input.filename().string()), std::string::npos) << "message must name the file: " << text;
         EXPECT_FALSE(fs::exists(out)) << "no output file on failure";
         std::printf("[corpus] %s: %s", input.filename().c_str(), text.c_str());

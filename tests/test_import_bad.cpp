@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "scene/input_error.hpp"
+#include "support/bad_corpus.hpp"
 #include "support/import_util.hpp"
 
 using namespace lambert;
@@ -27,33 +28,6 @@ std::vector<std::string> bad_files() {
     }
     std::sort(out.begin(), out.end());
     return out;
-}
-
-// The files of the corpus that are in fact usable, with their triangle counts.
-const std::map<std::string, std::size_t>& usable_bad_files() {
-    static const std::map<std::string, std::size_t> usable = {
-        // A buffer given by data URI instead of the BIN chunk is allowed.
-        {"glb/sdk_CubeNoBuffer.glb", 12},
-        {"glb/tinygltf_zero-sized-bin-chunk-issue-440.glb", 1},
-        // Their faults lie in texture fields, which are ignored.
-        {"gltf/assimp_texcoord_crash.gltf", 10},
-        {"gltf/wrongTypes/badExtension.gltf", 12},
-        {"gltf/wrongTypes/badNumber.gltf", 12},
-        {"gltf/wrongTypes/badUint.gltf", 12},
-        // A scene name that is a number; a pbrMetallicRoughness that is an array (default colour).
-        {"gltf/wrongTypes/badString.gltf", 12},
-        {"gltf/wrongTypes/badObject.gltf", 12},
-        // An empty `f` line and an unknown material (default colour).
-        {"obj/assimp_malformed2_missing_material.obj", 10},
-        {"obj/assimp_box_without_lineending.obj", 12},
-        {"obj/tinyobj_issue-161-inconsistent-f.obj", 12},
-        {"obj/tinyobj_issue-295-trianguation-failure.obj", 0},
-        {"obj/tinyobj_missing_material_file.obj", 36},
-        {"obj/trimesh_nancolor.obj", 12},  // NaN in vertex colours, which are ignored
-        {"obj/trimesh_notenoughindices.obj", 1},  // the two-vertex face is dropped
-        {"obj/trimesh_obj_with_no_face_in_chunk.obj", 1},
-    };
-    return usable;
 }
 
 class ImportBadCorpus : public ::testing::TestWithParam<std::string> {};
