@@ -1,13 +1,17 @@
 // Extreme cases on the GPU: huge translations (camera-relative rendering), huge and tiny overall
 // scales, mirrored and flattened transforms, and vertex normals that are zero, NaN or infinite.
 // Every pixel of every image is scanned; a NaN reaching the UNORM attachment would store 0.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "math/model_stack.hpp"
+#include "math/raycast.hpp"
 #include "math/reference.hpp"
+#include "math/reference_camera.hpp"
 #include "scene/procedural.hpp"
 #include "support/gpu_fixture.hpp"
 
@@ -123,6 +127,10 @@ TEST_F(GpuTest, MirroredSceneIsTheMirrorImage) {
     EXPECT_EQ(d.coverage_off, 0);
 }
 
+// Beside the sphere with bad normals, a sphere with valid ones under a light from the side:
+// half of it faces away from the light, so a missing diffuse clamp (max(n.L, 0)) darkens it
+// below ambient, and its pixels are held against the ray-cast reference. (With four of five
+// normals invalid the bad sphere alone is mostly ambient and cannot show that.)
 TEST_F(GpuTest, ZeroNaNAndInfiniteNormalsNeverGiveNaNPixels) {
     Scene s;
     Mesh m = make_sphere(32, 16);
@@ -132,19 +140,24 @@ TEST_F(GpuTest, ZeroNaNAndInfiniteNormalsNeverGiveNaNPixels) {
             case 0: m.normals[i] = glm::vec3(0.0f); break;
             case 1: m.normals[i] = glm::vec3(nan, 0.0f, 1.0f); break;
             case 2: m.normals[i] = glm::vec3(inf, 0.0f, 0.0f); break;
-            case 3: m.normals[i] *= 1e-30f; break;  // tiny but valid direction
+            case 3: m.normals[i] *= 1e-12f; break;  // tiny but valid: |n|^2 = 1e-24, above safe_normalize's 1e-30
             default: break;
         }
     }
     s.meshes.push_back(m);
-    s.draws.push_back({0, glm::scale(glm::dmat4(1.0), glm::dvec3(1.0, 0.6, 1.3)), Material::colored({0.9, 0.8, 0.7}), true});
+    s.meshes.push_back(make_sphere(256, 128));
+    glm::dmat4 bad = glm::translate(glm::dmat4(1.0), glm::dvec3(-1.2, 0.0, 0.0));
+    bad = glm::scale(bad, glm::dvec3(0.8, 0.5, 1.0));
+    const glm::dmat4 good = glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(1.2, 0.0, 0.0)), glm::dvec3(0.9));
+    s.draws.push_back({0, bad, Material::colored({0.9, 0.8, 0.7}), true});
+    s.draws.push_back({1, good, Material::colored({0.9, 0.8, 0.7}), false});
     s.lighting.ambient = glm::dvec3(0.25);
-    s.lighting.lights.push_back(Light::directional({0.3, 0.6, 0.8}, {0.7, 0.7, 0.7}));
+    s.lighting.lights.push_back(Light::directional({1.0, 0.3, 0.25}, {0.7, 0.7, 0.7}));
     s.camera.eye = {0.0, 0.0, 5.0};
     s.background = {0.0, 0.0, 1.0};  // blue: a covered pixel always has red > 0
     for (Variant v : {Variant::Full, Variant::Rigid}) {
         const RgbaImage img = render(s, kSize, v);
-        int covered_px = 0, below_ambient = 0;
+        int covered_px = 0, below_ambient = 0, compared = 0, max_error = 0, unlit_side = 0;
         const int floor = to_unorm8(0.7 * 0.25);  // the darkest channel's ambient term
         for (uint32_t y = 0; y < kSize.height; ++y)
             for (uint32_t x = 0; x < kSize.width; ++x) {
@@ -153,8 +166,27 @@ TEST_F(GpuTest, ZeroNaNAndInfiniteNormalsNeverGiveNaNPixels) {
                 ++covered_px;
                 if (p[0] + 1 < to_unorm8(0.9 * 0.25) || p[2] + 1 < floor) ++below_ambient;
             }
-        EXPECT_GT(covered_px, 1000) << info(v).name;
+        // The valid sphere: pixels whose 5x5 neighbourhood hits it, against the reference (the
+        // 256 x 128 tessellation is within a tenth of a step, as in test_ellipsoid).
+        for (int y = 2; y < int(kSize.height) - 2; ++y)
+            for (int x = 2; x < int(kSize.width) - 2; ++x) {
+                bool inside = true;
+                for (int dy = -2; dy <= 2 && inside; ++dy)
+                    for (int dx = -2; dx <= 2 && inside; ++dx)
+                        inside = intersect_ellipsoid(reference_ray(s.camera, kSize, x + dx + 0.5, y + dy + 0.5), good).has_value();
+                if (!inside) continue;
+                const auto hit = intersect_ellipsoid(reference_ray(s.camera, kSize, x + 0.5, y + 0.5), good);
+                const glm::dvec3 ref = shade(s.draws[1].material.diffuse, s.lighting.ambient, s.lighting.lights, hit->normal);
+                unlit_side += glm::dot(hit->normal, glm::normalize(s.lighting.lights[0].direction)) < 0.0;
+                const uint8_t* p = img.pixel(uint32_t(x), uint32_t(y));
+                for (int ch = 0; ch < 3; ++ch) max_error = std::max(max_error, std::abs(int(p[ch]) - int(to_unorm8(ref[ch]))));
+                ++compared;
+            }
+        EXPECT_GT(covered_px, 2000) << info(v).name;
         EXPECT_EQ(below_ambient, 0) << info(v).name << ": a NaN or negative light reached the image";
+        EXPECT_GT(compared, 1000) << info(v).name;
+        EXPECT_GT(unlit_side, 200) << info(v).name << ": the valid sphere must have a side facing away from the light";
+        EXPECT_LE(max_error, 1) << info(v).name << ": the valid sphere against the reference";
     }
 }
 

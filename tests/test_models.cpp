@@ -5,11 +5,13 @@
 #include <filesystem>
 #include <string>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
 
 #include "math/reference.hpp"
+#include "math/reference_camera.hpp"
 #include "scene/scene_source.hpp"
 #include "support/gpu_fixture.hpp"
 
@@ -28,33 +30,45 @@ struct ModelCase {
 
 class Models : public GpuTest, public ::testing::WithParamInterface<ModelCase> {};
 
+// Twice: with the model's own materials, and with every material replaced by one colour whose
+// channels are all > 0, so that the floor is never 0 (OBJ files often say Ka 0 0 0, and then no
+// pixel of their own materials could be too dark).
 TEST_P(Models, RendersLitWithNoPixelBelowTheAmbientFloor) {
     SceneFileOptions options;
     options.aspect = kSize.aspect();
-    const Scene scene = load_scene((kModels / GetParam().path).string(), options);
-    const RgbaImage img = render(scene, kSize);
-
-    // Darkest colour any surface may have: the smallest colour component times ambient.
-    double floor = 1.0;
-    for (const Draw& d : scene.draws)
-        for (int c = 0; c < 3; ++c) floor = std::min(floor, d.material.diffuse[c] * scene.lighting.ambient[c]);
-    const uint8_t bg[3] = {to_unorm8(scene.background.r), to_unorm8(scene.background.g), to_unorm8(scene.background.b)};
-    // Brightest value ambient light alone could give.
-    double ambient_top = 0.0;
-    for (const Draw& d : scene.draws)
-        for (int c = 0; c < 3; ++c) ambient_top = std::max(ambient_top, d.material.diffuse[c] * scene.lighting.ambient[c]);
-    int covered = 0, below_floor = 0, brightest = 0;
-    for (uint32_t y = 0; y < kSize.height; ++y)
-        for (uint32_t x = 0; x < kSize.width; ++x) {
-            const uint8_t* p = img.pixel(x, y);
-            if (p[0] == bg[0] && p[1] == bg[1] && p[2] == bg[2]) continue;
-            ++covered;
-            brightest = std::max<int>(brightest, std::max({p[0], p[1], p[2]}));
-            if (std::max({p[0], p[1], p[2]}) + 1 < to_unorm8(floor)) ++below_floor;
+    const Scene own = load_scene((kModels / GetParam().path).string(), options);
+    Scene recoloured = own;
+    for (Draw& d : recoloured.draws) d.material = Material::colored({0.7, 0.6, 0.5});
+    for (const Scene* scene : {static_cast<const Scene*>(&own), static_cast<const Scene*>(&recoloured)}) {
+        SCOPED_TRACE(scene == &own ? "the model's materials" : "one colour for every draw");
+        const RgbaImage img = render(*scene, kSize);
+        // Darkest value each channel of any surface may have: emission plus ambient colour times
+        // the scene's ambient, the smallest over the draws, channel by channel (a single floor
+        // over all channels would be 0 for a colour with a zero channel, such as the Box's red).
+        glm::dvec3 floor(1.0);
+        for (const Draw& d : scene->draws)
+            floor = glm::min(floor, d.material.emission + d.material.ambient * scene->lighting.ambient);
+        const uint8_t bg[3] = {to_unorm8(scene->background.r), to_unorm8(scene->background.g), to_unorm8(scene->background.b)};
+        // Brightest value ambient light alone could give.
+        double ambient_top = 0.0;
+        for (const Draw& d : scene->draws)
+            for (int c = 0; c < 3; ++c) ambient_top = std::max(ambient_top, d.material.diffuse[c] * scene->lighting.ambient[c]);
+        int covered = 0, below_floor = 0, brightest = 0;
+        for (uint32_t y = 0; y < kSize.height; ++y)
+            for (uint32_t x = 0; x < kSize.width; ++x) {
+                const uint8_t* p = img.pixel(x, y);
+                if (p[0] == bg[0] && p[1] == bg[1] && p[2] == bg[2]) continue;
+                ++covered;
+                brightest = std::max<int>(brightest, std::max({p[0], p[1], p[2]}));
+                for (int c = 0; c < 3; ++c) below_floor += p[c] + 1 < to_unorm8(floor[c]);
+            }
+        EXPECT_GT(covered, 200) << "the model should fill part of the image";
+        EXPECT_GT(brightest, int(to_unorm8(ambient_top)) + 10) << "lit by a directional light, not flat ambient";
+        if (scene == &recoloured) {
+            EXPECT_GT(std::min({floor.r, floor.g, floor.b}), 0.05) << "a floor of 0 could not fail";
         }
-    EXPECT_GT(covered, 200) << "the model should fill part of the image";
-    EXPECT_GT(brightest, int(to_unorm8(ambient_top)) + 10) << "lit by a directional light, not flat ambient";
-    EXPECT_EQ(below_floor, 0);
+        EXPECT_EQ(below_floor, 0) << "floor " << floor.r << " " << floor.g << " " << floor.b;
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Assets, Models,
@@ -120,12 +134,12 @@ TEST_F(GpuTest, BoxMatchesTheAnalyticReference) {
     for (int y = 2; y < int(kSize.height) - 2; ++y)
         for (int x = 2; x < int(kSize.width) - 2; ++x) {
             // Interior of a face: the 5x5 neighbourhood hits the same face normal.
-            const auto centre = hit_box(pixel_ray(scene.camera, kSize, x + 0.5, y + 0.5), model);
+            const auto centre = hit_box(reference_ray(scene.camera, kSize, x + 0.5, y + 0.5), model);
             if (!centre) continue;
             bool same = true;
             for (int dy = -2; dy <= 2 && same; ++dy)
                 for (int dx = -2; dx <= 2 && same; ++dx) {
-                    const auto h = hit_box(pixel_ray(scene.camera, kSize, x + dx + 0.5, y + dy + 0.5), model);
+                    const auto h = hit_box(reference_ray(scene.camera, kSize, x + dx + 0.5, y + dy + 0.5), model);
                     same = h && glm::dot(*h, *centre) > 0.999999;
                 }
             if (!same) continue;
