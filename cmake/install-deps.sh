@@ -5,6 +5,7 @@
 #   bash cmake/install-deps.sh          what the README's commands need
 #   bash cmake/install-deps.sh fuzz     also clang and libFuzzer, for the fuzz/ build (.ci/run)
 #   bash cmake/install-deps.sh valgrind also valgrind, for the leak check of .ci/run
+#   bash cmake/install-deps.sh mutation also ccache, for the scratch builds of tests/mutation/run.py
 set -euo pipefail
 
 packages=(
@@ -27,7 +28,8 @@ for group in "$@"; do
   case $group in
     fuzz) packages+=(clang-14 libclang-rt-14-dev) ;;  # libFuzzer + ASan/UBSan runtimes for clang
     valgrind) packages+=(valgrind) ;;
-    *) echo "install-deps: unknown group '$group' (known: fuzz, valgrind)" >&2; exit 2 ;;
+    mutation) packages+=(ccache) ;;
+    *) echo "install-deps: unknown group '$group' (known: fuzz, valgrind, mutation)" >&2; exit 2 ;;
   esac
 done
 
