@@ -179,7 +179,7 @@ MUTATIONS = [
          replace="    out[0] = 1;\n",
          what="rows tagged Sub instead of Up",
          tests=["test_png_encode"]),
-    dict(id="exit-validation", file="src/app/cmd_render.cpp",
+    dict(id="exit-validation", file="src/app/cmd_render.cpp", ci=True,
          find="""        std::fprintf(stderr, "lambert: %u validation message(s)\\n", messages->total());
         return kExitVulkan;""",
          replace="""        std::fprintf(stderr, "lambert: %u validation message(s)\\n", messages->total());
