@@ -54,7 +54,8 @@ TEST(ReferenceCamera, RaysLandOnTheirPixelsThroughTheRenderersProjection) {
                 const Ray r = reference_ray(cam, e, px.x, px.y);
                 EXPECT_NEAR(glm::length(r.direction), 1.0, 1e-12);
                 EXPECT_EQ(r.origin, cam.eye);
-                const double dist = 0.5 * (cam.z_near + cam.z_far);
+                // A point between the planes (the far plane may be at infinity).
+                const double dist = std::isfinite(cam.z_far) ? 0.5 * (cam.z_near + cam.z_far) : 10.0 * cam.z_near;
                 const glm::dvec2 at = project(cam, e, r.origin + dist * r.direction);
                 EXPECT_NEAR(at.x, px.x, 1e-6) << "camera " << i << ", " << e.width << "x" << e.height;
                 EXPECT_NEAR(at.y, px.y, 1e-6) << "camera " << i << ", " << e.width << "x" << e.height;
