@@ -151,8 +151,8 @@ MUTATIONS = [
 
     # ---- the camera the references must not share ----
     dict(id="projection-fov", file="src/math/camera.cpp", ci=True,
-         find="glm::radians(cam.fov_y_degrees)",
-         replace="glm::radians(1.1 * cam.fov_y_degrees)",
+         find="p = glm::perspective(glm::radians(cam.fov_y_degrees), aspect, 1.0, 2.0);",
+         replace="p = glm::perspective(glm::radians(1.1 * cam.fov_y_degrees), aspect, 1.0, 2.0);",
          what="field of view 10 % too wide",
          tests=["test_reference_camera", "test_lighting"]),
 
