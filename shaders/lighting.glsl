@@ -170,6 +170,15 @@ float light_factor(uint rec, vec3 l, float d, bool spot) {
     return f;
 }
 
+// att * spot * the bracket of the point or spot light at record `rec`, or 0 where it does not reach.
+vec3 positioned_light(SurfaceMaterial m, uint rec, vec3 p, vec3 n, vec3 v, bool spot) {
+    vec3 l;
+    float d;
+    towards(lights.light[rec].xyz, p, l, d);
+    float f = light_factor(rec, l, d, spot);
+    return f > 0.0 ? f * light_terms(m, rec, l, n, v) : vec3(0.0);
+}
+
 // The whole model at camera-relative position p with unit (or zero) world-space normal n.
 vec3 lambert_shade(SurfaceMaterial m, vec3 p, vec3 n) {
     vec3 v = LOCAL_VIEWER ? safe_normalize(-p) : frame.viewer_axis.xyz;
@@ -185,20 +194,9 @@ vec3 lambert_shade(SurfaceMaterial m, vec3 p, vec3 n) {
 #if WORLD_POS == 1 || SHADING == LAMBERT_SHADING_VERTEX
     for (uint i = 0u; i < N_POINT; ++i) {
         uint rec = POINT_BASE + i * POINT_STRIDE;
-        vec3 l;
-        float d;
-        towards(lights.light[rec].xyz, p, l, d);
-        float f = light_factor(rec, l, d, false);
-        if (f > 0.0) c += f * light_terms(m, rec, l, n, v);
+        c += positioned_light(m, rec, p, n, v, false);
     }
-    for (uint i = 0u; i < N_SPOT; ++i) {
-        uint rec = SPOT_BASE + i * SPOT_STRIDE;
-        vec3 l;
-        float d;
-        towards(lights.light[rec].xyz, p, l, d);
-        float f = light_factor(rec, l, d, true);
-        if (f > 0.0) c += f * light_terms(m, rec, l, n, v);
-    }
+    for (uint i = 0u; i < N_SPOT; ++i) c += positioned_light(m, SPOT_BASE + i * SPOT_STRIDE, p, n, v, true);
 #endif
     return c;
 }
