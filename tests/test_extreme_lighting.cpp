@@ -22,21 +22,17 @@
 #include "math/reference_camera.hpp"
 #include "scene/procedural.hpp"
 #include "support/gpu_fixture.hpp"
+#include "support/light_cases.hpp"
 
 namespace lambert {
 namespace {
 
 using test::GpuTest;
+using test::point_at;
+using test::shiny;
 
 constexpr Extent kSize{120, 90};
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-Material shiny(double shininess) {
-    Material m = Material::colored({0.5, 0.35, 0.25});
-    m.specular = {0.6, 0.6, 0.6};
-    m.shininess = shininess;
-    return m;
-}
 
 // The quad [-1.5, 1.5] x [-1.1, 1.1] at z = 0 facing +Z, camera on +Z (tests/test_lighting_model.cpp).
 // `flip_normals`: the mesh's normals point to -Z, away from the camera, on the front face.
@@ -59,22 +55,7 @@ Scene quad_scene(const Material& material, const Lighting& lighting, bool flip_n
     return s;
 }
 
-Lighting one_light(const Light& l, glm::dvec3 ambient = {0.2, 0.2, 0.2}) {
-    Lighting lighting;
-    lighting.ambient = ambient;
-    lighting.lights.push_back(l);
-    return lighting;
-}
-
-Light point_at(glm::dvec3 p, glm::dvec3 k = {1.0, 0.0, 0.0}) {
-    Light l;
-    l.type = LightType::Point;
-    l.position = p;
-    l.attenuation = k;
-    l.diffuse = {0.9, 0.85, 0.8};
-    l.specular = {1.0, 1.0, 1.0};
-    return l;
-}
+Lighting one_light(const Light& l, glm::dvec3 ambient = {0.2, 0.2, 0.2}) { return test::lit_by(l, ambient); }
 
 // The reference at a pixel position, or -1 off the quad. `flip`: the normal of flip_normals.
 std::string num(double v) {

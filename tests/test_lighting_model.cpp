@@ -19,20 +19,16 @@
 #include "scene/draw_list.hpp"
 #include "scene/procedural.hpp"
 #include "support/gpu_fixture.hpp"
+#include "support/light_cases.hpp"
 
 namespace lambert {
 namespace {
 
 using test::GpuTest;
+using test::point_at;
+using test::shiny;
 
 constexpr Extent kSize{120, 90};
-
-Material shiny(double shininess) {
-    Material m = Material::colored({0.5, 0.35, 0.25});
-    m.specular = {0.6, 0.6, 0.6};
-    m.shininess = shininess;
-    return m;
-}
 
 // A quad of half-size 1.5 x 1.1 at the origin facing +Z (turned by `yaw` about Y), camera on +Z.
 Scene quad_scene(const Material& material, const Lighting& lighting, double yaw = 0.0, glm::dvec3 scale = {1.5, 1.1, 1.0},
@@ -128,22 +124,7 @@ protected:
     }
 };
 
-Lighting one_light(const Light& l, glm::dvec3 ambient = {0.1, 0.1, 0.1}) {
-    Lighting lighting;
-    lighting.ambient = ambient;
-    lighting.lights.push_back(l);
-    return lighting;
-}
-
-Light point_at(glm::dvec3 p, glm::dvec3 k = {1.0, 0.0, 0.0}) {
-    Light l;
-    l.type = LightType::Point;
-    l.position = p;
-    l.attenuation = k;
-    l.diffuse = {0.9, 0.85, 0.8};
-    l.specular = {1.0, 1.0, 1.0};
-    return l;
-}
+Lighting one_light(const Light& l, glm::dvec3 ambient = {0.1, 0.1, 0.1}) { return test::lit_by(l, ambient); }
 
 TEST_F(LightingModel, BlinnPhongHighlightsMatchTheReference) {
     for (double shininess : {8.0, 32.0, 128.0}) {

@@ -8,19 +8,15 @@
 #include <glm/geometric.hpp>
 
 #include "math/reference.hpp"
+#include "support/light_cases.hpp"
 
 namespace lambert {
 namespace {
 
+using test::shiny;
+
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-Material shiny(double shininess) {
-    Material m = Material::colored({0.5, 0.35, 0.25});
-    m.specular = {0.6, 0.6, 0.6};
-    m.shininess = shininess;
-    return m;
-}
 
 Lighting one(const Light& l, glm::dvec3 ambient = {0.2, 0.2, 0.2}) {
     Lighting lighting;
