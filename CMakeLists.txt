@@ -118,6 +118,7 @@ add_library(lambert_core STATIC
   src/scene/mesh_tools.cpp
   src/scene/mesh_shape.cpp
   src/scene/gltf_import.cpp
+  src/scene/gltf_classic.cpp
   src/scene/gltf_prescan.cpp
   src/scene/obj_import.cpp
   src/scene/model_import.cpp

@@ -23,14 +23,9 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wconversion"
-#pragma GCC diagnostic ignored "-Wshadow"
-#pragma GCC diagnostic ignored "-Wold-style-cast"
-#pragma GCC diagnostic ignored "-Wpedantic"
-#include <tiny_gltf.h>
-#pragma GCC diagnostic pop
+#include "scene/tinygltf.hpp"
 
+#include "scene/gltf_classic.hpp"
 #include "scene/gltf_prescan.hpp"
 #include "scene/input_error.hpp"
 #include "scene/limits.hpp"
@@ -362,43 +357,7 @@ Draw GltfReader::primitive_draw(const tinygltf::Primitive& prim) const {
     if (prim.material >= 0) {
         if (static_cast<std::size_t>(prim.material) >= m_.materials.size()) fail("material " + std::to_string(prim.material) + " does not exist");
         const tinygltf::Material& mat = m_.materials[static_cast<std::size_t>(prim.material)];
-        const std::string ctx = "material " + std::to_string(prim.material);
-        const std::vector<double>& f = mat.pbrMetallicRoughness.baseColorFactor;
-        if (f.size() != 4) fail(ctx + ": baseColorFactor must have 4 numbers");
-        glm::dvec3 base;
-        for (int c = 0; c < 3; ++c) {
-            if (!std::isfinite(f[static_cast<std::size_t>(c)])) fail(ctx + ": baseColorFactor is not finite");
-            base[c] = std::clamp(f[static_cast<std::size_t>(c)], 0.0, 1.0);
-        }
-        d.material = Material::colored(base);
-        // tinygltf fills emissiveFactor with [0, 0, 0] when absent and refuses other lengths.
-        const std::vector<double>& e = mat.emissiveFactor;
-        if (e.size() != 3) fail(ctx + ": emissiveFactor must have 3 numbers");
-        double strength = 1.0;
-        if (const auto ext = mat.extensions.find("KHR_materials_emissive_strength"); ext != mat.extensions.end()) {
-            const tinygltf::Value& v = ext->second;
-            if (!v.IsObject()) fail(ctx + ": KHR_materials_emissive_strength must be an object");
-            if (v.Has("emissiveStrength")) {
-                const tinygltf::Value& es = v.Get("emissiveStrength");
-                if (!es.IsNumber()) fail(ctx + ": KHR_materials_emissive_strength.emissiveStrength must be a number");
-                strength = es.GetNumberAsDouble();
-                if (!std::isfinite(strength) || strength < 0.0)
-                    fail(ctx + ": KHR_materials_emissive_strength.emissiveStrength must be finite and >= 0");
-            }
-        }
-        for (int c = 0; c < 3; ++c) {
-            const double x = e[static_cast<std::size_t>(c)];
-            if (!std::isfinite(x)) fail(ctx + ": emissiveFactor is not finite");
-            d.material.emission[c] = std::clamp(x, 0.0, 1.0) * strength;
-        }
-        if (!std::isfinite(d.material.emission.r + d.material.emission.g + d.material.emission.b))
-            fail(ctx + ": emissiveFactor * emissiveStrength is not finite");
-        if (mat.extensions.count("KHR_materials_unlit")) {
-            Material unlit;
-            unlit.ambient = unlit.diffuse = unlit.specular = glm::dvec3(0.0);
-            unlit.emission = base;
-            d.material = unlit;
-        }
+        d.material = classic_material(mat, file_ + ": material " + std::to_string(prim.material));
         d.double_sided = mat.doubleSided;
     }
     if (material_) d.material = *material_;
@@ -489,15 +448,7 @@ void GltfReader::apply_transform(const tinygltf::Node& node, int index) {
     }
 }
 
-// KHR_lights_punctual. The light sits at the node's origin and shines along the node's -Z, so a
-// directional light's direction (towards the light) is the node's +Z axis in world space, a spot
-// light's spot_direction its -Z axis. Both are normalized; positions take the whole matrix. As the
-// extension says, the node's scale moves the light but does not scale its range or cone.
-// Point and spot lights fall off with the inverse square of the distance (attenuation [0, 0, 1])
-// times the window of `range` when given; a spot's cone is GL's cutoff at outerConeAngle with
-// exponent 0 and glTF's smooth edge from innerConeAngle. Colour and intensity: diffuse = specular
-// = color * intensity, ambient 0. lambert has no exposure or photometric units: an intensity of
-// 1 (1 cd at 1 unit of distance, or 1 lux for a directional light) is an intensity of 1.0.
+// KHR_lights_punctual: the light of the node, if it has one (gltf_classic.hpp converts it).
 void GltfReader::add_light(const tinygltf::Node& node, int index) {
     const auto ext = node.extensions.find("KHR_lights_punctual");
     if (ext == node.extensions.end() || !ext->second.IsObject() || !ext->second.Has("light")) return;
@@ -511,52 +462,9 @@ void GltfReader::add_light(const tinygltf::Node& node, int index) {
         fail("more than " + std::to_string(kMaxLights) + " KHR_lights_punctual lights (each node using one counts); at most " +
              std::to_string(kMaxLights) + " are supported");
     const int li = v.GetNumberAsInt();
-    const tinygltf::Light& l = m_.lights[static_cast<std::size_t>(li)];
-    const std::string ctx = "KHR_lights_punctual light " + std::to_string(li) + " (used by node " + std::to_string(index) + ")";
-    Light light;
-    if (l.type == "directional") light.type = LightType::Directional;
-    else if (l.type == "point") light.type = LightType::Point;
-    else if (l.type == "spot") light.type = LightType::Spot;
-    else fail(ctx + ": unknown type '" + quote_input(l.type) + "' (allowed: directional, point, spot)");
-
-    glm::dvec3 rgb(1.0);
-    if (!l.color.empty()) {
-        if (l.color.size() != 3) fail(ctx + ": color must have 3 numbers");
-        rgb = glm::make_vec3(l.color.data());
-        if (!std::isfinite(rgb.r + rgb.g + rgb.b) || rgb.r < 0.0 || rgb.g < 0.0 || rgb.b < 0.0)
-            fail(ctx + ": color must be finite and >= 0");
-    }
-    if (!std::isfinite(l.intensity) || l.intensity < 0.0) fail(ctx + ": intensity must be finite and >= 0");
-    light.diffuse = light.specular = rgb * l.intensity;
-    light.ambient = glm::dvec3(0.0);
-    if (!std::isfinite(light.diffuse.x + light.diffuse.y + light.diffuse.z)) fail(ctx + ": color * intensity is not finite");
-
-    const glm::dmat4& m = stack_.top();
-    const auto axis = [&](double z) {
-        const glm::dvec3 dir(m * glm::dvec4(0.0, 0.0, z, 0.0));
-        const double len = glm::length(dir);
-        if (!(len > 1e-300) || !std::isfinite(len)) fail(ctx + ": the node transform gives it no direction");
-        return dir / len;
-    };
-    if (light.type == LightType::Directional) {
-        light.direction = axis(1.0);
-    } else {
-        light.position = glm::dvec3(m[3]);
-        light.attenuation = glm::dvec3(0.0, 0.0, 1.0);
-        // tinygltf reads a missing range as 0, so 0 means "no range" here; a negative one is refused.
-        if (!std::isfinite(l.range) || l.range < 0.0) fail(ctx + ": range must be > 0");
-        if (l.range > 0.0) light.range = l.range;
-    }
-    if (light.type == LightType::Spot) {
-        const double inner = l.spot.innerConeAngle, outer = l.spot.outerConeAngle;
-        if (!std::isfinite(inner) || !std::isfinite(outer) || !(inner >= 0.0 && inner < outer && outer <= std::numbers::pi / 2))
-            fail(ctx + ": spot cone angles must satisfy 0 <= innerConeAngle < outerConeAngle <= pi/2");
-        light.spot_direction = axis(-1.0);
-        light.spot_cutoff = std::min(outer * 180.0 / std::numbers::pi, 90.0);  // pi/2 may round above 90
-        light.spot_inner_cutoff = inner * 180.0 / std::numbers::pi;
-        light.spot_exponent = 0.0;
-    }
-    out_.lighting.lights.push_back(light);
+    out_.lighting.lights.push_back(classic_light(m_.lights[static_cast<std::size_t>(li)], stack_.top(),
+                                                 file_ + ": KHR_lights_punctual light " + std::to_string(li) +
+                                                     " (used by node " + std::to_string(index) + ")"));
 }
 
 void GltfReader::visit_node(int index) {
