@@ -304,6 +304,30 @@ TEST_F(LightingModel, TheChosenPipelineDrawsWhatTheWidestDraws) {
         }
 }
 
+// A new lighting switches off what it no longer has (the viewer's toggles): the pipeline is
+// specialized without the term, the uploaded materials stay, and the pixels are those of a scene
+// that never had the term.
+TEST_F(LightingModel, SetLightingLeavesOutWhatItSwitchesOff) {
+    const Scene s = quad_scene(shiny(24.0), one_light(Light::directional({0.3, 0.4, 1.0}, {0.8, 0.8, 0.8})));
+    Lighting dull = s.lighting;
+    dull.lights[0].specular = glm::dvec3(0.0);
+    ShaderFeatures after;
+    const RgbaImage toggled = render_with(s, kSize, [&](Renderer& r) { r.set_lighting(dull); },
+                                          [&](const Renderer& r) { after = r.features().features; });
+    EXPECT_FALSE(after.specular);
+    EXPECT_FALSE(after.world_position);   // no highlight: no view vector, no position
+    EXPECT_TRUE(after.material_buffer);   // the uploaded materials stay
+    Scene matte = s;
+    matte.draws[0].material.specular = glm::dvec3(0.0);
+    EXPECT_EQ(toggled.pixels, render(matte, kSize).pixels);
+
+    Lighting dark = s.lighting;
+    dark.lights[0].diffuse = glm::dvec3(0.0);
+    render_with(s, kSize, [&](Renderer& r) { r.set_lighting(dark); }, [&](const Renderer& r) { after = r.features().features; });
+    EXPECT_FALSE(after.diffuse);
+    EXPECT_TRUE(after.specular);
+}
+
 // What the choice leaves out for the lecture's scene: no specular, no position, no buffer.
 TEST(LightingModelFeatures, TheLecturesSceneUsesOnlyAmbientAndDiffuse) {
     const Scene s = quad_scene(Material::colored({0.8, 0.6, 0.4}), one_light(Light::directional({0, 0, 1}, {1, 1, 1})));

@@ -104,7 +104,7 @@ void check_light_count(const Lighting& lighting, const std::string& scene_name) 
 
 void Renderer::set_lighting(const Lighting& lighting) {
     check_light_count(lighting, "(lighting)");
-    FeatureChoice choice = choose_features(draws_, lighting, uploaded_.variant);
+    FeatureChoice choice = choose_features(draws_, materials_summary_, lighting, uploaded_.variant);
     choice.variant = choice_.variant;  // the variant and its reason stay those of set_scene
     if (all_terms_) widen_to_all_terms(choice.features);
     keep_material_layout(choice.features, uploaded_);
@@ -134,7 +134,8 @@ void Renderer::set_scene(const Scene& scene, std::optional<Variant> force) {
             throw std::invalid_argument("scene '" + scene.name + "': a draw refers to mesh " + std::to_string(d.mesh) +
                                         " of " + std::to_string(scene.meshes.size()));
     DrawList draws = prepare_draws(scene);
-    FeatureChoice choice = choose_features(draws, scene.lighting, force);
+    const MaterialSummary summary = summarize_materials(draws);
+    FeatureChoice choice = choose_features(draws, summary, scene.lighting, force);
     if (all_terms_) {
         widen_to_all_terms(choice.features);
         choice.explain.push_back("  every term on: widened on request (Renderer::set_all_terms)");
@@ -164,6 +165,7 @@ void Renderer::set_scene(const Scene& scene, std::optional<Variant> force) {
     draws_ = std::move(draws);
     draw_material_ = std::move(table.draw_material);
     uploaded_ = choice.features;
+    materials_summary_ = summary;
     choice_ = std::move(choice);
     lighting_ = scene.lighting;
     background_ = scene.background;

@@ -122,6 +122,7 @@ private:
 
     FeatureChoice choice_;                 // of the current lighting
     ShaderFeatures uploaded_;              // of the scene as set_scene uploaded it
+    MaterialSummary materials_summary_;    // of the scene's draws, for set_lighting
     std::vector<uint32_t> draw_material_;  // per draw: its record in materials_
     vk::UniquePipelineLayout layout_;
     vk::UniquePipeline pipeline_;

@@ -95,7 +95,25 @@ glm::dvec3 unit_or_zero(const glm::dvec3& v) {
 
 }  // namespace
 
+MaterialSummary summarize_materials(const DrawList& list) {
+    MaterialSummary m;
+    for (const PreparedDraw& d : list.draws) {
+        const Material& mat = d.draw.material;
+        m.ambient = m.ambient || any(mat.ambient);
+        m.diffuse = m.diffuse || any(mat.diffuse);
+        m.specular = m.specular || any(mat.specular);
+        m.emission = m.emission || any(mat.emission);
+        m.shared_ambient = m.shared_ambient && mat.ambient == mat.diffuse;
+    }
+    return m;
+}
+
 FeatureChoice choose_features(const DrawList& list, const Lighting& lighting, std::optional<Variant> force) {
+    return choose_features(list, summarize_materials(list), lighting, force);
+}
+
+FeatureChoice choose_features(const DrawList& list, const MaterialSummary& materials, const Lighting& lighting,
+                              std::optional<Variant> force) {
     FeatureChoice out;
     ShaderFeatures& f = out.features;
     out.variant = choose_variant(list);
@@ -104,12 +122,8 @@ FeatureChoice choose_features(const DrawList& list, const Lighting& lighting, st
     f.variant = out.variant.variant;
     const VariantInfo& vi = info(f.variant);
 
-    bool mat_ambient = false, mat_emission = false;
-    for (const PreparedDraw& d : list.draws) {
-        mat_ambient = mat_ambient || any(d.draw.material.ambient);
-        mat_emission = mat_emission || any(d.draw.material.emission);
-        f.shared_ambient = f.shared_ambient && d.draw.material.ambient == d.draw.material.diffuse;
-    }
+    const bool mat_ambient = materials.ambient, mat_emission = materials.emission;
+    f.shared_ambient = materials.shared_ambient;
     bool light_ambient = false, light_diffuse = false, light_specular = false;
     for (const Light& l : lighting.lights) {
         light_ambient = light_ambient || any(l.ambient);
@@ -137,11 +151,11 @@ FeatureChoice choose_features(const DrawList& list, const Lighting& lighting, st
     f.light_ambient = light_ambient && mat_ambient;
     e.push_back(on_off(f.light_ambient, "light ambient", f.light_ambient ? "a light has ambient intensity"
                                                                          : "no light has ambient intensity a material reflects"));
-    f.diffuse = list.features.diffuse && vi.normals;
+    f.diffuse = light_diffuse && materials.diffuse && vi.normals;
     e.push_back(on_off(f.diffuse, "diffuse", f.diffuse             ? "a light and a material both have it"
                                              : !vi.normals         ? "the forced variant has no normals"
                                                                    : "no light with diffuse reaches a diffuse material"));
-    f.specular = list.features.specular && vi.normals;
+    f.specular = light_specular && materials.specular && vi.normals;
     e.push_back(on_off(f.specular, "specular", f.specular           ? "a light and a material both have it"
                                                : !vi.normals        ? "the forced variant has no normals"
                                                                     : "no light with specular reaches a specular material"));

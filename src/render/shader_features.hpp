@@ -40,9 +40,20 @@ struct FeatureChoice {
     std::vector<std::string> explain;  // one line per term or input: kept or left out, and why
 };
 
-// `lighting` is the scene's (Renderer::set_lighting may replace it; call again then).
+// What the draws' materials have at all (computed once per scene; choose_features then costs
+// O(lights), which matters where it runs every frame: the viewer's Renderer::set_lighting).
+struct MaterialSummary {
+    bool ambient = false, diffuse = false, specular = false, emission = false;
+    bool shared_ambient = true;  // every material has ambient == diffuse
+};
+MaterialSummary summarize_materials(const DrawList& draws);
+
+// `lighting` is the scene's or a replacement (Renderer::set_lighting): the light-side choices
+// come from it, the material-side ones from the draws.
 // `force` replaces the variant (normal source, shading) the scene would get; a forced variant
 // without normals leaves out the diffuse and specular terms.
+FeatureChoice choose_features(const DrawList& draws, const MaterialSummary& materials, const Lighting& lighting,
+                              std::optional<Variant> force);
 FeatureChoice choose_features(const DrawList& draws, const Lighting& lighting, std::optional<Variant> force);
 
 // For a new lighting of an uploaded scene (Renderer::set_lighting): keeps `uploaded`'s materials

@@ -120,7 +120,7 @@ MUTATIONS = [
          what="rigid variant for non-uniform scale",
          tests=["test_variant_choice"]),
     dict(id="feature-specular", file="src/render/shader_features.cpp",
-         find="f.specular = list.features.specular && vi.normals;",
+         find="f.specular = light_specular && materials.specular && vi.normals;",
          replace="f.specular = false;",
          what="specular term never compiled in",
          tests=["test_lighting_model:*BlinnPhong*"]),
