@@ -191,6 +191,7 @@ add_library(lambert_bench STATIC
   src/bench/frame_timer.cpp
   src/bench/accuracy_run.cpp
   src/bench/accuracy_report.cpp
+  src/bench/accuracy_csv.cpp
   src/bench/accuracy_plot.cpp
   # `lambert bench perf`: frames against floors and peers (glmark2, f3d), capture, load
   src/bench/perf_scenes.cpp

@@ -1,6 +1,7 @@
 // `lambert bench accuracy --quick` through the real binary, with the validation layer on: it
 // must run cleanly and write a CSV whose rows and columns are the expected ones, with finite
 // numbers that show what the bench exists to show. Times are never asserted.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -124,6 +125,45 @@ TEST(BenchAccuracy, QuickRunWritesAnHonestReport) {
     EXPECT_GT(number(vert128, "interior_rms"), 3 * number(frag128, "interior_rms"));
     EXPECT_GT(number(vert128, "interior_max"), 10);
     EXPECT_GT(number(vert128, "interior_rms"), number(rows.at("specular-8/vert-d-s64-1x"), "interior_rms"));
+
+    // --plot-from redraws the plot from this CSV, with one data block per curve and front: the
+    // rows of the frag-d-1x curve of the ellipsoid's interior panel are this CSV's.
+    const fs::path replot = dir / "replot";
+    const Result p = run("bench accuracy --plot-from " + (dir / "accuracy.csv").string() + " --out " + replot.string());
+    EXPECT_TRUE(p.exit_code == 0 || p.output.find("plot skipped") != std::string::npos) << p.output;
+    std::ifstream dat(replot / "accuracy-plot.dat");
+    ASSERT_TRUE(dat) << p.output;
+    std::string block, got_rows;
+    for (std::string l; std::getline(dat, l);) {
+        if (l.rfind("# ", 0) == 0) block = l;
+        else if (block == "# ellipsoid 160x90 frag-d-1x interior" && !l.empty()) got_rows += l + "\n";
+    }
+    char want[128];
+    std::string want_rows;
+    for (const char* config : {"frag-d-s16-1x", "frag-d-s64-1x"}) {
+        const CsvRow& row = rows.at(std::string("ellipsoid/") + config);
+        std::snprintf(want, sizeof want, "%.5g %.5g\n", number(row, "frame_ms"), std::max(0.01, number(row, "interior_rms")));
+        want_rows += want;
+    }
+    EXPECT_EQ(got_rows, want_rows);
+    fs::remove_all(dir);
+}
+
+TEST(BenchAccuracy, PlotFromABadCsvNamesTheLineAndColumn) {
+    const fs::path dir = fs::temp_directory_path() / ("lambert-bench-bad-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    {
+        std::ofstream csv(dir / "accuracy.csv");
+        csv << "scene,width,height,config,shading,normals,segments,rings,msaa,triangles,frames,frame_ms,wall_ms,"
+               "interior_pixels,interior_max,interior_rms,edge_pixels,edge_max,edge_rms,background_max,share_over_1,"
+               "pareto_interior,pareto_edge\n"
+            << "ellipsoid,160,90,frag-d-s16-1x,fragment,d,16,8,1,224,2,0.5,0.6,100,3,0.5,20,9,4.5,0,0.1,1,1\n"
+            << "ellipsoid,160,90,frag-d-s64-1x,fragment,d,64,32,1,3968,2,fast,0.6,100,3,0.5,20,9,4.5,0,0.1,1,1\n";
+    }
+    const Result r = run("bench accuracy --plot-from " + (dir / "accuracy.csv").string() + " --out " + (dir / "out").string());
+    EXPECT_EQ(r.exit_code, 3) << r.output;
+    EXPECT_NE(r.output.find("accuracy.csv:3: column frame_ms: 'fast' is not a number"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "out" / "accuracy.png"));
     fs::remove_all(dir);
 }
 

@@ -2,7 +2,8 @@
 // (src/app/cmd_bench_perf.cpp, registered below) and
 //   lambert bench accuracy [--size WxH]... [--frames N] [--quick] [--out DIR] [--images DIR] [--validation] [--device TEXT]
 // which renders the bench scenes in many configurations, times them and compares each frame with
-// an analytic reference (src/bench/), writing accuracy.csv, accuracy.md and accuracy.png to DIR.
+// an analytic reference (src/bench/), writing accuracy.csv, accuracy.md and accuracy.png to DIR;
+// with --plot-from CSV it only redraws the plot of an earlier run's CSV into DIR.
 // A new benchmark adds its subcommand in add_bench_command and a branch in its action.
 #include <cstdio>
 #include <filesystem>
@@ -18,6 +19,7 @@
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
 #include "app/size_option.hpp"
+#include "bench/accuracy_csv.hpp"
 #include "bench/accuracy_plot.hpp"
 #include "bench/accuracy_report.hpp"
 #include "bench/accuracy_run.hpp"
@@ -37,9 +39,44 @@ struct AccuracyArgs {
     bool validation = false;
     std::string device;
     std::string images;  // empty: no PNGs
+    std::string plot_from;  // a CSV of an earlier run: redraw its plot only
 };
 
+// The folder of an output option, created when missing; false (after the message) when it
+// cannot be.
+bool make_folder(const char* flag, const std::filesystem::path& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir)) {
+        std::fprintf(stderr, "lambert: %s: cannot create the folder %s: %s\n", flag, dir.c_str(),
+                     ec ? ec.message().c_str() : "not a folder");
+        return false;
+    }
+    return true;
+}
+
+// --plot-from: the plot of an earlier run, without a device.
+int replot(const AccuracyArgs& args) {
+    bench::BenchResult result;
+    try {
+        result = bench::read_csv(args.plot_from);
+    } catch (const std::runtime_error& e) {
+        std::fprintf(stderr, "lambert: --plot-from: %s\n", e.what());
+        return kExitInput;
+    }
+    if (!make_folder("--out", args.out)) return kExitOutput;
+    try {
+        const bench::PlotOutcome plot = bench::write_plot(args.out, result);
+        std::printf("%s\n", plot.message.c_str());
+        return plot.made ? kExitOk : kExitOutput;
+    } catch (const std::runtime_error& e) {
+        std::fprintf(stderr, "lambert: %s\n", e.what());
+        return kExitOutput;
+    }
+}
+
 int run_accuracy(const AccuracyArgs& args) {
+    if (!args.plot_from.empty()) return replot(args);
     bench::BenchOptions options;
     options.quick = args.quick;
     std::vector<std::string> sizes = args.sizes;
@@ -61,16 +98,8 @@ int run_accuracy(const AccuracyArgs& args) {
     options.image_dir = args.images;
 
     const std::filesystem::path out(args.out);
-    std::error_code ec;
-    for (const auto& [flag, dir] : {std::pair{"--out", out}, std::pair{"--images", options.image_dir}}) {
-        if (dir.empty()) continue;
-        std::filesystem::create_directories(dir, ec);
-        if (ec || !std::filesystem::is_directory(dir)) {
-            std::fprintf(stderr, "lambert: %s: cannot create the folder %s: %s\n", flag, dir.c_str(),
-                         ec ? ec.message().c_str() : "not a folder");
-            return kExitOutput;
-        }
-    }
+    for (const auto& [flag, dir] : {std::pair{"--out", out}, std::pair{"--images", options.image_dir}})
+        if (!dir.empty() && !make_folder(flag, dir)) return kExitOutput;
 
     vk::ContextOptions ctx_options;
     ctx_options.validation = args.validation;
@@ -130,6 +159,9 @@ Action add_bench_command(CLI::App& app) {
     cmd->add_flag("--validation", acc->validation, "Enable the Khronos validation layer; any message fails the run");
     cmd->add_option("--device", acc->device, "Use the first device whose name contains this text");
     cmd->add_option("--images", acc->images, "Also write each reference and each rendered frame as a PNG to this folder");
+    cmd->add_option("--plot-from", acc->plot_from,
+                    "Only redraw accuracy.png (and its data and script) into --out from the accuracy.csv of an "
+                    "earlier run; renders nothing");
 
     // `bench perf` (src/app/cmd_bench_perf.cpp; the benchmark is src/bench/perf_*).
     CLI::App* perf_cmd = nullptr;

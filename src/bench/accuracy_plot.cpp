@@ -1,25 +1,18 @@
 #include "bench/accuracy_plot.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
-
 
 namespace lambert::bench {
 namespace {
 
 constexpr double kFloor = 0.01;  // log axes: an RMS of 0 is drawn here
-
-struct Block {
-    std::string scene, size, family;  // family empty for a Pareto front
-    bool edge = false;                // fronts only: the edge front (else interior)
-    int index = 0;                    // gnuplot `index`
-};
 
 std::string size_text(Extent e) { return std::to_string(e.width) + "x" + std::to_string(e.height); }
 
@@ -36,18 +29,27 @@ std::string shell_quote(const std::string& s) {
     return out + "'";
 }
 
-const char* family_colour(const std::string& family) {
-    static const std::map<std::string, const char*> colours = {
-        {"frag-d-1x", "#1f77b4"}, {"frag-d-4x", "#2ca02c"}, {"vert-d-1x", "#ff7f0e"}, {"vert-d-4x", "#8c564b"},
-        {"frag-a-1x", "#d62728"}, {"frag-b-1x", "#9467bd"}, {"frag-c-1x", "#e377c2"}};
-    const auto it = colours.find(family);
-    return it != colours.end() ? it->second : "#7f7f7f";
-}
+// One curve style per configuration family, the same in every panel (so one key serves all).
+struct FamilyStyle {
+    const char* family;
+    const char* title;
+    const char* colour;
+    int point;
+};
+constexpr FamilyStyle kStyles[] = {
+    {"frag-d-1x", "per fragment, 1x", "#1f77b4", 7},
+    {"frag-d-4x", "per fragment, 4x MSAA", "#2ca02c", 5},
+    {"vert-d-1x", "per vertex, 1x", "#ff7f0e", 9},
+    {"vert-d-4x", "per vertex, 4x MSAA", "#8c564b", 11},
+    {"frag-a-1x", "normals (a) mat3(model)", "#d62728", 13},
+    {"frag-b-1x", "normals (b) float inverse, CPU", "#9467bd", 13},
+    {"frag-c-1x", "normals (c) inverse in the shader", "#e377c2", 13},
+};
 
-std::string family_title(const std::string& family) {
-    // "frag-d-4x" -> "fragment (d) 4x"
-    const std::string shading = family.rfind("vert", 0) == 0 ? "vertex" : "fragment";
-    return shading + " (" + family.substr(5, 1) + ") " + family.substr(7);
+const FamilyStyle* style_of(const std::string& family) {
+    for (const FamilyStyle& s : kStyles)
+        if (family == s.family) return &s;
+    return nullptr;
 }
 
 // Short label of a front point: "f256", "v64 4x", "f128 (c)": shading, segments, MSAA beyond
@@ -59,104 +61,146 @@ std::string short_label(const Config& c) {
     return out;
 }
 
+// The two metrics of the panels: interior or edge RMS, in 8-bit units.
+double metric(const Row& r, bool edge) { return std::max(edge ? r.errors.edge_rms : r.errors.interior_rms, kFloor); }
+
+// A decade-aligned [lo, hi] around every value (log axes with whole decades).
+std::pair<double, double> decade_range(const std::vector<double>& values) {
+    double lo = 1e300, hi = 0.0;
+    for (double v : values) {
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+    }
+    if (values.empty()) return {0.1, 1.0};
+    return {std::pow(10.0, std::floor(std::log10(lo))), std::pow(10.0, std::ceil(std::log10(hi * 1.0001)))};
+}
+
+template <class T>
+void note(std::vector<T>& list, const T& v) {
+    if (std::find(list.begin(), list.end(), v) == list.end()) list.push_back(v);
+}
+
 }  // namespace
 
 PlotOutcome write_plot(const std::filesystem::path& dir, const BenchResult& result) {
-    // Data: one block per (scene, size, family) sorted by segments, then one per Pareto front.
     std::vector<std::string> scenes, sizes, families;
-    auto note = [](std::vector<std::string>& list, const std::string& v) {
-        if (std::find(list.begin(), list.end(), v) == list.end()) list.push_back(v);
-    };
+    std::vector<double> times, interior, edge;
     for (const Row& r : result.rows) {
         note(scenes, r.scene);
         note(sizes, size_text(r.size));
         note(families, r.config.family());
+        times.push_back(r.frame_ms);
+        interior.push_back(metric(r, false));
+        edge.push_back(metric(r, true));
     }
-    std::ostringstream data;
-    std::vector<Block> blocks;
-    auto begin_block = [&](Block b) {
-        if (!blocks.empty()) data << "\n\n";
-        b.index = int(blocks.size());
-        blocks.push_back(b);
-        data << "# " << b.scene << " " << b.size << " " << (b.family.empty() ? (b.edge ? "front-edge" : "front-interior") : b.family) << "\n";
-    };
+    // The same axes in every panel: x over all rows, y over all rows of the panel's metric.
+    const auto [x_lo, x_hi] = decade_range(times);
+    const std::pair<double, double> y_range[2] = {decade_range(interior), decade_range(edge)};
+
+    // Data: per panel (scene, size, metric) one block per family sorted by segments, then the
+    // Pareto front of that metric sorted by time, with its labels.
+    std::ostringstream data, gp;
+    int block = 0;
     char line[256];
+    auto begin_block = [&](const std::string& what) {
+        if (block != 0) data << "\n\n";
+        data << "# " << what << "\n";
+        return block++;
+    };
+
+    gp << "# Generated by `lambert bench accuracy`; run in this folder: gnuplot accuracy.gp\n"
+       << "set terminal pngcairo size " << 440 * 2 * sizes.size() + 40 << "," << 400 * scenes.size() + 150
+       << " noenhanced font 'DejaVu Sans,10'\n"
+       << "set output 'accuracy.png'\n"
+       << "set multiplot layout " << scenes.size() << "," << 2 * sizes.size()
+       << " margins 0.05,0.98,0.04,0.88 spacing 0.045,0.065\n"
+       << "set label 1 'lambert: error against frame time (" << gp_text(result.device) << ", "
+       << gp_text(result.time_source) << ")' at screen 0.5,0.985 center font ',14'\n"
+       << "set label 2 'Labels on the Pareto front: f / v = per-fragment / per-vertex lighting, then sphere segments, "
+          "MSAA, and the normal method when not (d). An RMS of 0 is drawn at "
+       << kFloor << ".' at screen 0.5,0.968 center font ',10'\n"
+       << "unset key\n";
+    {
+        // The key of every panel (all panels use the same styles), as one row of points with
+        // labels under the title: gnuplot's own key cannot be wider than one panel.
+        std::vector<std::pair<std::string, std::string>> entries;  // title, point style
+        for (const FamilyStyle& st : kStyles)
+            if (std::find(families.begin(), families.end(), st.family) != families.end())
+                entries.emplace_back(st.title, "pt " + std::to_string(st.point) + " ps 1.3 lc rgb '" + st.colour + "'");
+        entries.emplace_back("Pareto front (dashed)", "pt 6 ps 1.8 lc rgb 'black'");
+        const std::size_t per_row = 4;
+        for (std::size_t i = 0; i < entries.size(); ++i) {
+            const double x = 0.14 + 0.2 * double(i % per_row), y = 0.948 - 0.012 * double(i / per_row);
+            gp << "set label " << 10 + i << " '" << gp_text(entries[i].first) << "' at screen " << x << "," << y
+               << " left point " << entries[i].second << " offset 1.2,0 font ',10'\n";
+        }
+    }
+    gp << "set logscale xy\nset grid xtics ytics lc rgb '#dddddd'\n"
+       << "set format x '%g'\nset format y '%g'\n"
+       << "set xrange [" << x_lo << ":" << x_hi << "]\n"
+       << "set xlabel 'median frame time (ms)' offset 0,0.5\n";
+    bool keyed = false;
     for (const std::string& scene : scenes)
-        for (const std::string& size : sizes) {
-            for (const std::string& family : families) {
-                std::vector<const Row*> rows;
-                for (const Row& r : result.rows)
-                    if (r.scene == scene && size_text(r.size) == size && r.config.family() == family) rows.push_back(&r);
-                if (rows.empty()) continue;
-                std::sort(rows.begin(), rows.end(), [](const Row* a, const Row* b) { return a->config.segments < b->config.segments; });
-                begin_block({scene, size, family});
-                for (const Row* r : rows) {
-                    std::snprintf(line, sizeof line, "%.5g %.5g %.5g\n", r->frame_ms,
-                                  std::max(r->errors.interior_rms, kFloor), std::max(r->errors.edge_rms, kFloor));
-                    data << line;
+        for (bool is_edge : {false, true})
+            for (const std::string& size : sizes) {
+                std::vector<std::string> parts;
+                for (const std::string& family : families) {
+                    std::vector<const Row*> rows;
+                    for (const Row& r : result.rows)
+                        if (r.scene == scene && size_text(r.size) == size && r.config.family() == family) rows.push_back(&r);
+                    if (rows.empty()) continue;
+                    std::sort(rows.begin(), rows.end(),
+                              [](const Row* a, const Row* b) { return a->config.segments < b->config.segments; });
+                    const int index = begin_block(scene + " " + size + " " + family + (is_edge ? " edge" : " interior"));
+                    for (const Row* r : rows) {
+                        std::snprintf(line, sizeof line, "%.5g %.5g\n", r->frame_ms, metric(*r, is_edge));
+                        data << line;
+                    }
+                    const FamilyStyle* st = style_of(family);
+                    std::ostringstream p;
+                    p << "'accuracy-plot.dat' index " << index << " using 1:2 with linespoints lw 1.5 lc rgb '"
+                      << (st ? st->colour : "#7f7f7f") << "' pt " << (st ? st->point : 1) << " ps 1.1 notitle";
+                    parts.push_back(p.str());
                 }
-            }
-            for (bool edge : {false, true}) {
                 std::vector<const Row*> front;
                 for (const Row& r : result.rows)
-                    if (r.scene == scene && size_text(r.size) == size && (edge ? r.pareto_edge : r.pareto_interior))
+                    if (r.scene == scene && size_text(r.size) == size && (is_edge ? r.pareto_edge : r.pareto_interior))
                         front.push_back(&r);
-                if (front.empty()) continue;
                 std::sort(front.begin(), front.end(), [](const Row* a, const Row* b) { return a->frame_ms < b->frame_ms; });
-                begin_block({scene, size, "", edge});
-                for (const Row* r : front) {
-                    std::snprintf(line, sizeof line, "%.5g %.5g \"%s\"\n", r->frame_ms,
-                                  std::max(edge ? r->errors.edge_rms : r->errors.interior_rms, kFloor),
-                                  short_label(r->config).c_str());
-                    data << line;
+                if (!front.empty()) {
+                    const int index = begin_block(scene + " " + size + (is_edge ? " edge" : " interior") + " Pareto front");
+                    // Labelled: the first point, the last, and each that improves on the last
+                    // labelled one by 15 % or more (a flat stretch of the front gets no row of labels).
+                    double labelled = 0.0;
+                    for (std::size_t i = 0; i < front.size(); ++i) {
+                        const double m = metric(*front[i], is_edge);
+                        const bool label = i == 0 || i + 1 == front.size() || m <= 0.85 * labelled;
+                        if (label) labelled = m;
+                        std::snprintf(line, sizeof line, "%.5g %.5g \"%s\"\n", front[i]->frame_ms, m,
+                                      label ? short_label(front[i]->config).c_str() : "");
+                        data << line;
+                    }
+                    std::ostringstream p;
+                    p << "'accuracy-plot.dat' index " << index
+                      << " using 1:2 with linespoints dt 2 lw 1 lc rgb 'black' pt 6 ps 1.8 notitle";
+                    // Labels alternate above and below the front so that neighbours do not overlap.
+                    p << ", 'accuracy-plot.dat' index " << index
+                      << " every 2::0 using 1:2:3 with labels left offset 0.7,0.7 font ',8' notitle"
+                      << ", 'accuracy-plot.dat' index " << index
+                      << " every 2::1 using 1:2:3 with labels right offset -0.7,-0.7 font ',8' notitle";
+                    parts.push_back(p.str());
                 }
+                const auto [y_lo, y_hi] = y_range[is_edge ? 1 : 0];
+                gp << "set title '" << gp_text(scene) << ", " << size << ": " << (is_edge ? "edge" : "interior")
+                   << " pixels'\n"
+                   << "set yrange [" << y_lo << ":" << y_hi << "]\n"
+                   << "set ylabel '" << (is_edge ? "edge" : "interior") << " RMS error (8-bit units)' offset 1,0\n";
+                gp << (keyed ? "unset label\n" : "");  // the title and key labels: drawn once
+                keyed = true;
+                gp << "plot ";
+                for (std::size_t i = 0; i < parts.size(); ++i) gp << (i ? ", \\\n     " : "") << parts[i];
+                gp << "\n";
             }
-        }
-
-    // Script: rows = scenes, columns = interior / edge.
-    std::ostringstream gp;
-    gp << "# Generated by `lambert bench accuracy`; run in this folder: gnuplot accuracy.gp\n"
-       << "set terminal pngcairo size 1600," << 520 * scenes.size() + 80 << " font 'DejaVu Sans,10'\n"
-       << "set output 'accuracy.png'\n"
-       << "set multiplot layout " << scenes.size() << ",2 title 'lambert: error against frame time ("
-       << gp_text(result.device) << ", " << result.time_source << "; RMS 0 drawn at " << kFloor
-       << ")' margins 0.05,0.80,0.06,0.93 spacing 0.06,0.08\n"
-       << "set label 1 'front labels: f / v = per-fragment / per-vertex lighting, then sphere segments, MSAA, "
-          "normal method when not (d)' at screen 0.995,0.03 right font ',9'\n"
-       << "set logscale xy\nset grid xtics ytics mxtics mytics lc rgb '#dddddd'\n"
-       << "set key at screen 0.995,0.93 right top font ',9' box\n"
-       << "set xlabel 'median frame time (ms)'\n";
-    const char* point_types[] = {"7", "5", "9", "11"};
-    bool titled = false;
-    for (const std::string& scene : scenes)
-        for (bool edge : {false, true}) {
-            gp << "set title '" << scene << (edge ? ": edge pixels" : ": interior pixels") << "'\n"
-               << "set ylabel '" << (edge ? "edge" : "interior") << " RMS error (8-bit units)'\n";
-            const bool with_key = !titled;
-            gp << (with_key ? "set key\n" : "unset key\n") << "plot \\\n";
-            std::vector<std::string> parts;
-            for (const Block& b : blocks) {
-                if (b.scene != scene) continue;
-                const std::size_t si = std::size_t(std::find(sizes.begin(), sizes.end(), b.size) - sizes.begin());
-                const std::string pt = point_types[std::min<std::size_t>(si, 3)];
-                std::ostringstream p;
-                if (!b.family.empty()) {
-                    p << "  'accuracy-plot.dat' index " << b.index << " using 1:" << (edge ? 3 : 2)
-                      << " with linespoints lw 1.5 lc rgb '" << family_colour(b.family) << "' pt " << pt << " ps 1.2 title '"
-                      << family_title(b.family) << ", " << b.size << "'";
-                } else {
-                    if (b.edge != edge) continue;
-                    p << "  'accuracy-plot.dat' index " << b.index
-                      << " using 1:2 with linespoints dt 2 lw 1 lc rgb 'black' pt 6 ps 2.2 title 'Pareto front, " << b.size
-                      << "', \\\n  'accuracy-plot.dat' index " << b.index
-                      << " using 1:2:3 with labels left offset 0.8,0.5 font ',8' notitle";
-                }
-                parts.push_back(p.str());
-            }
-            for (std::size_t i = 0; i < parts.size(); ++i) gp << parts[i] << (i + 1 < parts.size() ? ", \\\n" : "\n");
-            if (!titled) gp << "unset label 1\n";  // drawn once, with the first panel
-            titled = true;
-        }
     gp << "unset multiplot\n";
 
     for (const auto& [name, text] : {std::pair{"accuracy-plot.dat", data.str()}, std::pair{"accuracy.gp", gp.str()}}) {

@@ -3,10 +3,13 @@
 // accuracy.png. gnuplot is needed for the PNG only: without it the data and script are still
 // written and the plot is skipped.
 //
-// Layout: one row of panels per scene; left interior RMS, right edge RMS, against frame time,
-// both axes logarithmic (an RMS of 0 is drawn at 0.01). One curve per configuration family
-// (tessellation sweep), point shape by image size; the Pareto front per size as a dashed line
-// through open circles, its points labelled.
+// Layout: one row of panels per scene; one panel per (metric, image size): interior RMS at each
+// size, then edge RMS at each size, against frame time, both axes logarithmic (an RMS of 0 is
+// drawn at 0.01). Every panel has the same x range, and every panel of a metric the same y
+// range, all whole decades. One curve per configuration family (tessellation sweep) with the
+// same colour and point in every panel, so one key (under the title) serves all; the panel's
+// Pareto front as a dashed line through open circles, labelled at its first and last point and
+// wherever it improves on the last label by 15 % (no row of labels along a flat stretch).
 #pragma once
 
 #include <filesystem>
