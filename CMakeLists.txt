@@ -136,6 +136,7 @@ add_library(lambert_core STATIC
   src/render/offscreen_target.cpp
   src/render/png_sink.cpp
   src/render/capture.cpp
+  src/render/output_name.cpp
   src/render/frustum.cpp
   src/render/vertex_order.cpp
   src/image/png_encode.cpp

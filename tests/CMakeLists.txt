@@ -45,6 +45,7 @@ target_link_libraries(test_term_elimination PRIVATE SPIRV-Tools-opt)
 lambert_add_gtest(test_procedural cpu test_procedural.cpp)
 lambert_add_gtest(test_vertex_order cpu test_vertex_order.cpp)
 lambert_add_gtest(test_png_encode cpu test_png_encode.cpp)
+lambert_add_gtest(test_output_name cpu test_output_name.cpp)
 
 # The scene files of assets/ and the docs' example against docs/scene.schema.json, with negative
 # controls (tests/schema/check_scene_schema.py; Debian's python3-jsonschema, so /usr/bin/python3).

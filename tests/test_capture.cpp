@@ -9,7 +9,6 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include "render/capture.hpp"
 #include "image/png_io.hpp"
 
 namespace lambert {
@@ -25,13 +24,6 @@ std::string bytes(const fs::path& p) {
 int run(const std::string& args) {
     const std::string cmd = std::string(LAMBERT_BINARY) + " " + args;
     return std::system(cmd.c_str());
-}
-
-TEST(Capture, NumberedPaths) {
-    EXPECT_EQ(numbered_path("out/f.png", 7, 120), fs::path("out/f-0007.png"));
-    EXPECT_EQ(numbered_path("f", 3, 10), fs::path("f-0003.png"));
-    EXPECT_EQ(numbered_path("f.png", 12345, 20000), fs::path("f-12345.png"));
-    EXPECT_EQ(numbered_path("f.png", 5, 100000), fs::path("f-00005.png"));
 }
 
 class CaptureCli : public ::testing::Test {
@@ -60,6 +52,25 @@ TEST_F(CaptureCli, TurntableFramesAreDeterministicAndStartAtTheSceneCamera) {
     EXPECT_EQ(read_png(dir_ / "a" / "f-0000.png").pixels, read_png(dir_ / "single.png").pixels);
     EXPECT_NE(read_png(dir_ / "a" / "f-0001.png").pixels, read_png(dir_ / "a" / "f-0000.png").pixels)
         << "the camera turns between frames";
+}
+
+// The template rule (render/output_name.hpp) names the same frames as the original rule, and a
+// single frame through a template is the single render.
+TEST_F(CaptureCli, TemplateNamesHoldTheSameFrames) {
+    const std::string common = " --frames 3 --size 64x36";
+    ASSERT_EQ(run("render" + common + " -o " + (dir_ / "a" / "out.png").string()), 0);
+    ASSERT_EQ(run("render" + common + " -o '" + (dir_ / "b" / "t-{frame:03}.png").string() + "'"), 0);
+    std::size_t files = 0;
+    for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir_ / "b")) ++files;
+    EXPECT_EQ(files, 3u);
+    for (int k = 0; k < 3; ++k) {
+        const std::string a = "out-000" + std::to_string(k) + ".png", b = "t-00" + std::to_string(k) + ".png";
+        ASSERT_TRUE(fs::exists(dir_ / "b" / b)) << b;
+        EXPECT_EQ(bytes(dir_ / "a" / a), bytes(dir_ / "b" / b)) << a << " vs " << b;
+    }
+    ASSERT_EQ(run("render --size 64x36 -o '" + (dir_ / "one-{model}-{frame:02}.png").string() + "'"), 0);
+    ASSERT_TRUE(fs::exists(dir_ / "one-default-00.png"));
+    EXPECT_EQ(bytes(dir_ / "one-default-00.png"), bytes(dir_ / "a" / "out-0000.png"));
 }
 
 TEST_F(CaptureCli, SingleRendersAreDeterministic) {

@@ -20,6 +20,7 @@
 #include "render/capture.hpp"
 #include "render/frame_images.hpp"
 #include "render/frame_loop.hpp"
+#include "render/output_name.hpp"
 #include "render/png_sink.hpp"
 #include "render/renderer.hpp"
 #include "render/shader_features.hpp"
@@ -66,8 +67,8 @@ public:
 
 // The Vulkan part of `render`: device, pipelines, frames, PNGs. `messages` receives the
 // Context's validation message counter, which outlives the Context.
-int render_frames(const RenderArgs& args, const Scene& scene, Extent extent, std::optional<Variant> forced,
-                  std::shared_ptr<const vk::MessageCounter>& messages) {
+int render_frames(const RenderArgs& args, const OutputName& output_name, const Scene& scene, Extent extent,
+                  std::optional<Variant> forced, std::shared_ptr<const vk::MessageCounter>& messages) {
     vk::ContextOptions options;
     options.validation = args.validation;
     options.device_name = args.device;
@@ -107,16 +108,17 @@ int render_frames(const RenderArgs& args, const Scene& scene, Extent extent, std
         CaptureOptions capture;
         capture.frames = args.frames;
         capture.turn_degrees = args.turn_degrees;
+        capture.model = model_stem(args.scene);
         if (::isatty(STDERR_FILENO) != 0) capture.progress = draw_progress;
         capture.cancelled = [] { return interrupted(); };  // Ctrl-C stops between frames; frames written are whole
-        const CaptureStats stats = capture_frames(ctx, renderer, scene.camera, extent, args.output, capture);
+        const CaptureStats stats = capture_frames(ctx, renderer, scene.camera, extent, output_name, capture);
         if (stats.cancelled) throw_if_interrupted();
         if (args.explain)
             std::printf("frames: %u in %.3f s (%.1f frames/s)\n", stats.written, stats.seconds, stats.written / stats.seconds);
     } else {
         // The PNG is written on this thread once the frame is done, giving up (no file left) once
         // Ctrl-C or SIGTERM arrived; WriteCancelled then becomes Interrupted.
-        const std::filesystem::path output = args.output;
+        const std::filesystem::path output = output_name.path(0, 1, model_stem(args.scene));
         PngSink sink(ctx, extent, 1, [&](uint64_t) { return output; }, [] { return interrupted(); });
         FrameLoop loop(ctx, sink);
         g_stages.mark("images");
@@ -146,6 +148,14 @@ int run_render(const RenderArgs& args) {
             return kExitUsage;
         }
     }
+    std::optional<OutputName> output_name;
+    try {
+        output_name.emplace(args.output);
+        output_name->check_frames(args.frames);
+    } catch (const OutputNameError& e) {
+        std::fprintf(stderr, "lambert: %s\n", e.what());
+        return kExitUsage;
+    }
     SceneFileOptions scene_options;
     scene_options.aspect = extent->aspect();
     scene_options.import.obj_flat_normals = args.flat_normals;
@@ -160,7 +170,7 @@ int run_render(const RenderArgs& args) {
     // Read after render_frames returned, i.e. after every Vulkan object, the device and the
     // instance are destroyed: the layer reports objects still alive at vkDestroyDevice.
     std::shared_ptr<const vk::MessageCounter> messages;
-    if (const int code = render_frames(args, scene, *extent, forced, messages); code != kExitOk) return code;
+    if (const int code = render_frames(args, *output_name, scene, *extent, forced, messages); code != kExitOk) return code;
     g_stages.mark("teardown");
     g_stages.print(stderr);
     if (messages->total() != 0) {
@@ -176,7 +186,7 @@ Action add_render_command(CLI::App& app) {
     auto args = std::make_shared<RenderArgs>();
     CLI::App* cmd = app.add_subcommand("render", "Render one frame headless and write it as a PNG");
     cmd->add_option("scene", args->scene, "Scene: 'default' or 'clear' (built in), a scene file (.json) or a model (.gltf, .glb, .obj)")->capture_default_str();
-    cmd->add_option("-o,--output", args->output, "Output PNG path (written atomically)")->capture_default_str();
+    cmd->add_option("-o,--output", args->output, "Output PNG path or name template: {frame}, {frame:04}, {model} (written atomically)")->capture_default_str();
     cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     cmd->add_option("--variant", args->variant, "Force a pipeline variant: ambient, rigid or full");
     cmd->add_option("--frames", args->frames,

@@ -1,24 +1,12 @@
 #include "render/capture.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <numbers>
-#include <string>
 
 #include "render/frame_loop.hpp"
 #include "render/png_sink.hpp"
 
 namespace lambert {
-
-std::filesystem::path numbered_path(const std::filesystem::path& pattern, uint32_t frame, uint32_t frames) {
-    const std::size_t digits = std::max<std::size_t>(4, std::to_string(frames > 0 ? frames - 1 : 0).size());
-    std::string number = std::to_string(frame);
-    number.insert(0, digits > number.size() ? digits - number.size() : 0, '0');
-    std::filesystem::path p = pattern;
-    const std::string ext = p.has_extension() ? p.extension().string() : ".png";
-    p.replace_filename(p.stem().string() + "-" + number + ext);
-    return p;
-}
 
 namespace {
 
@@ -36,10 +24,10 @@ private:
 }  // namespace
 
 CaptureStats capture_frames(const vk::Context& ctx, Renderer& renderer, const Camera& camera, Extent extent,
-                            const std::filesystem::path& pattern, const CaptureOptions& options) {
+                            const OutputName& output, const CaptureOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     const uint32_t n = options.frames;
-    PngSink sink(ctx, extent, kCaptureSlots, [&](uint64_t k) { return numbered_path(pattern, uint32_t(k), n); });
+    PngSink sink(ctx, extent, kCaptureSlots, [&](uint64_t k) { return output.path(uint32_t(k), n, options.model); });
     FrameLoop loop(ctx, sink);
     Progress progress(options);
 

@@ -7,20 +7,20 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <string>
 
 #include "math/camera.hpp"
+#include "render/output_name.hpp"
 
 namespace lambert {
 
 class Renderer;
 namespace vk { class Context; }
 
-// "out.png", frame 7 of 120 -> "out-0007.png" (at least 4 digits, more when N needs them).
-std::filesystem::path numbered_path(const std::filesystem::path& pattern, uint32_t frame, uint32_t frames);
-
 struct CaptureOptions {
     uint32_t frames = 1;
     double turn_degrees = 360.0;  // total camera turn over all frames (frame k at k/N of it)
+    std::string model;            // the {model} field of the output names (render/output_name.hpp)
     // Optional: called with (k, N) once frame k is queued for writing, and with (N, N) when
     // every frame is written.
     std::function<void(uint32_t done, uint32_t total)> progress;
@@ -39,10 +39,10 @@ struct CaptureStats {
 // many frame slots.
 inline constexpr uint32_t kCaptureSlots = 3;
 
-// Renders and writes every frame. Memory is bounded: kCaptureSlots frames' images (the ones
+// Renders and writes every frame, frame k to output.path(k, frames, model). Memory is bounded: kCaptureSlots frames' images (the ones
 // rendering, the one being encoded). Output is deterministic. Throws like write_png on an output
 // error (frames already written stay, none is partial).
 CaptureStats capture_frames(const vk::Context& ctx, Renderer& renderer, const Camera& camera, Extent extent,
-                            const std::filesystem::path& pattern, const CaptureOptions& options);
+                            const OutputName& output, const CaptureOptions& options);
 
 }  // namespace lambert
