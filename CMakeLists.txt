@@ -216,6 +216,7 @@ add_executable(lambert
   src/app/size_option.cpp
   src/app/interrupt.cpp
   src/app/limit_options.cpp
+  src/app/msaa_option.cpp
 )
 # --version and the development-build data lookup (cmake/BuildInfo.cmake, src/app/build_info.hpp).
 lambert_add_build_info(lambert_build_info EXECUTABLE lambert)

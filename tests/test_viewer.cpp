@@ -56,6 +56,19 @@ TEST_F(Viewer, SceneFileScreenshotMatchesHeadlessRender) {
     EXPECT_LE(max_difference(read_png(dir_ / "v.png"), read_png(dir_ / "r.png")), 1);
 }
 
+// --msaa reaches the viewer's frame images: its screenshot equals the anti-aliased render, which
+// differs from the single-sampled one along every edge.
+TEST_F(Viewer, MsaaScreenshotMatchesHeadlessMsaaRender) {
+    const Result v = run("view --validation --msaa 4 --frames 3 --size 320x240 --screenshot " + (dir_ / "v.png").string());
+    ASSERT_EQ(v.exit_code, 0) << v.output;
+    const Result r = run("render --validation --msaa 4 --size 320x240 -o " + (dir_ / "r4.png").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const Result r1 = run("render --size 320x240 -o " + (dir_ / "r1.png").string());
+    ASSERT_EQ(r1.exit_code, 0) << r1.output;
+    EXPECT_LE(max_difference(read_png(dir_ / "v.png"), read_png(dir_ / "r4.png")), 1);
+    EXPECT_GT(max_difference(read_png(dir_ / "v.png"), read_png(dir_ / "r1.png")), 20);
+}
+
 TEST_F(Viewer, HundredResizeMinimizeRestoreCyclesWithoutMessages) {
     const Result v = run("view --validation --frames 10 --resize-cycles 100 --size 480x320");
     EXPECT_EQ(v.exit_code, 0) << v.output;

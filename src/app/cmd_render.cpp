@@ -14,6 +14,7 @@
 #include "app/exit_codes.hpp"
 #include "app/interrupt.hpp"
 #include "app/limit_options.hpp"
+#include "app/msaa_option.hpp"
 #include "app/size_option.hpp"
 #include "app/stage_timer.hpp"
 #include "image/png_io.hpp"
@@ -51,6 +52,7 @@ struct RenderArgs {
     bool flat_normals = false;
     bool draw_back_faces = false;
     uint32_t frames = 1;
+    uint32_t msaa = 1;  // samples per pixel
     double turn_degrees = 360.0;
     bool timings = false;
     double timeout_seconds = 0.0;  // 0: none
@@ -81,15 +83,21 @@ int render_frames(const RenderArgs& args, const OutputName& output_name, const S
         std::fprintf(stderr, "lambert: --size: %s\n", e.what());
         return kExitUsage;
     }
+    if (const auto refusal = msaa_refusal(ctx, args.msaa)) {
+        std::fprintf(stderr, "lambert: %s\n", refusal->c_str());
+        return kExitUsage;
+    }
     throw_if_interrupted();
     const bool multi = args.frames > 1;
-    Renderer renderer(ctx, FrameImages::kFormat, multi ? kCaptureSlots : 1);
+    const TargetFormat format{FrameImages::kFormat.color, FrameImages::kFormat.depth, sample_bits(args.msaa)};
+    Renderer renderer(ctx, format, multi ? kCaptureSlots : 1);
     renderer.set_closed_back_culling(!args.draw_back_faces);
     renderer.set_scene(scene, forced);
     g_stages.mark("upload + pipeline");
     if (args.explain) {
         std::printf("device: %s\nvariant: %s (%s)\n", ctx.properties().deviceName, info(renderer.variant().variant).name,
                     renderer.variant().reason.c_str());
+        if (args.msaa > 1) std::printf("anti-aliasing: %ux MSAA, resolved to one sample per pixel\n", args.msaa);
         const ShaderFeatures& f = renderer.features().features;
         const ModulePair modules = shader_modules(f);
         std::printf("shader modules: %s + %s, %u push-constant bytes\nterms and inputs (+ kept, - left out):\n",
@@ -109,6 +117,7 @@ int render_frames(const RenderArgs& args, const OutputName& output_name, const S
         capture.frames = args.frames;
         capture.turn_degrees = args.turn_degrees;
         capture.model = model_stem(args.scene);
+        capture.samples = args.msaa;
         if (::isatty(STDERR_FILENO) != 0) capture.progress = draw_progress;
         capture.cancelled = [] { return interrupted(); };  // Ctrl-C stops between frames; frames written are whole
         const CaptureStats stats = capture_frames(ctx, renderer, scene.camera, extent, output_name, capture);
@@ -119,7 +128,7 @@ int render_frames(const RenderArgs& args, const OutputName& output_name, const S
         // The PNG is written on this thread once the frame is done, giving up (no file left) once
         // Ctrl-C or SIGTERM arrived; WriteCancelled then becomes Interrupted.
         const std::filesystem::path output = output_name.path(0, 1, model_stem(args.scene));
-        PngSink sink(ctx, extent, 1, [&](uint64_t) { return output; }, [] { return interrupted(); });
+        PngSink sink(ctx, extent, 1, [&](uint64_t) { return output; }, [] { return interrupted(); }, format.samples);
         FrameLoop loop(ctx, sink);
         g_stages.mark("images");
         FirstFrameMark first_frame;
@@ -206,6 +215,7 @@ Action add_render_command(CLI::App& app) {
     cmd->add_option("--timeout", args->timeout_seconds,
                     "Give up after this many seconds (exit 124, no partial file); 0: no limit")
         ->check(CLI::Range(0.0, 1e9));
+    add_msaa_option(*cmd, args->msaa);
     add_limit_options(*cmd, args->limits);
     return [args] { return run_render(*args); };
 }

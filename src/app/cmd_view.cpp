@@ -8,6 +8,7 @@
 #include "app/data_dirs.hpp"
 #include "app/exit_codes.hpp"
 #include "app/limit_options.hpp"
+#include "app/msaa_option.hpp"
 #include "app/size_option.hpp"
 #include "viewer/viewer.hpp"
 
@@ -37,7 +38,13 @@ int run_view(ViewArgs& args) {
             return kExitUsage;
         }
     }
-    const ViewerResult result = run_viewer(args.options);
+    ViewerResult result;
+    try {
+        result = run_viewer(args.options);
+    } catch (const UnsupportedSamples& e) {
+        std::fprintf(stderr, "lambert: --msaa %u: %s\n", args.options.msaa, e.what());
+        return kExitUsage;
+    }
     if (result.validation_messages != 0) {
         std::fprintf(stderr, "lambert: %u validation message(s)\n", result.validation_messages);
         return kExitVulkan;
@@ -67,6 +74,7 @@ Action add_view_command(CLI::App& app) {
     cmd->add_option("--reload-after", args->options.reload_after,
                     "Scripted run: reload the scene and shaders after this many frames");
     cmd->add_flag("--frame-times", args->options.print_frame_times, "Print the median frame time at exit");
+    add_msaa_option(*cmd, args->options.msaa);
     add_limit_options(*cmd, args->options.limits);
     cmd->footer(std::string("\n") + viewer_keys_help());
     return [args] { return run_view(*args); };

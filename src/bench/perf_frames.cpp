@@ -16,6 +16,7 @@
 #include "bench/perf_scenes.hpp"
 #include "image/png_io.hpp"
 #include "render/capture.hpp"
+#include "render/frame_images.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene_source.hpp"
@@ -64,10 +65,12 @@ std::string tris_label(uint64_t n) {
     return std::to_string((n + 500) / 1000) + "k tris (" + std::to_string(n) + ")";
 }
 
-// One scene ready to draw: its renderer, and the frame loop over its headless images.
+// One scene ready to draw: its renderer, and the frame loop over its headless images (with
+// `samples` per pixel, resolved before the readback).
 struct Case {
-    Case(const vk::Context& ctx, const Scene& s, const PerfOptions& o) : scene(s), renderer(ctx, OffscreenTarget::kFormat),
-                                                                      frames(ctx, o.size) {
+    Case(const vk::Context& ctx, const Scene& s, const PerfOptions& o, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT)
+        : scene(s), renderer(ctx, {OffscreenTarget::kFormat.color, OffscreenTarget::kFormat.depth, samples}),
+          frames(ctx, o.size, samples) {
         renderer.set_scene(scene);
         renderer.set_frustum_culling(o.culling);
     }
@@ -258,6 +261,47 @@ void run_term_rows(const vk::Context& ctx, const PerfOptions& o, PerfResult& res
                                median(base_walls), ratio, "ms", note});
         std::fprintf(log, "term %-9s %.2f ms vs lecture %.2f ms: ratio %.3f (%.3f-%.3f), GPU %.3f\n",
                      scenes[i].name.c_str(), median(walls), median(base_walls), ratio, *lo, *hi, median(gpu_ratios));
+    }
+}
+
+void run_msaa_rows(const vk::Context& ctx, const PerfOptions& o, PerfResult& result, std::FILE* log) {
+    SceneFileOptions so;
+    so.aspect = o.size.aspect();
+    const std::vector<std::pair<std::string, Scene>> scenes = {
+        {"default scene", load_scene("default", so)}, {"sphere", sphere_scene(o.quick ? 2000 : 100000)}};
+    const int rounds = std::max(1, o.quick ? 1 : o.term_rounds);
+    for (const uint32_t n : {4u, 8u}) {
+        const auto samples = static_cast<VkSampleCountFlagBits>(n);
+        if ((supported_sample_counts(ctx) & samples) == 0) {
+            result.skipped.push_back("msaa " + std::to_string(n) + "x: " + result.device + " does not render " +
+                                     std::to_string(n) + " samples per pixel");
+            continue;
+        }
+        for (const auto& [label, scene] : scenes) {
+            Case one(ctx, scene, o), many(ctx, scene, o, samples);
+            std::vector<double> ratios, walls, base_walls, gpu, base_gpu;
+            for (int r = 0; r < rounds; ++r) {
+                const auto [b, m] = paired(ctx, one, many, o);
+                ratios.push_back(ratio_of(m.wall, b.wall));
+                walls.push_back(m.wall);
+                base_walls.push_back(b.wall);
+                gpu.push_back(m.gpu);
+                base_gpu.push_back(b.gpu);
+            }
+            const auto [lo, hi] = std::minmax_element(ratios.begin(), ratios.end());
+            const auto [wlo, whi] = std::minmax_element(walls.begin(), walls.end());
+            const auto [blo, bhi] = std::minmax_element(base_walls.begin(), base_walls.end());
+            const std::string name = std::to_string(n) + "x MSAA, " +
+                                     (label == "sphere" ? "sphere " + tris_label(triangle_count(scene)) : label) + " at " +
+                                     size_text(o.size);
+            char note[200];
+            std::snprintf(note, sizeof note,
+                          "ratio range %.3f-%.3f over %d paired rounds; %.2f-%.2f ms vs %.2f-%.2f ms; GPU %.2f vs %.2f ms",
+                          *lo, *hi, rounds, *wlo, *whi, *blo, *bhi, median(gpu), median(base_gpu));
+            result.rows.push_back({"msaa", name, median(walls), "1x (one sample)", median(base_walls), median(ratios), "ms", note});
+            std::fprintf(log, "msaa %s: %.2f ms vs 1x %.2f ms: ratio %.3f (%.3f-%.3f)\n", name.c_str(), median(walls),
+                         median(base_walls), median(ratios), *lo, *hi);
+        }
     }
 }
 

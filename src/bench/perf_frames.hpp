@@ -26,6 +26,11 @@ void run_frame_rows(const vk::Context& ctx, const PerfOptions& options, PerfResu
 // options.term_rounds times; the median ratio and its range over the rounds.
 void run_term_rows(const vk::Context& ctx, const PerfOptions& options, PerfResult& result, std::FILE* log);
 
+// The cost of --msaa 4 and 8 (where the device has them): the default scene and a 100k-triangle
+// sphere, each frame (render, resolve, readback) paired with the same scene at one sample,
+// options.term_rounds rounds; the median ratio and its range.
+void run_msaa_rows(const vk::Context& ctx, const PerfOptions& options, PerfResult& result, std::FILE* log);
+
 // `render --frames N` throughput against render-only and encode-only throughput.
 void run_capture_rows(const vk::Context& ctx, const PerfOptions& options, PerfResult& result, std::FILE* log);
 

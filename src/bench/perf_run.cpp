@@ -12,7 +12,8 @@
 namespace lambert::bench {
 
 uint32_t run_perf_bench(const PerfOptions& o, PerfResult& result, std::FILE* log) {
-    if (!o.terms_only) run_load_rows(o, result, log);
+    const bool all = !o.terms_only && !o.msaa_only;
+    if (all) run_load_rows(o, result, log);
     std::shared_ptr<const vk::MessageCounter> messages;
     {
         vk::ContextOptions co;
@@ -26,12 +27,13 @@ uint32_t run_perf_bench(const PerfOptions& o, PerfResult& result, std::FILE* log
                                      "and after the readback copy)"
                                    : "none: the queue has no timestamps (CPU wall time only)";
         std::fprintf(log, "device: %s%s\n", result.device.c_str(), ctx.validation_enabled() ? ", validation layer on" : "");
-        if (!o.terms_only) run_frame_rows(ctx, o, result, log);
-        run_term_rows(ctx, o, result, log);
-        if (!o.terms_only) run_capture_rows(ctx, o, result, log);
+        if (all) run_frame_rows(ctx, o, result, log);
+        if (!o.msaa_only) run_term_rows(ctx, o, result, log);
+        if (!o.terms_only) run_msaa_rows(ctx, o, result, log);
+        if (all) run_capture_rows(ctx, o, result, log);
         messages = ctx.message_counter();
     }  // messages sent while the device is destroyed count too
-    if (!o.terms_only) run_peer_rows(o, result, log);
+    if (all) run_peer_rows(o, result, log);
     write_perf_csv(o.out / "perf.csv", result);
     write_perf_markdown(o.out / "perf.md", result);
     for (const std::string& s : result.skipped) std::fprintf(log, "skipped: %s\n", s.c_str());

@@ -27,6 +27,7 @@ struct PerfOptions {
     std::string device;
     bool culling = true;              // frustum culling on in the renderer (for before/after rows)
     bool terms_only = false;          // only the "term" rows (the cost of each lighting term)
+    bool msaa_only = false;           // only the "msaa" rows (the cost of 4x and 8x MSAA)
     int term_rounds = 5;              // paired rounds per lighting term (median and range reported)
 };
 

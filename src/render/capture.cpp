@@ -27,7 +27,8 @@ CaptureStats capture_frames(const vk::Context& ctx, Renderer& renderer, const Ca
                             const OutputName& output, const CaptureOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     const uint32_t n = options.frames;
-    PngSink sink(ctx, extent, kCaptureSlots, [&](uint64_t k) { return output.path(uint32_t(k), n, options.model); });
+    PngSink sink(ctx, extent, kCaptureSlots, [&](uint64_t k) { return output.path(uint32_t(k), n, options.model); }, {},
+                 static_cast<VkSampleCountFlagBits>(options.samples));
     FrameLoop loop(ctx, sink);
     Progress progress(options);
 

@@ -21,6 +21,9 @@ struct CaptureOptions {
     uint32_t frames = 1;
     double turn_degrees = 360.0;  // total camera turn over all frames (frame k at k/N of it)
     std::string model;            // the {model} field of the output names (render/output_name.hpp)
+    // MSAA samples per pixel (a VkSampleCountFlagBits value: 1, 2, 4, 8); the renderer passed to
+    // capture_frames must have been made with this sample count.
+    uint32_t samples = 1;
     // Optional: called with (k, N) once frame k is queued for writing, and with (N, N) when
     // every frame is written.
     std::function<void(uint32_t done, uint32_t total)> progress;

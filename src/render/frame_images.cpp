@@ -29,15 +29,24 @@ void check_format(const vk::Context& ctx, VkFormat format, VkFormatFeatureFlags 
         throw vk::NoDeviceError(std::string("the device cannot use the ") + what + " format lambert needs");
 }
 
-void check_samples(const vk::Context& ctx, VkSampleCountFlagBits samples) {
+}  // namespace
+
+VkSampleCountFlags supported_sample_counts(const vk::Context& ctx) {
     const VkPhysicalDeviceLimits& lim = ctx.properties().limits;
-    const VkSampleCountFlags supported = lim.framebufferColorSampleCounts & lim.framebufferDepthSampleCounts;
-    if ((supported & samples) == 0 || (samples & (samples - 1)) != 0)
-        throw std::invalid_argument(std::to_string(unsigned(samples)) + "x multisampling is not supported by " +
-                                    ctx.properties().deviceName);
+    return lim.framebufferColorSampleCounts & lim.framebufferDepthSampleCounts;
 }
 
-}  // namespace
+void check_samples(const vk::Context& ctx, VkSampleCountFlagBits samples) {
+    const VkSampleCountFlags supported = supported_sample_counts(ctx);
+    if ((supported & samples) == 0 || (samples & (samples - 1)) != 0) {
+        std::string list;
+        for (uint32_t n = 1; n <= 64; n *= 2)
+            if ((supported & n) != 0) list += (list.empty() ? "" : ", ") + std::to_string(n);
+        throw std::invalid_argument(std::string(ctx.properties().deviceName) + " does not support " +
+                                    std::to_string(unsigned(samples)) + "x multisampling; it supports " + list +
+                                    " samples per pixel");
+    }
+}
 
 FrameImages::FrameImages(const vk::Context& ctx, Extent extent, VkSampleCountFlagBits samples)
     : ctx_(ctx), extent_(extent), samples_(samples) {

@@ -54,4 +54,11 @@ private:
 // device cannot render (FrameImages checks this too; callers use it to refuse a size early).
 void check_extent(const vk::Context& ctx, Extent extent);
 
+// The sample counts the device renders both colour and depth attachments with (a mask of
+// VkSampleCountFlagBits; 1 is always in it).
+VkSampleCountFlags supported_sample_counts(const vk::Context& ctx);
+// Throws std::invalid_argument naming the device and the counts it supports when `samples` is
+// not one of them (FrameImages checks this too; callers use it to refuse --msaa early).
+void check_samples(const vk::Context& ctx, VkSampleCountFlagBits samples);
+
 }  // namespace lambert

@@ -6,8 +6,9 @@
 
 namespace lambert {
 
-PngSink::PngSink(const vk::Context& ctx, Extent extent, uint32_t slots, PathOf path_of, std::function<bool()> cancel)
-    : frames_(ctx, extent, slots), path_of_(std::move(path_of)), cancel_(std::move(cancel)) {
+PngSink::PngSink(const vk::Context& ctx, Extent extent, uint32_t slots, PathOf path_of, std::function<bool()> cancel,
+                 VkSampleCountFlagBits samples)
+    : frames_(ctx, extent, slots, samples), path_of_(std::move(path_of)), cancel_(std::move(cancel)) {
     if (slots > 1) queue_ = std::make_unique<PngQueue>(slots - 1);
 }
 

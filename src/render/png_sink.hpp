@@ -28,8 +28,11 @@ public:
     // (PngQueue, at most slots - 1 waiting), reading the slot's mapped pixels directly (no
     // copy); the slot of frame f is acquired again, for frame f + slots, only once the worker
     // has written frame f. `cancel` is not used then (FrameSequence::cancelled stops between
-    // frames). Write errors are ImageFileError (rethrown on the loop's thread).
-    PngSink(const vk::Context& ctx, Extent extent, uint32_t slots, PathOf path_of, std::function<bool()> cancel = {});
+    // frames). Write errors are ImageFileError (rethrown on the loop's thread). `samples` > 1:
+    // the frames render multisampled and are resolved before readback (FrameImages); the
+    // Renderer must be made with format().
+    PngSink(const vk::Context& ctx, Extent extent, uint32_t slots, PathOf path_of, std::function<bool()> cancel = {},
+            VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
     ~PngSink() override;  // writes what is queued (errors dropped), then joins the worker
 
     // Waits until every delivered frame is written; rethrows the first write error.

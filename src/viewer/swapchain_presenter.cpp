@@ -9,8 +9,9 @@
 
 namespace lambert {
 
-SwapchainPresenter::SwapchainPresenter(const vk::Context& ctx, VkSurfaceKHR surface, uint32_t slots)
-    : ctx_(ctx), swapchain_(ctx, surface) {
+SwapchainPresenter::SwapchainPresenter(const vk::Context& ctx, VkSurfaceKHR surface, uint32_t slots,
+                                       VkSampleCountFlagBits samples)
+    : ctx_(ctx), swapchain_(ctx, surface), samples_(samples) {
     if (slots == 0) throw std::invalid_argument("SwapchainPresenter needs at least one slot");
     slots_.resize(slots);
     for (Slot& s : slots_) s.acquired = vk::create_semaphore(ctx);
@@ -20,7 +21,7 @@ void SwapchainPresenter::recreate(uint32_t width, uint32_t height) {
     VK_CHECK(vkDeviceWaitIdle(ctx_.device()));
     swapchain_.recreate(width, height);
     const VkExtent2D e = swapchain_.extent();
-    for (Slot& s : slots_) s.images = std::make_unique<FrameImages>(ctx_, Extent{e.width, e.height});
+    for (Slot& s : slots_) s.images = std::make_unique<FrameImages>(ctx_, Extent{e.width, e.height}, samples_);
     out_of_date_ = false;
 }
 

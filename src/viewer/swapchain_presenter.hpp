@@ -24,7 +24,9 @@ namespace vk { class Context; }
 class SwapchainPresenter final : public FrameTarget {
 public:
     // Takes ownership of `surface` (see Swapchain). No images until the first recreate().
-    SwapchainPresenter(const vk::Context& ctx, VkSurfaceKHR surface, uint32_t slots);
+    // `samples` > 1: each slot's FrameImages render multisampled and resolve before the blit.
+    SwapchainPresenter(const vk::Context& ctx, VkSurfaceKHR surface, uint32_t slots,
+                       VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
 
     // Waits for the device to be idle, then (re)creates the swapchain for a framebuffer of
     // `width` x `height` (both > 0) and every slot's images at its extent; clears out_of_date().
@@ -55,6 +57,7 @@ private:
     const vk::Context& ctx_;
     Swapchain swapchain_;
     std::vector<Slot> slots_;
+    VkSampleCountFlagBits samples_;
     bool out_of_date_ = false;
     bool readback_ = false;
 };

@@ -37,6 +37,16 @@ namespace {
 
 constexpr uint32_t kFramesInFlight = 2;
 
+// `samples` as flag bits once the device is known to render them (UnsupportedSamples if not).
+VkSampleCountFlagBits checked_samples(const vk::Context& ctx, uint32_t samples) {
+    try {
+        check_samples(ctx, static_cast<VkSampleCountFlagBits>(samples));
+    } catch (const std::invalid_argument& e) {
+        throw UnsupportedSamples(e.what());
+    }
+    return static_cast<VkSampleCountFlagBits>(samples);
+}
+
 
 // What the keys change on top of the scene's own lighting.
 struct LightControls {
@@ -104,8 +114,9 @@ Viewer::Viewer(const ViewerOptions& o)
     : options_(o),
       window_(o.size.width, o.size.height, "lambert"),
       ctx_(context_options()),
-      presenter_(ctx_, window_.create_surface(ctx_.instance()), kFramesInFlight),
-      renderer_(ctx_, FrameImages::kFormat, kFramesInFlight),
+      presenter_(ctx_, window_.create_surface(ctx_.instance()), kFramesInFlight, checked_samples(ctx_, o.msaa)),
+      renderer_(ctx_, {FrameImages::kFormat.color, FrameImages::kFormat.depth, static_cast<VkSampleCountFlagBits>(o.msaa)},
+                kFramesInFlight),
       loop_(ctx_, presenter_) {
     SceneFileOptions so;
     so.aspect = o.size.aspect();

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "math/camera.hpp"
@@ -19,6 +20,7 @@ struct ViewerOptions {
     bool validation = false;
     std::string device;
     std::optional<Variant> variant;
+    uint32_t msaa = 1;  // samples per pixel (1, 2, 4, 8); the caller checked the device supports it
     std::filesystem::path shader_dir;  // GLSL sources for reload (R)
     // Scripted runs (tests, screenshots): stop after this many presented frames (0: run until
     // closed), saving the last frame to `screenshot` when set.
@@ -30,6 +32,12 @@ struct ViewerOptions {
     uint32_t reload_after = 0;
     bool print_frame_times = false;   // the median frame time at exit, on stdout
     SceneLimits limits;               // for the scene and every reload
+};
+
+// The device cannot render ViewerOptions::msaa samples (what() names the device and the counts it
+// supports): thrown before the window shows a frame; a usage error for the command line.
+struct UnsupportedSamples : std::runtime_error {
+    using std::runtime_error::runtime_error;
 };
 
 struct ViewerResult {

@@ -206,4 +206,21 @@ MUTATIONS = [
          replace="if (frames > 1 && templated_ && !has_model())",
          what="a capture template without {frame} accepted",
          tests=["test_output_name"]),
+
+    # ---- anti-aliasing (--msaa) ----
+    dict(id="msaa-resolve", file="src/render/renderer.cpp",
+         find="color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;",
+         replace="color.resolveMode = VK_RESOLVE_MODE_SAMPLE_ZERO_BIT;",
+         what="MSAA resolve keeps sample 0 instead of the average",
+         tests=["test_msaa:*FourSamples*"]),
+    dict(id="msaa-capture", file="src/render/capture.cpp",
+         find="static_cast<VkSampleCountFlagBits>(options.samples));",
+         replace="VK_SAMPLE_COUNT_1_BIT);",
+         what="render --frames ignores --msaa",
+         tests=["test_msaa:*Capture*"]),
+    dict(id="msaa-refusal", file="src/app/msaa_option.cpp",
+         find="check_samples(ctx, sample_bits(samples));",
+         replace="(void)ctx;",
+         what="a sample count the device lacks is not refused up front",
+         tests=["test_msaa:*Lacks*"]),
 ]
