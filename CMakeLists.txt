@@ -139,6 +139,7 @@ add_library(lambert_core STATIC
   src/render/output_name.cpp
   src/render/frustum.cpp
   src/render/vertex_order.cpp
+  src/image/image.cpp
   src/image/png_encode.cpp
   src/image/png_io.cpp
   src/image/png_queue.cpp

@@ -76,6 +76,9 @@
 #define LAMBERT_SC_MAT_DIFFUSE 25
 #define LAMBERT_SC_MAT_SPECULAR 26
 #define LAMBERT_SC_MAT_EMISSION 27
-#define LAMBERT_SC_COUNT 28
+// bool, of the target rather than the scene: per-vertex (Gouraud) colours clamped to [0, 1] as
+// GL clamps vertex colours (8-bit targets); off for float targets, which keep unclamped values.
+#define LAMBERT_SC_CLAMP_VERTEX_COLOR 28
+#define LAMBERT_SC_COUNT 29
 
 #endif

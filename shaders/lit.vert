@@ -27,8 +27,11 @@ layout(push_constant, std430) uniform Draw {
 layout(location = LAMBERT_ATTR_NORMAL) in vec3 in_normal;
 #endif
 #if SHADING == LAMBERT_SHADING_VERTEX
-// Gouraud: the model for both sides, each clamped to [0, 1] as GL clamps vertex colours; the
-// fragment stage picks by gl_FrontFacing.
+// Gouraud: the model for both sides, each clamped to [0, 1] as GL clamps vertex colours (an
+// 8-bit target; a float target keeps the values unclamped); the fragment stage picks by
+// gl_FrontFacing.
+layout(constant_id = LAMBERT_SC_CLAMP_VERTEX_COLOR) const bool CLAMP_VERTEX_COLOR = true;
+vec3 vertex_color(vec3 c) { return CLAMP_VERTEX_COLOR ? clamp(c, 0.0, 1.0) : c; }
 layout(location = 0) out vec3 out_front_color;
 layout(location = 1) out vec3 out_back_color;
 #else
@@ -59,8 +62,8 @@ void main() {
     SurfaceMaterial m = colour_material(draw.color.rgb);
 #endif
     vec3 un = safe_normalize(n);
-    out_front_color = clamp(lambert_shade(m, p.xyz, un), 0.0, 1.0);
-    out_back_color = clamp(lambert_shade(m, p.xyz, -un), 0.0, 1.0);
+    out_front_color = vertex_color(lambert_shade(m, p.xyz, un));
+    out_back_color = vertex_color(lambert_shade(m, p.xyz, -un));
 #else
 #if LIGHTING != LAMBERT_LIGHTING_AMBIENT
     out_normal = n;

@@ -57,6 +57,7 @@ set_tests_properties(scene_schema PROPERTIES LABELS cpu)
 # ---- GPU tests (lavapipe, validation layer on, zero messages required) ----
 lambert_add_gtest(test_lighting gpu test_lighting.cpp)
 lambert_add_gtest(test_lighting_model gpu test_lighting_model.cpp)
+lambert_add_gtest(test_float_target gpu test_float_target.cpp)
 lambert_add_gtest(test_ellipsoid gpu test_ellipsoid.cpp)
 lambert_add_gtest(test_default_scene gpu test_default_scene.cpp)
 lambert_add_gtest(test_variants gpu test_variants.cpp)

@@ -28,7 +28,9 @@ constexpr uint32_t kOpExtInst = 12, kOpDecorate = 71, kOpVariable = 59;
 constexpr uint32_t kDecorationLocation = 30, kStorageInput = 1;
 constexpr uint32_t kPow = 26, kInverseSqrt = 32, kLength = 66;
 
-bool is_bool_constant(uint32_t id) { return id >= LAMBERT_SC_AMBIENT && id <= LAMBERT_SC_LOCAL_VIEWER; }
+bool is_bool_constant(uint32_t id) {
+    return (id >= LAMBERT_SC_AMBIENT && id <= LAMBERT_SC_LOCAL_VIEWER) || id == LAMBERT_SC_CLAMP_VERTEX_COLOR;
+}
 
 std::vector<uint32_t> specialize(std::span<const uint32_t> words, const std::vector<uint32_t>& constants) {
     std::unordered_map<uint32_t, std::string> values;
@@ -94,7 +96,7 @@ struct Specialized {
 Specialized build(const Scene& s, std::optional<Variant> force = std::nullopt) {
     const ShaderFeatures f = choose_features(prepare_draws(s), s.lighting, force).features;
     const ModulePair names = shader_modules(f);
-    const std::vector<uint32_t> c = specialization_constants(f);
+    const std::vector<uint32_t> c = specialization_constants(f, true);
     return {f, specialize(embedded_spirv(names.vertex), c), specialize(embedded_spirv(names.fragment), c)};
 }
 

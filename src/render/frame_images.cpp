@@ -29,6 +29,18 @@ void check_format(const vk::Context& ctx, VkFormat format, VkFormatFeatureFlags 
         throw vk::NoDeviceError(std::string("the device cannot use the ") + what + " format lambert needs");
 }
 
+// The float colour format as a (multisampled) attachment: its own sample counts, which the
+// framebuffer limits do not promise for every format.
+void check_color_samples(const vk::Context& ctx, VkFormat format, VkSampleCountFlagBits samples) {
+    VkImageFormatProperties p{};
+    const VkResult r = vkGetPhysicalDeviceImageFormatProperties(
+        ctx.physical_device(), format, VK_IMAGE_TYPE_2D, VK_IMAGE_TILING_OPTIMAL,
+        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | (samples == VK_SAMPLE_COUNT_1_BIT ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0), 0, &p);
+    if (r != VK_SUCCESS || (p.sampleCounts & samples) == 0)
+        throw vk::NoDeviceError(std::string("the device cannot render float colour with ") +
+                                std::to_string(unsigned(samples)) + " sample(s)");
+}
+
 }  // namespace
 
 VkSampleCountFlags supported_sample_counts(const vk::Context& ctx) {
@@ -48,21 +60,28 @@ void check_samples(const vk::Context& ctx, VkSampleCountFlagBits samples) {
     }
 }
 
-FrameImages::FrameImages(const vk::Context& ctx, Extent extent, VkSampleCountFlagBits samples)
-    : ctx_(ctx), extent_(extent), samples_(samples) {
+FrameImages::FrameImages(const vk::Context& ctx, Extent extent, VkSampleCountFlagBits samples, ColorPrecision color)
+    : ctx_(ctx), extent_(extent), samples_(samples), precision_(color) {
     check_extent(ctx, extent);
     check_samples(ctx, samples);
-    check_format(ctx, kFormat.color,
-                 VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT | VK_FORMAT_FEATURE_BLIT_SRC_BIT,
-                 "colour");
-    check_format(ctx, kFormat.depth, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT, "depth");
+    const TargetFormat f = format();
+    if (color == ColorPrecision::Float32) {
+        // Float frames are read back, never blitted (the viewer shows 8-bit frames).
+        check_format(ctx, f.color, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT, "float colour");
+        check_color_samples(ctx, f.color, samples);
+    } else {
+        check_format(ctx, f.color,
+                     VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT | VK_FORMAT_FEATURE_BLIT_SRC_BIT,
+                     "colour");
+    }
+    check_format(ctx, f.depth, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT, "depth");
     const VkExtent2D e{extent.width, extent.height};
-    color_ = vk::Image(ctx, {kFormat.color, e, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                             VK_IMAGE_ASPECT_COLOR_BIT, kFormat.samples});
-    depth_ = vk::Image(ctx, {kFormat.depth, e, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT,
+    color_ = vk::Image(ctx, {f.color, e, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                             VK_IMAGE_ASPECT_COLOR_BIT, VK_SAMPLE_COUNT_1_BIT});
+    depth_ = vk::Image(ctx, {f.depth, e, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT,
                              samples});
     if (samples != VK_SAMPLE_COUNT_1_BIT)
-        msaa_color_ = vk::Image(ctx, {kFormat.color, e, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_ASPECT_COLOR_BIT,
+        msaa_color_ = vk::Image(ctx, {f.color, e, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_ASPECT_COLOR_BIT,
                                       samples});
 }
 
@@ -100,10 +119,10 @@ void FrameImages::record_render(VkCommandBuffer cmd, Renderer& renderer, uint32_
 
 void FrameImages::record_readback(VkCommandBuffer cmd) {
     if (!readback_.handle())
-        readback_ = vk::Buffer(ctx_, VkDeviceSize(4) * extent_.width * extent_.height, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                               vk::HostAccess::Read);
+        readback_ = vk::Buffer(ctx_, VkDeviceSize(bytes_per_pixel()) * extent_.width * extent_.height,
+                               VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::HostAccess::Read);
     VkBufferImageCopy region{};
-    region.bufferRowLength = 0;  // tightly packed: row pitch = 4 * width
+    region.bufferRowLength = 0;  // tightly packed: row pitch = bytes per pixel * width
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {extent_.width, extent_.height, 1};
     vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.handle(), 1, &region);
@@ -124,8 +143,16 @@ void FrameImages::record_readback(VkCommandBuffer cmd) {
 
 ImageView8 FrameImages::pixels() const {
     if (!readback_.handle()) throw std::logic_error("FrameImages::pixels before any readback");
+    if (precision_ != ColorPrecision::Unorm8) throw std::logic_error("FrameImages::pixels of a float frame (pixels_float)");
     readback_.invalidate();
     return {static_cast<const uint8_t*>(readback_.mapped()), extent_.width, extent_.height, 4 * std::size_t(extent_.width)};
+}
+
+ImageViewF FrameImages::pixels_float() const {
+    if (!readback_.handle()) throw std::logic_error("FrameImages::pixels_float before any readback");
+    if (precision_ != ColorPrecision::Float32) throw std::logic_error("FrameImages::pixels_float of an 8-bit frame (pixels)");
+    readback_.invalidate();
+    return {static_cast<const float*>(readback_.mapped()), extent_.width, extent_.height, 4 * std::size_t(extent_.width)};
 }
 
 }  // namespace lambert

@@ -1,5 +1,5 @@
-// FrameImages: the images one frame renders into — colour R8G8B8A8_UNORM and depth D32 — and a
-// host-visible buffer to read the colour back. Shared by every target: the headless
+// FrameImages: the images one frame renders into — colour R8G8B8A8_UNORM (or, on request,
+// R32G32B32A32_SFLOAT) and depth D32 — and a host-visible buffer to read the colour back. Shared by every target: the headless
 // OffscreenTarget reads them back, the viewer blits them to the swapchain (and reads them back
 // for screenshots), so both show the same pixels from the same recording code.
 #pragma once
@@ -15,15 +15,35 @@ namespace lambert {
 
 namespace vk { class Context; }
 
+// What the colour target stores.
+//  - Unorm8: R8G8B8A8_UNORM, what 8-bit PNGs hold: each value clamped to [0, 1] and rounded to
+//    k/255 when written (per sample with MSAA, before the resolve averages them).
+//  - Float32: R32G32B32A32_SFLOAT: the shaders' values as they are, linear, neither clamped nor
+//    quantized (values above 1 and below 0 survive; the Gouraud vertex colours are not clamped
+//    either, see shaders/lit.vert); with MSAA the resolve averages the float samples. For float
+//    outputs (OpenEXR, 16-bit PNG) and for accuracy below one 8-bit step.
+enum class ColorPrecision { Unorm8, Float32 };
+
 class FrameImages {
 public:
     static constexpr TargetFormat kFormat{VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_D32_SFLOAT, VK_SAMPLE_COUNT_1_BIT};
+    static constexpr TargetFormat kFloatFormat{VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_D32_SFLOAT,
+                                               VK_SAMPLE_COUNT_1_BIT};
+    // The TargetFormat of a frame of this precision and sample count (what its Renderer needs).
+    static constexpr TargetFormat format_of(ColorPrecision color, VkSampleCountFlagBits samples) {
+        TargetFormat f = color == ColorPrecision::Float32 ? kFloatFormat : kFormat;
+        f.samples = samples;
+        return f;
+    }
 
     // Throws std::invalid_argument for a zero size or one above the device's limits, or a sample
     // count the device cannot render colour and depth with. With `samples` > 1 the frame renders
     // into multisampled colour and depth images and resolves (averages) into the single-sample
     // colour image that readback and blits use; the renderer must be made with format().
-    FrameImages(const vk::Context& ctx, Extent extent, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
+    // `color` picks the colour format (ColorPrecision); a device without the float format as a
+    // colour attachment (with `samples`) is a vk::NoDeviceError.
+    FrameImages(const vk::Context& ctx, Extent extent, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT,
+                ColorPrecision color = ColorPrecision::Unorm8);
 
     // Records the frame: attachments to their layouts (old contents discarded), the renderer's
     // draws, then the colour image to TRANSFER_SRC_OPTIMAL for record_readback / blits.
@@ -32,18 +52,24 @@ public:
     // and make it visible to host reads.
     void record_readback(VkCommandBuffer cmd);
     // After the fence of a submission that included record_readback: the pixels, valid until
-    // the next readback is submitted.
+    // the next readback is submitted. pixels() for Unorm8 frames, pixels_float() for Float32
+    // ones; the other one is a std::logic_error.
     ImageView8 pixels() const;
+    ImageViewF pixels_float() const;
+    ColorPrecision precision() const { return precision_; }
 
     VkImage color_image() const { return color_.handle(); }
     Extent extent() const { return extent_; }
-    // kFormat with this frame's sample count: what the Renderer drawing into it must use.
-    TargetFormat format() const { return {kFormat.color, kFormat.depth, samples_}; }
+    // The colour format with this frame's sample count: what the Renderer drawing into it must use.
+    TargetFormat format() const { return format_of(precision_, samples_); }
 
 private:
+    uint32_t bytes_per_pixel() const { return precision_ == ColorPrecision::Float32 ? 16u : 4u; }
+
     const vk::Context& ctx_;
     Extent extent_;
     VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
+    ColorPrecision precision_ = ColorPrecision::Unorm8;
     vk::Image color_;          // single-sample: rendered into (1x) or resolved into (MSAA)
     vk::Image msaa_color_;     // only with samples_ > 1
     vk::Image depth_;          // samples_ samples

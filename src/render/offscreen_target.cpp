@@ -4,10 +4,11 @@
 
 namespace lambert {
 
-OffscreenTarget::OffscreenTarget(const vk::Context& ctx, Extent extent, uint32_t slots, VkSampleCountFlagBits samples) {
+OffscreenTarget::OffscreenTarget(const vk::Context& ctx, Extent extent, uint32_t slots, VkSampleCountFlagBits samples,
+                                 ColorPrecision color) {
     if (slots == 0) throw std::invalid_argument("OffscreenTarget needs at least one slot");
     images_.reserve(slots);
-    for (uint32_t i = 0; i < slots; ++i) images_.emplace_back(ctx, extent, samples);
+    for (uint32_t i = 0; i < slots; ++i) images_.emplace_back(ctx, extent, samples, color);
 }
 
 FrameImages* OffscreenTarget::acquire(uint32_t slot, uint64_t, FrameSync&) { return &images_.at(slot); }

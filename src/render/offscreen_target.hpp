@@ -27,9 +27,10 @@ public:
 
     // Throws std::invalid_argument for a zero size or one above the device's limits, zero slots,
     // or a sample count the device cannot render (FrameImages). The Renderer drawing into it
-    // must be made with format() and at least `slots` frame slots.
+    // must be made with format() and at least `slots` frame slots. `color`: 8-bit or float
+    // colour (render/frame_images.hpp); read a float target with pixels_float().
     OffscreenTarget(const vk::Context& ctx, Extent extent, uint32_t slots = 1,
-                    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
+                    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, ColorPrecision color = ColorPrecision::Unorm8);
 
     // Readback on (the default): each frame ends with the copy of its colour image to the host.
     // Off: the frame ends with rendering (as a peer that draws into an off-screen framebuffer
@@ -37,8 +38,11 @@ public:
     void set_readback(bool on) { readback_ = on; }
 
     // After the fence of the frame last rendered into `slot` with readback: its pixels, valid
-    // until the slot is acquired again. std::logic_error before any readback of the slot.
+    // until the slot is acquired again. std::logic_error before any readback of the slot, or
+    // for the other precision than the target's.
     ImageView8 pixels(uint32_t slot) const { return images_.at(slot).pixels(); }
+    ImageViewF pixels_float(uint32_t slot) const { return images_.at(slot).pixels_float(); }
+    ColorPrecision precision() const { return images_.front().precision(); }
     Extent extent() const { return images_.front().extent(); }
     TargetFormat format() const { return images_.front().format(); }
 
@@ -52,18 +56,30 @@ private:
 };
 
 // One OffscreenTarget slot and the FrameLoop over it: frames rendered one at a time, headless.
+// A float target (ColorPrecision::Float32) is read with render_float / pixels_float:
+//     HeadlessFrames frames(ctx, extent, VK_SAMPLE_COUNT_1_BIT, ColorPrecision::Float32);
+//     Renderer renderer(ctx, frames.target().format());
+//     renderer.set_scene(scene);
+//     const ImageViewF linear = frames.render_float(renderer, scene.camera);
 class HeadlessFrames {
 public:
-    HeadlessFrames(const vk::Context& ctx, Extent extent, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT)
-        : target_(ctx, extent, 1, samples), loop_(ctx, target_) {}
+    HeadlessFrames(const vk::Context& ctx, Extent extent, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT,
+                   ColorPrecision color = ColorPrecision::Unorm8)
+        : target_(ctx, extent, 1, samples, color), loop_(ctx, target_) {}
 
     // Renders one frame and waits for it; the pixels stay valid until the next frame. Needs
-    // readback on.
+    // readback on. render/pixels for an 8-bit target, render_float/pixels_float for a float one
+    // (the other is a std::logic_error).
     ImageView8 render(Renderer& renderer, const Camera& camera, FrameHook* hook = nullptr) {
         loop_.render(renderer, camera, hook);
         return target_.pixels(0);
     }
+    ImageViewF render_float(Renderer& renderer, const Camera& camera, FrameHook* hook = nullptr) {
+        loop_.render(renderer, camera, hook);
+        return target_.pixels_float(0);
+    }
     ImageView8 pixels() const { return target_.pixels(0); }
+    ImageViewF pixels_float() const { return target_.pixels_float(0); }
 
     OffscreenTarget& target() { return target_; }
     FrameLoop& loop() { return loop_; }

@@ -31,6 +31,12 @@ void write_buffer(VkDevice dev, VkDescriptorSet set, uint32_t binding, VkDescrip
     vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
 }
 
+// A UNORM target clamps what it stores to [0, 1]; a float one keeps any value, so the shaders'
+// own clamp of Gouraud colours (as GL clamps vertex colours) is for UNORM targets only.
+bool clamps_color(VkFormat color) {
+    return color != VK_FORMAT_R32G32B32A32_SFLOAT && color != VK_FORMAT_R16G16B16A16_SFLOAT;
+}
+
 vk::Buffer storage_buffer(const vk::Context& ctx, std::size_t vec4s) {
     return vk::Buffer(ctx, std::max<std::size_t>(vec4s, 1) * sizeof(glm::vec4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                       vk::HostAccess::Write);
@@ -198,7 +204,7 @@ void Renderer::create_pipeline() {
     desc.color_format = format_.color;
     desc.depth_format = format_.depth;
     desc.samples = format_.samples;
-    desc.specialization = specialization_constants(f);
+    desc.specialization = specialization_constants(f, clamps_color(format_.color));
     vk::UniquePipeline pipeline = vk::create_graphics_pipeline(dev, desc);
     // Replace only once both exist: a failure above leaves the previous pipeline working.
     pipeline_ = std::move(pipeline);

@@ -212,7 +212,7 @@ void widen_to_all_terms(ShaderFeatures& f) {
     set_material_layout(f);
 }
 
-std::vector<uint32_t> specialization_constants(const ShaderFeatures& f) {
+std::vector<uint32_t> specialization_constants(const ShaderFeatures& f, bool clamp_vertex_color) {
     const LightLayout l = light_layout(f);
     std::vector<uint32_t> c(LAMBERT_SC_COUNT, 0);
     c[LAMBERT_SC_DIRECTIONAL] = f.directional;
@@ -243,6 +243,7 @@ std::vector<uint32_t> specialization_constants(const ShaderFeatures& f) {
     c[LAMBERT_SC_MAT_DIFFUSE] = f.mat_diffuse;
     c[LAMBERT_SC_MAT_SPECULAR] = f.mat_specular;
     c[LAMBERT_SC_MAT_EMISSION] = f.mat_emission;
+    c[LAMBERT_SC_CLAMP_VERTEX_COLOR] = clamp_vertex_color;
     return c;
 }
 

@@ -66,8 +66,9 @@ void keep_material_layout(ShaderFeatures& f, const ShaderFeatures& uploaded);
 // the choice it widens; tests and benches use it to show that leaving terms out changes nothing.
 void widen_to_all_terms(ShaderFeatures& f);
 
-// The specialization constants, indexed by the LAMBERT_SC_* ids.
-std::vector<uint32_t> specialization_constants(const ShaderFeatures& f);
+// The specialization constants, indexed by the LAMBERT_SC_* ids. `clamp_vertex_color` is the
+// target's (LAMBERT_SC_CLAMP_VERTEX_COLOR): true for 8-bit targets, false for float ones.
+std::vector<uint32_t> specialization_constants(const ShaderFeatures& f, bool clamp_vertex_color);
 
 // Bytes of push constants the pipeline's layout declares (and each draw pushes).
 uint32_t push_constant_bytes(const ShaderFeatures& f);

@@ -223,4 +223,15 @@ MUTATIONS = [
          replace="(void)ctx;",
          what="a sample count the device lacks is not refused up front",
          tests=["test_msaa:*Lacks*"]),
+    # ---- the float colour target ----
+    dict(id="float-target-half", file="src/render/frame_images.hpp",
+         find="static constexpr TargetFormat kFloatFormat{VK_FORMAT_R32G32B32A32_SFLOAT,",
+         replace="static constexpr TargetFormat kFloatFormat{VK_FORMAT_R16G16B16A16_SFLOAT,",
+         what="float target rendered in half floats",
+         tests=["test_float_target"]),
+    dict(id="float-target-vertex-clamp", file="src/render/renderer.cpp",
+         find="return color != VK_FORMAT_R32G32B32A32_SFLOAT && color != VK_FORMAT_R16G16B16A16_SFLOAT;",
+         replace="return static_cast<void>(color), true;",
+         what="Gouraud colours clamped on a float target",
+         tests=["test_float_target:*Gouraud*"]),
 ]
