@@ -124,6 +124,7 @@ add_library(lambert_core STATIC
   src/scene/model_import.cpp
   src/scene/json_reader.cpp
   src/scene/bounds.cpp
+  src/scene/camera_request.cpp
   src/scene/scene_file.cpp
   src/scene/scene_source.cpp
   src/render/variant.cpp
@@ -218,6 +219,8 @@ add_executable(lambert
   src/app/interrupt.cpp
   src/app/limit_options.cpp
   src/app/msaa_option.cpp
+  src/app/camera_options.cpp
+  src/app/number_option.cpp
 )
 # --version and the development-build data lookup (cmake/BuildInfo.cmake, src/app/build_info.hpp).
 lambert_add_build_info(lambert_build_info EXECUTABLE lambert)

@@ -80,6 +80,7 @@ lambert_add_gtest(test_shader_twins gpu test_shader_twins.cpp)
 target_link_libraries(test_shader_twins PRIVATE lambert_analysis)
 lambert_add_gtest(test_capture gpu test_capture.cpp)
 lambert_add_gtest(test_msaa gpu test_msaa.cpp)
+lambert_add_gtest(test_camera_options gpu test_camera_options.cpp)
 # Positive controls: rules broken on purpose must be reported (proves the layer is really on).
 lambert_add_gtest(test_validation_control gpu test_validation_control.cpp)
 # Faults and limits through the CLI (Ctrl-C, unwritable outputs, huge inputs) and determinism.

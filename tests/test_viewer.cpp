@@ -69,6 +69,20 @@ TEST_F(Viewer, MsaaScreenshotMatchesHeadlessMsaaRender) {
     EXPECT_GT(max_difference(read_png(dir_ / "v.png"), read_png(dir_ / "r1.png")), 20);
 }
 
+// The camera options reach the viewer: its first frame is the camera `render` uses.
+TEST_F(Viewer, CameraOptionsGiveTheHeadlessRendersCamera) {
+    const std::string scene = std::string(LAMBERT_SOURCE_DIR) + "/assets/scenes/shapes.json";
+    const std::string camera = " --view left --azimuth 25 --elevation 15 --fov 50";
+    const Result v = run("view " + scene + camera + " --validation --frames 3 --size 320x240 --screenshot " + (dir_ / "v.png").string());
+    ASSERT_EQ(v.exit_code, 0) << v.output;
+    const Result r = run("render " + scene + camera + " --size 320x240 -o " + (dir_ / "r.png").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const Result plain = run("render " + scene + " --size 320x240 -o " + (dir_ / "plain.png").string());
+    ASSERT_EQ(plain.exit_code, 0) << plain.output;
+    EXPECT_LE(max_difference(read_png(dir_ / "v.png"), read_png(dir_ / "r.png")), 1);
+    EXPECT_GT(max_difference(read_png(dir_ / "v.png"), read_png(dir_ / "plain.png")), 20);
+}
+
 TEST_F(Viewer, HundredResizeMinimizeRestoreCyclesWithoutMessages) {
     const Result v = run("view --validation --frames 10 --resize-cycles 100 --size 480x320");
     EXPECT_EQ(v.exit_code, 0) << v.output;

@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/camera_options.hpp"
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
 #include "app/interrupt.hpp"
@@ -53,6 +54,7 @@ struct RenderArgs {
     bool draw_back_faces = false;
     uint32_t frames = 1;
     uint32_t msaa = 1;  // samples per pixel
+    CameraOptions camera;
     double turn_degrees = 360.0;
     bool timings = false;
     double timeout_seconds = 0.0;  // 0: none
@@ -98,6 +100,7 @@ int render_frames(const RenderArgs& args, const OutputName& output_name, const S
         std::printf("device: %s\nvariant: %s (%s)\n", ctx.properties().deviceName, info(renderer.variant().variant).name,
                     renderer.variant().reason.c_str());
         if (args.msaa > 1) std::printf("anti-aliasing: %ux MSAA, resolved to one sample per pixel\n", args.msaa);
+        std::printf("camera: %s\n", camera_json(scene.camera).c_str());  // a scene file's "camera" (app/camera_options.hpp)
         const ShaderFeatures& f = renderer.features().features;
         const ModulePair modules = shader_modules(f);
         std::printf("shader modules: %s + %s, %u push-constant bytes\nterms and inputs (+ kept, - left out):\n",
@@ -169,6 +172,7 @@ int run_render(const RenderArgs& args) {
     scene_options.aspect = extent->aspect();
     scene_options.import.obj_flat_normals = args.flat_normals;
     scene_options.limits = args.limits;
+    scene_options.camera = args.camera.request();
     install_interrupt_handlers();  // from here on Ctrl-C stops promptly, leaving no partial file (app/interrupt.hpp)
     if (args.timeout_seconds > 0.0) set_deadline(args.timeout_seconds);
     if (args.timings) g_stages.enable();
@@ -216,6 +220,7 @@ Action add_render_command(CLI::App& app) {
                     "Give up after this many seconds (exit 124, no partial file); 0: no limit")
         ->check(CLI::Range(0.0, 1e9));
     add_msaa_option(*cmd, args->msaa);
+    args->camera.add_to(*cmd);
     add_limit_options(*cmd, args->limits);
     return [args] { return run_render(*args); };
 }

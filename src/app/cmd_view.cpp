@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/camera_options.hpp"
 #include "app/commands.hpp"
 #include "app/data_dirs.hpp"
 #include "app/exit_codes.hpp"
@@ -19,6 +20,7 @@ struct ViewArgs {
     ViewerOptions options;
     std::string size = "1280x720";
     std::string variant;
+    CameraOptions camera;
 };
 
 int run_view(ViewArgs& args) {
@@ -28,6 +30,7 @@ int run_view(ViewArgs& args) {
         return kExitUsage;
     }
     args.options.size = *extent;
+    args.options.camera = args.camera.request();
     if (args.options.shader_dir.empty())
         std::fprintf(stderr, "lambert: view: lambert's shader sources were not found (%s): the reload key reloads the "
                              "scene only; pass --shader-dir DIR\n", find_data_dir("shaders").tried_text().c_str());
@@ -75,6 +78,7 @@ Action add_view_command(CLI::App& app) {
                     "Scripted run: reload the scene and shaders after this many frames");
     cmd->add_flag("--frame-times", args->options.print_frame_times, "Print the median frame time at exit");
     add_msaa_option(*cmd, args->options.msaa);
+    args->camera.add_to(*cmd);
     add_limit_options(*cmd, args->options.limits);
     cmd->footer(std::string("\n") + viewer_keys_help());
     return [args] { return run_view(*args); };

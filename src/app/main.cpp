@@ -12,6 +12,7 @@
 #include "app/interrupt.hpp"
 #include "app/top_level.hpp"
 #include "image/png_io.hpp"
+#include "scene/camera_request.hpp"
 #include "scene/input_error.hpp"
 #include "vk/check.hpp"
 
@@ -49,6 +50,9 @@ int main(int argc, char** argv) {
     } catch (const Interrupted& e) {
         std::fprintf(stderr, "lambert: %s: stopped at a safe point, no partial file left\n", e.what());
         return interrupt_exit_code(e.signal());
+    } catch (const CameraRequestError& e) {  // camera options this scene cannot meet
+        std::fprintf(stderr, "lambert: %s\n", e.what());
+        return kExitUsage;
     } catch (const InputError& e) {
         std::fprintf(stderr, "lambert: %s\n", e.what());
         return kExitInput;

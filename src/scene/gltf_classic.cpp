@@ -113,4 +113,19 @@ Light classic_light(const tinygltf::Light& l, const glm::dmat4& world, const std
     return light;
 }
 
+FileCamera file_camera(const tinygltf::Camera& camera, const glm::dmat4& world) {
+    FileCamera c;
+    c.name = camera.name;
+    c.orthographic = camera.type == "orthographic";
+    c.eye = glm::dvec3(world * glm::dvec4(0.0, 0.0, 0.0, 1.0));
+    c.forward = glm::normalize(glm::dmat3(world) * glm::dvec3(0.0, 0.0, -1.0));
+    c.up = glm::normalize(glm::dmat3(world) * glm::dvec3(0.0, 1.0, 0.0));
+    if (!c.orthographic) {
+        c.fov_y_degrees = camera.perspective.yfov * 180.0 / std::numbers::pi;
+        c.z_near = camera.perspective.znear;
+        if (camera.perspective.zfar > 0.0) c.z_far = camera.perspective.zfar;  // tinygltf's 0: not given
+    }
+    return c;
+}
+
 }  // namespace lambert

@@ -471,6 +471,12 @@ void GltfReader::visit_node(int index) {
     const tinygltf::Node& node = m_.nodes[static_cast<std::size_t>(index)];
     apply_transform(node, index);
     add_light(node, index);
+    if (node.camera >= 0) {  // placed by this node (gltf_classic.hpp); the first kMaxFileCameras kept
+        if (static_cast<std::size_t>(node.camera) >= m_.cameras.size())
+            fail("node " + std::to_string(index) + ": camera " + std::to_string(node.camera) + " does not exist");
+        if (out_.cameras.size() < kMaxFileCameras)
+            out_.cameras.push_back(file_camera(m_.cameras[static_cast<std::size_t>(node.camera)], stack_.top()));
+    }
     if (node.mesh >= 0) {
         if (static_cast<std::size_t>(node.mesh) >= m_.meshes.size())
             fail("node " + std::to_string(index) + ": mesh " + std::to_string(node.mesh) + " does not exist");

@@ -61,12 +61,16 @@ void import_model(InputFiles& files, const InputFile& file, const std::filesyste
     scene.meshes.reserve(base + part.meshes.size());
     scene.draws.reserve(scene.draws.size() + part.draws.size());
     scene.lighting.lights.reserve(scene.lighting.lights.size() + part.lighting.lights.size());
+    const std::size_t cameras = std::min(part.cameras.size(), kMaxFileCameras - std::min(kMaxFileCameras, scene.cameras.size()));
+    scene.cameras.reserve(scene.cameras.size() + cameras);
     for (Draw& d : part.draws) d.mesh += static_cast<uint32_t>(base);
     // Only nothrow moves from here on (after the reserves), so the strong guarantee holds.
     std::move(part.meshes.begin(), part.meshes.end(), std::back_inserter(scene.meshes));
     scene.draws.insert(scene.draws.end(), part.draws.begin(), part.draws.end());
     scene.lighting.lights.insert(scene.lighting.lights.end(), part.lighting.lights.begin(),
                                  part.lighting.lights.end());
+    std::move(part.cameras.begin(), part.cameras.begin() + static_cast<std::ptrdiff_t>(cameras),
+              std::back_inserter(scene.cameras));
 }
 
 }  // namespace lambert

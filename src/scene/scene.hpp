@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,12 +32,33 @@ struct Draw {
     bool double_sided = false;         // false: back faces are culled
 };
 
+// A camera that a model file defines (a glTF camera, placed by the node that uses it), in world
+// space: what --camera-index selects (scene/camera_request.hpp).
+struct FileCamera {
+    std::string name;
+    bool orthographic = false;           // lambert renders perspective only: refused when selected
+    glm::dvec3 eye{0.0};
+    glm::dvec3 forward{0.0, 0.0, -1.0};  // unit: the node's -Z axis
+    glm::dvec3 up{0.0, 1.0, 0.0};        // unit: the node's +Y axis
+    double fov_y_degrees = 0.0;          // perspective: yfov
+    double z_near = 0.0;
+    double z_far = std::numeric_limits<double>::infinity();  // glTF's zfar, or none (infinite)
+};
+
+// The file cameras one scene keeps: those beyond are left out (a scene file that instances a model
+// with cameras many times would otherwise multiply them).
+inline constexpr std::size_t kMaxFileCameras = 1024;
+
 struct Scene {
     std::string name;
     std::vector<Mesh> meshes;
     std::vector<Draw> draws;
     Lighting lighting;
     Camera camera;
+    // Set when `camera` was fitted to the scene's bounds, looking from this direction (target ->
+    // eye): options that turn the view then fit it again (scene/camera_request.hpp).
+    std::optional<glm::dvec3> fit_direction;
+    std::vector<FileCamera> cameras;  // those of the model files, in the order their nodes are visited
     glm::dvec3 background{0.0, 0.0, 0.0};
 };
 

@@ -230,6 +230,7 @@ Scene Loader::load() {
     if (!bounds) root.fail("the scene draws nothing");
     if (fit) {
         scene_.camera = fit_camera(*bounds, fit_direction, scene_.camera.up, scene_.camera.fov_y_degrees, options_.aspect);
+        scene_.fit_direction = fit_direction;
     } else if (!explicit_near_) {
         // The near plane as far out as the scene's bounds allow, seen from the eye; no far plane.
         scene_.camera.z_far = std::numeric_limits<double>::infinity();
@@ -496,6 +497,14 @@ void Loader::instance_file(const JsonReader& mesh, const std::optional<Material>
             mesh.fail("the scene has more than " + std::to_string(kMaxLights) +
                       " lights with those of this model file; at most " + std::to_string(kMaxLights) + " are supported");
         scene_.lighting.lights.push_back(w);
+    }
+    // Its cameras, placed by this node: the eye by the whole matrix, the axes by its 3x3.
+    for (const FileCamera& c : model.fragment.cameras) {
+        if (scene_.cameras.size() >= kMaxFileCameras) break;
+        FileCamera w = c;
+        w.eye = glm::dvec3(m * glm::dvec4(c.eye, 1.0));
+        if (!turned(c.forward, w.forward) || !turned(c.up, w.up)) continue;
+        scene_.cameras.push_back(w);
     }
 }
 

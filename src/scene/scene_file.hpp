@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "scene/camera_request.hpp"
 #include "scene/limits.hpp"
 #include "scene/model_import.hpp"
 #include "scene/scene.hpp"
@@ -16,6 +17,7 @@ struct SceneFileOptions {
     ImportOptions import;
     double aspect = 16.0 / 9.0;  // of the image, for "fit" cameras
     SceneLimits limits;          // draws (checked while building), files (confinement, bytes read)
+    CameraRequest camera;        // the command line's camera options: applied by load_scene, not here
 };
 
 // Throws InputError naming the file, the JSON path (or line and column for syntax errors) and

@@ -11,6 +11,11 @@
 namespace lambert {
 namespace {
 
+// The fitted camera of a model shown alone looks at its front as glTF defines it (+Z towards the
+// viewer) from a little to the right and above: the front view turned 16.7 degrees to the right
+// (atan 0.3) and raised 18.5 degrees.
+constexpr glm::dvec3 kModelViewDirection{0.3, 0.35, 1.0};
+
 Scene model_scene(const std::filesystem::path& path, const SceneFileOptions& options) {
     Scene scene;
     scene.name = path.filename().string();
@@ -27,7 +32,8 @@ Scene model_scene(const std::filesystem::path& path, const SceneFileOptions& opt
     scene.background = {0.05, 0.05, 0.08};
     const auto bounds = world_bounds(scene);
     if (!bounds) throw InputError(path.string() + ": nothing to draw");
-    scene.camera = fit_camera(*bounds, {0.3, 0.35, 1.0}, {0.0, 1.0, 0.0}, 40.0, options.aspect);
+    scene.fit_direction = kModelViewDirection;
+    scene.camera = fit_camera(*bounds, kModelViewDirection, {0.0, 1.0, 0.0}, 40.0, options.aspect);
     return scene;
 }
 
@@ -49,6 +55,7 @@ Scene load_source(const std::string& spec, const SceneFileOptions& options) {
 
 Scene load_scene(const std::string& spec, const SceneFileOptions& options) {
     Scene scene = load_source(spec, options);
+    apply_camera_request(scene, options.camera, options.aspect);
     validate(scene, options.limits, quote_input(spec));
     return scene;
 }

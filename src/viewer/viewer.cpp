@@ -121,6 +121,7 @@ Viewer::Viewer(const ViewerOptions& o)
     SceneFileOptions so;
     so.aspect = o.size.aspect();
     so.limits = o.limits;
+    so.camera = o.camera;
     scene_ = load_scene(o.scene, so);
     renderer_.set_scene(scene_, o.variant);
     orbit_ = OrbitCamera(scene_.camera);
@@ -170,6 +171,7 @@ void Viewer::reload() {
             SceneFileOptions so;
             so.aspect = presenter_.extent().width / double(std::max(1u, presenter_.extent().height));
             so.limits = options_.limits;
+            so.camera = options_.camera;
             Scene fresh = load_scene(options_.scene, so);
             renderer_.set_scene(fresh, options_.variant);
             scene_ = std::move(fresh);

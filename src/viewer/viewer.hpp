@@ -10,6 +10,7 @@
 
 #include "math/camera.hpp"
 #include "render/variant.hpp"
+#include "scene/camera_request.hpp"
 #include "scene/limits.hpp"
 
 namespace lambert {
@@ -20,7 +21,8 @@ struct ViewerOptions {
     bool validation = false;
     std::string device;
     std::optional<Variant> variant;
-    uint32_t msaa = 1;  // samples per pixel (1, 2, 4, 8); the caller checked the device supports it
+    uint32_t msaa = 1;  // samples per pixel (1, 2, 4, 8); UnsupportedSamples if the device lacks it
+    CameraRequest camera;  // the camera options, applied to the scene and to every reload
     std::filesystem::path shader_dir;  // GLSL sources for reload (R)
     // Scripted runs (tests, screenshots): stop after this many presented frames (0: run until
     // closed), saving the last frame to `screenshot` when set.
