@@ -57,7 +57,8 @@ TEST(BenchAccuracy, QuickRunWritesAnHonestReport) {
     const std::vector<std::string> expected_header = {
         "scene", "width", "height", "config", "shading", "normals", "segments", "rings", "msaa", "triangles", "frames",
         "frame_ms", "wall_ms", "interior_pixels", "interior_max", "interior_rms", "edge_pixels", "edge_max", "edge_rms",
-        "background_max", "share_over_1", "pareto_interior", "pareto_edge"};
+        "background_max", "share_over_1", "pareto_interior", "pareto_edge", "interior_max_linear", "interior_rms_linear",
+        "edge_rms_linear", "float_vs_8bit"};
     ASSERT_EQ(header, expected_header);
     const std::set<std::string> text_columns = {"scene", "config", "shading", "normals"};
 
@@ -78,6 +79,16 @@ TEST(BenchAccuracy, QuickRunWritesAnHonestReport) {
         EXPECT_GT(number(row, "triangles"), 0) << line;
         EXPECT_GT(number(row, "interior_pixels"), 0) << line;
         EXPECT_GT(number(row, "edge_pixels"), 0) << line;
+        // The float target holds the values the 8-bit one rounds: within half a step at 1x; with
+        // MSAA the 8-bit resolve averages rounded samples, so within a step.
+        EXPECT_LE(number(row, "float_vs_8bit"), row["msaa"] == "1" ? 0.5 + 1e-3 : 1.0 + 1e-3) << line;
+        // Below one step the 8-bit figures say nothing; the linear ones still do, and cannot be
+        // further from the reference than the 8-bit RMS allows: each of the two roundings moves a
+        // value by at most half a step, so per channel, and by Minkowski for the RMS, at most 1 step
+        // (with MSAA the samples are rounded before the resolve too: 1.5).
+        const double slack = row["msaa"] == "1" ? 1.0 : 1.5;
+        EXPECT_GT(number(row, "interior_rms_linear"), 0.0) << line;
+        EXPECT_LE(number(row, "interior_rms_linear"), (number(row, "interior_rms") + slack) / 255.0 + 1e-6) << line;
         EXPECT_TRUE(rows.emplace(row["scene"] + "/" + row["config"], row).second) << "duplicate row " << line;
     }
     // Every scene in every quick configuration, nothing else.
@@ -100,6 +111,17 @@ TEST(BenchAccuracy, QuickRunWritesAnHonestReport) {
                 a.at("interior_rms").c_str(), d.at("interior_max").c_str(), d.at("interior_rms").c_str());
     EXPECT_GT(number(a, "interior_max"), 20);
     EXPECT_GT(number(a, "interior_rms"), 10 * number(d, "interior_rms") + 1);
+    // Finer tessellation is measurably closer in linear units, per fragment and per vertex.
+    for (const char* family : {"frag-d", "vert-d"}) {
+        const double coarse = number(rows.at(std::string("ellipsoid/") + family + "-s16-1x"), "interior_rms_linear");
+        const double fine = number(rows.at(std::string("ellipsoid/") + family + "-s64-1x"), "interior_rms_linear");
+        std::printf("[bench] ellipsoid %s linear interior rms: 16 segments %.3e, 64 segments %.3e\n", family, coarse, fine);
+        EXPECT_LT(fine, 0.5 * coarse) << family;
+    }
+    // The float columns see below the 8-bit rounding: per fragment at 64 segments the linear RMS
+    // is under the RMS that rounding to 8 bits alone adds, 1 / (255 sqrt 12) = 1.13e-3 (measured
+    // at 160x90: 5.0e-4).
+    EXPECT_LT(number(rows.at("ellipsoid/frag-d-s64-1x"), "interior_rms_linear"), 1.0 / (255.0 * std::sqrt(12.0)));
 
     // 4x MSAA reduces the edge error against the supersampled reference, in both scenes.
     for (const char* scene : {"ellipsoid", "mixed"}) {
@@ -127,7 +149,7 @@ TEST(BenchAccuracy, QuickRunWritesAnHonestReport) {
     EXPECT_GT(number(vert128, "interior_rms"), number(rows.at("specular-8/vert-d-s64-1x"), "interior_rms"));
 
     // --plot-from redraws the plot from this CSV, with one data block per curve and front: the
-    // rows of the frag-d-1x curve of the ellipsoid's interior panel are this CSV's.
+    // rows of the frag-d-1x curve of the ellipsoid's interior panel (linear units) are this CSV's.
     const fs::path replot = dir / "replot";
     const Result p = run("bench accuracy --plot-from " + (dir / "accuracy.csv").string() + " --out " + replot.string());
     EXPECT_TRUE(p.exit_code == 0 || p.output.find("plot skipped") != std::string::npos) << p.output;
@@ -142,7 +164,7 @@ TEST(BenchAccuracy, QuickRunWritesAnHonestReport) {
     std::string want_rows;
     for (const char* config : {"frag-d-s16-1x", "frag-d-s64-1x"}) {
         const CsvRow& row = rows.at(std::string("ellipsoid/") + config);
-        std::snprintf(want, sizeof want, "%.5g %.5g\n", number(row, "frame_ms"), std::max(0.01, number(row, "interior_rms")));
+        std::snprintf(want, sizeof want, "%.5g %.5g\n", number(row, "frame_ms"), std::max(1e-6, number(row, "interior_rms_linear")));
         want_rows += want;
     }
     EXPECT_EQ(got_rows, want_rows);

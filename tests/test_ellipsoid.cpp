@@ -8,6 +8,15 @@
 // O(delta^2) ~ 1e-4 rad, times at most the scale ratio 2.7 of this ellipsoid: under 0.1 of an
 // 8-bit step. Float arithmetic adds ~1e-6. So each pixel may differ only by the rounding step:
 // at most 1. The same check with normals by mat3(model) fails by tens of steps.
+//
+// Below one step: the same frame read back from a float colour target (no quantization) shows
+// what the 8-bit frame can only call "within 1". The estimate above is for a ray meeting the
+// surface head-on; a ray at incidence theta meets the facet, which lies inside the surface by
+// the sagitta, tan(theta) sagittas to the side, so the normal error grows to about
+// (1 + tan theta) delta^2 / 8 * 2.7 * 0.81 (the light's diffuse product): 5e-4 at cos theta =
+// 0.43, 0.14 of a step. Required: RMS <= 1e-4 and max <= 0.25 of a step (9.8e-4). A float
+// target that quantized to 8 bits would be off by up to 2.0e-3 (RMS ~1.1e-3) and fail both.
+#include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -16,6 +25,7 @@
 #include "math/raycast.hpp"
 #include "math/reference.hpp"
 #include "math/reference_camera.hpp"
+#include "render/offscreen_target.hpp"
 #include "scene/procedural.hpp"
 #include "support/gpu_fixture.hpp"
 
@@ -47,11 +57,19 @@ struct Errors {
     int interior = 0;
     int max_error = 0;
     double rms = 0.0;
+    double linear_max = 0.0;  // float frames: in linear units
+    double linear_rms = 0.0;
+};
+
+// The pixel's value as an 8-bit frame stores it, or -1 for a float frame (then `linear` is read).
+struct Frame {
+    const RgbaImage* eight = nullptr;
+    const RgbaImageF* linear = nullptr;
 };
 
 // Interior: the pixel and its 5x5 neighbourhood all hit the true ellipsoid (so the rendered
 // silhouette, off by tessellation, is excluded).
-Errors compare_with_raycast(const RgbaImage& img, const Scene& s) {
+Errors compare_with_raycast(const Frame& frame, const Scene& s) {
     const Draw& d = s.draws.at(0);
     std::vector<std::optional<RayHit>> hits(std::size_t(kSize.width) * kSize.height);
     for (uint32_t y = 0; y < kSize.height; ++y)
@@ -66,15 +84,20 @@ Errors compare_with_raycast(const RgbaImage& img, const Scene& s) {
                 for (int dx = -2; dx <= 2; ++dx) inside = inside && hits[(y + dy) * kSize.width + (x + dx)].has_value();
             if (!inside) continue;
             const glm::dvec3 v = shade(d.material.diffuse, s.lighting.ambient, s.lighting.lights, hits[y * kSize.width + x]->normal);
-            const uint8_t* p = img.pixel(x, y);
             for (int ch = 0; ch < 3; ++ch) {
-                const int err = std::abs(int(p[ch]) - int(to_unorm8(v[ch])));
-                e.max_error = std::max(e.max_error, err);
-                sum2 += double(err) * err;
+                if (frame.linear) {
+                    const double err = std::abs(double(frame.linear->pixel(x, y)[ch]) - std::clamp(v[ch], 0.0, 1.0));
+                    e.linear_max = std::max(e.linear_max, std::isnan(err) ? 1.0 : err);
+                    sum2 += err * err;
+                } else {
+                    const int err = std::abs(int(frame.eight->pixel(x, y)[ch]) - int(to_unorm8(v[ch])));
+                    e.max_error = std::max(e.max_error, err);
+                    sum2 += double(err) * err;
+                }
             }
             ++e.interior;
         }
-    e.rms = e.interior ? std::sqrt(sum2 / (3.0 * e.interior)) : 0.0;
+    (frame.linear ? e.linear_rms : e.rms) = e.interior ? std::sqrt(sum2 / (3.0 * e.interior)) : 0.0;
     return e;
 }
 
@@ -83,7 +106,7 @@ TEST_F(GpuTest, EllipsoidMatchesTheRaycastReference) {
     Variant chosen{};
     const RgbaImage img = render(s, kSize, std::nullopt, &chosen);
     EXPECT_EQ(chosen, Variant::Full);
-    const Errors e = compare_with_raycast(img, s);
+    const Errors e = compare_with_raycast({&img, nullptr}, s);
     std::printf("[ellipsoid] full variant: %d interior pixels, max error %d, rms %.3f (8-bit units)\n", e.interior,
                 e.max_error, e.rms);
     EXPECT_GT(e.interior, 2000);
@@ -93,9 +116,24 @@ TEST_F(GpuTest, EllipsoidMatchesTheRaycastReference) {
 TEST_F(GpuTest, NormalsByTheModelMatrixMeasurablyFail) {
     // The same check must catch the classic mistake: normals transformed by mat3(model).
     const Scene s = ellipsoid_scene();
-    const Errors e = compare_with_raycast(render(s, kSize, Variant::Rigid), s);
+    const RgbaImage img = render(s, kSize, Variant::Rigid);
+    const Errors e = compare_with_raycast({&img, nullptr}, s);
     std::printf("[ellipsoid] mat3(model) variant: max error %d, rms %.3f\n", e.max_error, e.rms);
     EXPECT_GT(e.max_error, 20);
+}
+
+TEST_F(GpuTest, EllipsoidFromAFloatTargetIsWellWithinAStep) {
+    const Scene s = ellipsoid_scene();
+    HeadlessFrames frames(context(), kSize, VK_SAMPLE_COUNT_1_BIT, ColorPrecision::Float32);
+    Renderer renderer(context(), frames.target().format());
+    renderer.set_scene(s);
+    const RgbaImageF img = RgbaImageF::copy_of(frames.render_float(renderer, s.camera));
+    const Errors e = compare_with_raycast({nullptr, &img}, s);
+    std::printf("[ellipsoid] float target: %d interior pixels, max error %.2e, rms %.2e (linear units)\n", e.interior,
+                e.linear_max, e.linear_rms);
+    EXPECT_GT(e.interior, 2000);
+    EXPECT_LE(e.linear_rms, 1e-4);
+    EXPECT_LE(e.linear_max, 0.25 / 255.0);
 }
 
 }  // namespace

@@ -21,7 +21,18 @@ struct PixelErrors {
     double share_over_1 = 0.0;
 };
 
+// Errors of a frame read back from a float colour target (FrameImages with
+// ColorPrecision::Float32), in linear units (|rendered - expected| per channel, RGB, against the
+// reference before rounding): what the 8-bit frame hides below 1/510. The rendered values are
+// clamped to [0, 1] first, as an 8-bit target stores them. NaN counts as an error of 1.
+struct LinearErrors {
+    double interior_max = 0.0;
+    double interior_rms = 0.0;
+    double edge_rms = 0.0;
+};
+
 // `frame` must have the reference's extent (std::invalid_argument otherwise).
 PixelErrors compare(const ReferenceImage& reference, const ImageView8& frame);
+LinearErrors compare_linear(const ReferenceImage& reference, const ImageViewF& frame);
 
 }  // namespace lambert::bench

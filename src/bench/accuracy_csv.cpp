@@ -35,6 +35,7 @@ BenchResult read_csv(const std::filesystem::path& path) {
     BenchResult result;
     result.device = "as read from " + path.filename().string();
     result.time_source = "frame_ms column";
+    result.has_linear = column.count("interior_rms_linear") != 0;
     int line_no = 1;
     while (std::getline(in, line)) {
         ++line_no;
@@ -98,6 +99,12 @@ BenchResult read_csv(const std::filesystem::path& path) {
         r.errors.edge_rms = number("edge_rms");
         r.errors.background_max = int(count("background_max"));
         r.errors.share_over_1 = number("share_over_1");
+        if (column.count("interior_rms_linear") != 0) {  // written since the float target exists
+            r.linear.interior_max = number("interior_max_linear");
+            r.linear.interior_rms = number("interior_rms_linear");
+            r.linear.edge_rms = number("edge_rms_linear");
+            r.float_vs_8bit = number("float_vs_8bit");
+        }
         r.pareto_interior = count("pareto_interior") != 0;
         r.pareto_edge = count("pareto_edge") != 0;
         result.rows.push_back(r);

@@ -12,7 +12,9 @@
 namespace lambert::bench {
 namespace {
 
-constexpr double kFloor = 0.01;  // log axes: an RMS of 0 is drawn here
+// Log axes: an RMS of 0 is drawn at the floor (8-bit units; linear units).
+constexpr double kFloor = 0.01;
+constexpr double kLinearFloor = 1e-6;
 
 std::string size_text(Extent e) { return std::to_string(e.width) + "x" + std::to_string(e.height); }
 
@@ -61,8 +63,12 @@ std::string short_label(const Config& c) {
     return out;
 }
 
-// The two metrics of the panels: interior or edge RMS, in 8-bit units.
-double metric(const Row& r, bool edge) { return std::max(edge ? r.errors.edge_rms : r.errors.interior_rms, kFloor); }
+// The two metrics of the panels: interior RMS in linear units from the float target (8-bit units
+// for a CSV without it), edge RMS in 8-bit units.
+double metric(const Row& r, bool edge, bool linear) {
+    if (edge) return std::max(r.errors.edge_rms, kFloor);
+    return linear ? std::max(r.linear.interior_rms, kLinearFloor) : std::max(r.errors.interior_rms, kFloor);
+}
 
 // A decade-aligned [lo, hi] around every value (log axes with whole decades).
 std::pair<double, double> decade_range(const std::vector<double>& values) {
@@ -90,8 +96,8 @@ PlotOutcome write_plot(const std::filesystem::path& dir, const BenchResult& resu
         note(sizes, size_text(r.size));
         note(families, r.config.family());
         times.push_back(r.frame_ms);
-        interior.push_back(metric(r, false));
-        edge.push_back(metric(r, true));
+        interior.push_back(metric(r, false, result.has_linear));
+        edge.push_back(metric(r, true, result.has_linear));
     }
     // The same axes in every panel: x over all rows, y over all rows of the panel's metric.
     const auto [x_lo, x_hi] = decade_range(times);
@@ -116,9 +122,12 @@ PlotOutcome write_plot(const std::filesystem::path& dir, const BenchResult& resu
        << " margins 0.05,0.98,0.04,0.88 spacing 0.045,0.065\n"
        << "set label 1 'lambert: error against frame time (" << gp_text(result.device) << ", "
        << gp_text(result.time_source) << ")' at screen 0.5,0.985 center font ',14'\n"
-       << "set label 2 'Labels on the Pareto front: f / v = per-fragment / per-vertex lighting, then sphere segments, "
-          "MSAA, and the normal method when not (d). An RMS of 0 is drawn at "
-       << kFloor << ".' at screen 0.5,0.968 center font ',10'\n"
+       << "set label 2 \"Labels on the Pareto front: f / v = per-fragment / per-vertex lighting, then sphere segments, "
+          "MSAA, and the normal method when not (d). An RMS of 0 is drawn at the axis floor.\\n"
+       << (result.has_linear ? "Interior: a float colour target read back before quantization, in linear units; "
+                               "edge: the 8-bit frame, in 8-bit steps."
+                             : "Interior and edge: the 8-bit frame, in 8-bit steps.")
+       << "\" at screen 0.5,0.972 center font ',10'\n"
        << "unset key\n";
     {
         // The key of every panel (all panels use the same styles), as one row of points with
@@ -153,7 +162,7 @@ PlotOutcome write_plot(const std::filesystem::path& dir, const BenchResult& resu
                               [](const Row* a, const Row* b) { return a->config.segments < b->config.segments; });
                     const int index = begin_block(scene + " " + size + " " + family + (is_edge ? " edge" : " interior"));
                     for (const Row* r : rows) {
-                        std::snprintf(line, sizeof line, "%.5g %.5g\n", r->frame_ms, metric(*r, is_edge));
+                        std::snprintf(line, sizeof line, "%.5g %.5g\n", r->frame_ms, metric(*r, is_edge, result.has_linear));
                         data << line;
                     }
                     const FamilyStyle* st = style_of(family);
@@ -173,7 +182,7 @@ PlotOutcome write_plot(const std::filesystem::path& dir, const BenchResult& resu
                     // labelled one by 15 % or more (a flat stretch of the front gets no row of labels).
                     double labelled = 0.0;
                     for (std::size_t i = 0; i < front.size(); ++i) {
-                        const double m = metric(*front[i], is_edge);
+                        const double m = metric(*front[i], is_edge, result.has_linear);
                         const bool label = i == 0 || i + 1 == front.size() || m <= 0.85 * labelled;
                         if (label) labelled = m;
                         std::snprintf(line, sizeof line, "%.5g %.5g \"%s\"\n", front[i]->frame_ms, m,
@@ -194,8 +203,20 @@ PlotOutcome write_plot(const std::filesystem::path& dir, const BenchResult& resu
                 gp << "set title '" << gp_text(scene) << ", " << size << ": " << (is_edge ? "edge" : "interior")
                    << " pixels'\n"
                    << "set yrange [" << y_lo << ":" << y_hi << "]\n"
-                   << "set ylabel '" << (is_edge ? "edge" : "interior") << " RMS error (8-bit units)' offset 1,0\n";
-                gp << (keyed ? "unset label\n" : "");  // the title and key labels: drawn once
+                   << "set ylabel '" << (is_edge ? "edge RMS error (8-bit units)"
+                                          : result.has_linear ? "interior RMS error (linear units)"
+                                                              : "interior RMS error (8-bit units)")
+                   << "' offset 1,0\n";
+                // Linear interior panels: a dotted line at one 8-bit step (1/255).
+                if (!is_edge && result.has_linear)
+                    gp << "set format y '%.0e'\nset arrow 1 from graph 0, first " << 1.0 / 255.0
+                       << " to graph 1, first " << 1.0 / 255.0 << " nohead dt 3 lw 1.5 lc rgb '#777777'\n"
+                       << "set label 3 'one 8-bit step' at graph 0.98, first " << 1.3 / 255.0
+                       << " right font ',8' tc rgb '#555555'\n";
+                else
+                    gp << "unset arrow 1\nunset label 3\nset format y '%g'\n";
+                gp << (keyed ? "unset label 1\nunset label 2\n" : "");  // the title and key: drawn once
+                for (std::size_t i = 0; keyed && i < std::size(kStyles) + 1; ++i) gp << "unset label " << 10 + i << "\n";
                 keyed = true;
                 gp << "plot ";
                 for (std::size_t i = 0; i < parts.size(); ++i) gp << (i ? ", \\\n     " : "") << parts[i];
@@ -214,8 +235,11 @@ PlotOutcome write_plot(const std::filesystem::path& dir, const BenchResult& resu
                        "accuracy.gp` in " + dir.string() + ")"};
     std::filesystem::remove(dir / "accuracy.png");
     const std::string cmd = "cd " + shell_quote(dir.string()) + " && gnuplot accuracy.gp";
-    if (std::system(cmd.c_str()) != 0 || !std::filesystem::exists(dir / "accuracy.png"))
+    if (std::system(cmd.c_str()) != 0 || !std::filesystem::exists(dir / "accuracy.png")) {
+        std::error_code ec;
+        std::filesystem::remove(dir / "accuracy.png", ec);  // gnuplot may leave a blank page behind
         return {false, "gnuplot failed: plot skipped (see its messages above; script " + (dir / "accuracy.gp").string() + ")"};
+    }
     return {true, "plot: " + (dir / "accuracy.png").string()};
 }
 

@@ -55,7 +55,8 @@ ReferenceImage make_reference(const BenchScene& scene, Extent extent, int supers
     if (supersampling < 4) throw std::invalid_argument("make_reference: supersampling must be at least 4");
     const uint32_t w = extent.width, h = extent.height;
     const std::size_t n = std::size_t(w) * h;
-    ReferenceImage ref{extent, std::vector<uint8_t>(3 * n), std::vector<PixelClass>(n, PixelClass::Background)};
+    ReferenceImage ref{extent, std::vector<uint8_t>(3 * n), std::vector<double>(3 * n),
+                       std::vector<PixelClass>(n, PixelClass::Background)};
 
     std::vector<Sample> centre(n);
     for (uint32_t y = 0; y < h; ++y)
@@ -97,7 +98,10 @@ ReferenceImage make_reference(const BenchScene& scene, Extent extent, int supers
                 if (edge) value = sum / double(ss * ss);
             }
             ref.cls[i] = edge ? PixelClass::Edge : centre[i].id >= 0 ? PixelClass::Interior : PixelClass::Background;
-            for (int c = 0; c < 3; ++c) ref.rgb[3 * i + std::size_t(c)] = to_unorm8(value[c]);
+            for (int c = 0; c < 3; ++c) {
+                ref.linear[3 * i + std::size_t(c)] = value[c];
+                ref.rgb[3 * i + std::size_t(c)] = to_unorm8(value[c]);
+            }
         }
     return ref;
 }

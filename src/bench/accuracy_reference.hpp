@@ -1,7 +1,8 @@
 // The reference image of a bench scene, independent of the renderer: every shape ray-cast
 // analytically in double (math/raycast.hpp), normal = normalize(M^-T n), the classic model in
 // double (math/reference.hpp: the object's Material, the scene's whole Lighting, v from the camera
-// for the local viewer), each value clamped to [0, 1] and rounded to 8 bits last.
+// for the local viewer), each value clamped to [0, 1]; kept in double (`linear`, for frames read
+// back from a float colour target) and rounded to 8 bits last (`rgb`).
 //
 // Pixel classes:
 //   Edge        the pixel's coverage is partial (its supersamples do not all hit the same
@@ -29,6 +30,7 @@ enum class PixelClass : uint8_t { Background, Interior, Edge };
 struct ReferenceImage {
     Extent extent;
     std::vector<uint8_t> rgb;       // expected 8-bit value, 3 channels per pixel, row-major
+    std::vector<double> linear;     // the same before rounding: clamped to [0, 1], 3 per pixel
     std::vector<PixelClass> cls;    // one per pixel
     std::size_t index(uint32_t x, uint32_t y) const { return std::size_t(y) * extent.width + x; }
 };

@@ -67,7 +67,7 @@ std::string label(const Config& c) {
 std::string csv_header() {
     return "scene,width,height,config,shading,normals,segments,rings,msaa,triangles,frames,frame_ms,wall_ms,"
            "interior_pixels,interior_max,interior_rms,edge_pixels,edge_max,edge_rms,background_max,share_over_1,"
-           "pareto_interior,pareto_edge";
+           "pareto_interior,pareto_edge,interior_max_linear,interior_rms_linear,edge_rms_linear,float_vs_8bit";
 }
 
 void write_csv(const std::filesystem::path& path, const BenchResult& result) {
@@ -81,7 +81,9 @@ void write_csv(const std::filesystem::path& path, const BenchResult& result) {
             << format("%.4f", r.frame_ms) << ',' << format("%.4f", r.wall_ms) << ',' << e.interior_pixels << ','
             << e.interior_max << ',' << format("%.4f", e.interior_rms) << ',' << e.edge_pixels << ',' << e.edge_max
             << ',' << format("%.4f", e.edge_rms) << ',' << e.background_max << ',' << format("%.5f", e.share_over_1)
-            << ',' << int(r.pareto_interior) << ',' << int(r.pareto_edge) << '\n';
+            << ',' << int(r.pareto_interior) << ',' << int(r.pareto_edge) << ',' << format("%.4e", r.linear.interior_max)
+            << ',' << format("%.4e", r.linear.interior_rms) << ',' << format("%.4e", r.linear.edge_rms) << ','
+            << format("%.4f", r.float_vs_8bit) << '\n';
     }
     finish(out, path);
 }
@@ -114,8 +116,14 @@ void write_markdown(const std::filesystem::path& path, const BenchResult& result
           "and whose coverage is full; compared with the centre value. *Edge*: partial coverage at 8x8 jittered "
           "supersampling, or a different surface than a neighbour; compared with the box-filtered average. "
           "`>1`: share of interior + edge pixels off by more than 1.\n"
-       << "- **Pareto**: `I` on the front of frame time vs interior RMS, `E` of frame time vs edge RMS (per scene "
-          "and size).\n\n";
+       << "- **Linear errors** (columns *linear*): the same frame rendered once more into an R32G32B32A32_SFLOAT "
+          "colour target and read back before any quantization, clamped to [0, 1] and compared with the reference "
+          "before rounding, in linear units (one 8-bit step is 1/255 = 3.9e-3; the 8-bit figures cannot show errors "
+          "below 1/510 = 2.0e-3). *8-bit vs float*: the largest |8-bit value - 255 x float value| over the interior "
+          "and background pixels, at most 0.5 when both targets hold the same values (1 with MSAA, whose 8-bit samples "
+          "are rounded before the resolve).\n"
+       << "- **Pareto**: `I` on the front of frame time vs linear interior RMS, `E` of frame time vs edge RMS (per "
+          "scene and size).\n\n";
 
     md << "## Cheapest configuration with every interior pixel within 1 LSB\n\n"
        << "Other configurations within 1 LSB that are at most 5% slower are listed too: differences that small "
@@ -142,15 +150,18 @@ void write_markdown(const std::filesystem::path& path, const BenchResult& result
 
     md << "\n## All configurations\n\n"
        << "| scene | size | shading | normals | segments | MSAA | triangles | frame ms | interior max | interior RMS "
-          "| edge max | edge RMS | >1 | Pareto |\n"
-       << "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+          "| edge max | edge RMS | >1 | linear interior max | linear interior RMS | linear edge RMS | 8-bit vs float "
+          "| Pareto |\n"
+       << "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
     for (const Row& r : result.rows) {
         const PixelErrors& e = r.errors;
         md << "| " << r.scene << " | " << size_text(r.size) << " | " << r.config.shading() << " | "
            << method_name(r.config.method()) << " | " << r.config.segments << " | " << r.config.samples << "x | "
            << r.triangles << " | " << format("%.2f", r.frame_ms) << " | " << e.interior_max << " | "
            << format("%.3f", e.interior_rms) << " | " << e.edge_max << " | " << format("%.2f", e.edge_rms) << " | "
-           << format("%.1f%%", 100.0 * e.share_over_1) << " | " << (r.pareto_interior ? "I" : "")
+           << format("%.1f%%", 100.0 * e.share_over_1) << " | " << format("%.2e", r.linear.interior_max) << " | "
+           << format("%.2e", r.linear.interior_rms) << " | " << format("%.2e", r.linear.edge_rms) << " | "
+           << format("%.2f", r.float_vs_8bit) << " | " << (r.pareto_interior ? "I" : "")
            << (r.pareto_edge ? "E" : "") << " |\n";
     }
     md << "\n" << plot_note << "\n";

@@ -1,6 +1,7 @@
 #include "bench/accuracy_run.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -48,8 +49,27 @@ struct Pending {
     HeadlessFrames* frames = nullptr;  // shared by the configurations with the same sample count
     std::unique_ptr<Renderer> renderer;
     PixelErrors errors;
+    LinearErrors linear;
+    double float_vs_8bit = 0.0;
     std::vector<double> wall_ms, gpu_ms;
 };
+
+// The largest |8-bit value - 255 * clamp(float value)| over the RGB channels of the pixels that
+// are not edge pixels of the reference, in 8-bit steps: at most 0.5 (plus float rounding) when
+// both frames carry the same values, 1 with MSAA (the 8-bit samples are rounded before the
+// resolve). Edge pixels are left out: with MSAA, samples of a pixel whose centre is outside the
+// triangle carry vertex values extrapolated beyond [0, 1], which the 8-bit target clamps per
+// sample before the resolve and the float target keeps.
+double largest_difference(const ReferenceImage& reference, const ImageView8& eight, const ImageViewF& linear) {
+    double worst = 0.0;
+    for (uint32_t y = 0; y < eight.height; ++y)
+        for (uint32_t x = 0; x < eight.width; ++x)
+            for (int c = 0; c < 3 && reference.cls[reference.index(x, y)] != PixelClass::Edge; ++c) {
+                const double f = std::clamp(double(linear.pixel(x, y)[c]), 0.0, 1.0);
+                worst = std::max(worst, std::abs(double(eight.pixel(x, y)[c]) - 255.0 * f));
+            }
+    return worst;
+}
 
 // True when `a` is at least as good as `b` in both and better in one.
 bool dominates(double time_a, double err_a, double time_b, double err_b) {
@@ -80,6 +100,7 @@ BenchResult run_accuracy_bench(const vk::Context& ctx, const BenchOptions& optio
             // go round-robin over all of them, so that load from other processes on a shared
             // machine spreads over every configuration instead of skewing a few.
             std::map<uint32_t, std::unique_ptr<HeadlessFrames>> images;  // by sample count
+            std::map<uint32_t, std::unique_ptr<HeadlessFrames>> float_images;  // float colour, by sample count
             std::vector<Pending> pending;
             for (const Config& config : grid) {
                 auto it = meshes.find(config.segments);
@@ -94,6 +115,17 @@ BenchResult run_accuracy_bench(const vk::Context& ctx, const BenchOptions& optio
                 p.errors = compare(reference, p.frames->pixels());
                 if (!options.image_dir.empty())
                     write_png(options.image_dir / (stem + "-" + config.id() + ".png"), p.frames->pixels());
+                // The same frame once more into a float colour target (not timed): the error below
+                // one 8-bit step, and how far the 8-bit frame is from the float one rounded.
+                std::unique_ptr<HeadlessFrames>& float_target = float_images[config.samples];
+                if (!float_target)
+                    float_target = std::make_unique<HeadlessFrames>(ctx, size, sample_bits(config.samples),
+                                                                    ColorPrecision::Float32);
+                Renderer float_renderer(ctx, float_target->target().format());
+                float_renderer.set_scene(*p.drawn, config.variant);
+                const ImageViewF linear = float_target->render_float(float_renderer, p.drawn->camera);
+                p.linear = compare_linear(reference, linear);
+                p.float_vs_8bit = largest_difference(reference, p.frames->pixels(), linear);
                 pending.push_back(std::move(p));
             }
             for (int round = 0; round < options.frames; ++round)
@@ -112,13 +144,15 @@ BenchResult run_accuracy_bench(const vk::Context& ctx, const BenchOptions& optio
                 row.wall_ms = median(p.wall_ms);
                 row.frame_ms = timer.has_timestamps() ? median(p.gpu_ms) : row.wall_ms;
                 row.errors = p.errors;
+                row.linear = p.linear;
+                row.float_vs_8bit = p.float_vs_8bit;
                 if (progress)
                     std::fprintf(progress,
                                  "[%s %ux%u] %-16s %9.2f ms (wall %9.2f)  interior max %3d rms %7.3f  edge max %3d rms "
-                                 "%7.3f\n",
+                                 "%7.3f  linear interior max %.2e rms %.2e\n",
                                  scene.name.c_str(), size.width, size.height, p.config.id().c_str(), row.frame_ms,
                                  row.wall_ms, row.errors.interior_max, row.errors.interior_rms, row.errors.edge_max,
-                                 row.errors.edge_rms);
+                                 row.errors.edge_rms, row.linear.interior_max, row.linear.interior_rms);
                 result.rows.push_back(std::move(row));
             }
         }
@@ -134,7 +168,7 @@ void mark_pareto(std::vector<Row>& rows) {
         for (const Row& o : rows) {
             if (&o == &r || o.scene != r.scene || o.size.width != r.size.width || o.size.height != r.size.height)
                 continue;
-            if (dominates(o.frame_ms, o.errors.interior_rms, r.frame_ms, r.errors.interior_rms)) r.pareto_interior = false;
+            if (dominates(o.frame_ms, o.linear.interior_rms, r.frame_ms, r.linear.interior_rms)) r.pareto_interior = false;
             if (dominates(o.frame_ms, o.errors.edge_rms, r.frame_ms, r.errors.edge_rms)) r.pareto_edge = false;
         }
     }

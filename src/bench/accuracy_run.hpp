@@ -34,7 +34,9 @@ struct Row {
     double frame_ms = 0.0;  // median over the timed frames: GPU timestamps, or wall time without them
     double wall_ms = 0.0;   // median fence wall time (submit to the end of the wait)
     PixelErrors errors;
-    bool pareto_interior = false;  // on the front of (frame_ms, interior_rms) for its scene and size
+    LinearErrors linear;          // the same frame from a float colour target, in linear units
+    double float_vs_8bit = 0.0;   // largest |8-bit - 255 * float| off the edges, in 8-bit steps
+    bool pareto_interior = false;  // on the front of (frame_ms, linear.interior_rms) for its scene and size
     bool pareto_edge = false;      // on the front of (frame_ms, edge_rms)
 };
 
@@ -45,6 +47,7 @@ struct BenchResult {
     std::string driver;         // e.g. "Mesa 22.3.6 (LLVM 15.0.6)"; empty when unknown
     int frames = 0;
     int warmup = 0;
+    bool has_linear = true;     // rows carry LinearErrors (false for a CSV written before they existed)
     // /proc/loadavg's 1, 5 and 15 minute load averages before and after the run (empty where
     // there is no /proc): how much else was running on the CPUs that lavapipe renders with.
     std::string load_before, load_after;
@@ -55,7 +58,9 @@ struct BenchResult {
 BenchResult run_accuracy_bench(const vk::Context& ctx, const BenchOptions& options, std::FILE* progress);
 
 // Marks the Pareto fronts: a row is on a front when no row of the same scene and size is at
-// least as fast and at least as accurate, and strictly better in one of the two.
+// least as fast and at least as accurate, and strictly better in one of the two. Interior
+// accuracy is the linear (float target) RMS, which has no rounding floor; edge accuracy the
+// 8-bit edge RMS.
 void mark_pareto(std::vector<Row>& rows);
 
 }  // namespace lambert::bench

@@ -260,4 +260,15 @@ MUTATIONS = [
          replace="return static_cast<void>(color), true;",
          what="Gouraud colours clamped on a float target",
          tests=["test_float_target:*Gouraud*"]),
+    # ---- accuracy below one 8-bit step (bench accuracy's float columns) ----
+    dict(id="linear-reference-rounded", file="src/bench/accuracy_compare.cpp",
+         find="const double err = std::min(1.0, std::abs(v - reference.linear[3 * i + c]));",
+         replace="const double err = std::min(1.0, std::abs(v - std::round(255.0 * reference.linear[3 * i + c]) / 255.0));",
+         what="float frames compared with the 8-bit-rounded reference",
+         tests=["test_bench_accuracy:*QuickRun*"]),
+    dict(id="linear-frame-8bit", file="src/bench/accuracy_run.cpp",
+         find="ColorPrecision::Float32);",
+         replace="ColorPrecision::Unorm8);",
+         what="the bench's float frame rendered into an 8-bit target",
+         tests=["test_bench_accuracy:*QuickRun*"]),
 ]
