@@ -138,6 +138,9 @@ add_library(lambert_core STATIC
   src/render/png_sink.cpp
   src/render/capture.cpp
   src/render/output_name.cpp
+  src/farm/frame_selection.cpp
+  src/farm/cpu_budget.cpp
+  src/farm/task_summary.cpp
   src/render/frustum.cpp
   src/render/vertex_order.cpp
   src/image/image.cpp
@@ -221,6 +224,8 @@ add_executable(lambert
   src/app/msaa_option.cpp
   src/app/camera_options.cpp
   src/app/number_option.cpp
+  src/app/error_exit.cpp
+  src/app/farm_options.cpp
 )
 # --version and the development-build data lookup (cmake/BuildInfo.cmake, src/app/build_info.hpp).
 lambert_add_build_info(lambert_build_info EXECUTABLE lambert)

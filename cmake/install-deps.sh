@@ -23,6 +23,8 @@ packages=(
   xvfb xauth
   # run and test: the lavapipe CPU driver and the Khronos validation layer
   mesa-vulkan-drivers vulkan-validationlayers
+  # the farm tests: a real single-node Slurm (with munge) and GNU parallel (docs/farm.md)
+  slurm-wlm munge parallel
 )
 for group in "$@"; do
   case $group in

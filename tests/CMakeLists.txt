@@ -46,6 +46,10 @@ lambert_add_gtest(test_procedural cpu test_procedural.cpp)
 lambert_add_gtest(test_vertex_order cpu test_vertex_order.cpp)
 lambert_add_gtest(test_png_encode cpu test_png_encode.cpp)
 lambert_add_gtest(test_output_name cpu test_output_name.cpp)
+# Render-farm tasks: frame ranges, shards and their environment, the CPU budget (docs/farm.md).
+lambert_add_gtest(test_frame_selection cpu test_frame_selection.cpp)
+lambert_add_gtest(test_cpu_budget cpu test_cpu_budget.cpp)
+target_link_libraries(test_cpu_budget PRIVATE nlohmann_json::nlohmann_json)
 
 # The scene files of assets/ and the docs' example against docs/scene.schema.json, with negative
 # controls (tests/schema/check_scene_schema.py; Debian's python3-jsonschema, so /usr/bin/python3).
@@ -81,6 +85,9 @@ target_link_libraries(test_shader_twins PRIVATE lambert_analysis)
 lambert_add_gtest(test_capture gpu test_capture.cpp)
 lambert_add_gtest(test_msaa gpu test_msaa.cpp)
 lambert_add_gtest(test_camera_options gpu test_camera_options.cpp)
+# The farm contract through the CLI: byte-identical frames across tasks, resume, summaries.
+lambert_add_gtest(test_farm_cli gpu test_farm_cli.cpp)
+target_link_libraries(test_farm_cli PRIVATE nlohmann_json::nlohmann_json)
 # Positive controls: rules broken on purpose must be reported (proves the layer is really on).
 lambert_add_gtest(test_validation_control gpu test_validation_control.cpp)
 # Faults and limits through the CLI (Ctrl-C, unwritable outputs, huge inputs) and determinism.
@@ -134,3 +141,13 @@ if(LAMBERT_VIEWER)
   add_test(NAME viewer_under_xvfb COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_viewer>)
   set_tests_properties(viewer_under_xvfb PROPERTIES LABELS gpu TIMEOUT 300)
 endif()
+
+# ---- farm: lambert as the tasks of real schedulers (label "farm", docs/farm.md). GNU parallel over
+# --shard I/N and a simulated Kubernetes Indexed Job; a private single-node Slurm (slurm-wlm, munge;
+# needs root, as CI is) running a job array, with a cancelled and requeued task. Each starts what
+# it needs and fails, never skips, when a scheduler or daemon cannot start. And lavapipe's threads
+# in a cgroup with a one-CPU quota (root, a writable cgroup file system).
+add_test(NAME farm_cpu_quota COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm/cpu_quota_test.sh $<TARGET_FILE:lambert>)
+add_test(NAME farm_gnu_parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm/parallel_test.sh $<TARGET_FILE:lambert>)
+add_test(NAME farm_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm/slurm_test.sh $<TARGET_FILE:lambert>)
+set_tests_properties(farm_cpu_quota farm_gnu_parallel farm_slurm PROPERTIES LABELS farm TIMEOUT 300)

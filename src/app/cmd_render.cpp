@@ -13,6 +13,7 @@
 #include "app/camera_options.hpp"
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
+#include "app/farm_options.hpp"
 #include "app/interrupt.hpp"
 #include "app/limit_options.hpp"
 #include "app/msaa_option.hpp"
@@ -59,9 +60,11 @@ struct RenderArgs {
     bool timings = false;
     double timeout_seconds = 0.0;  // 0: none
     SceneLimits limits;
+    FarmArgs farm;  // --frame-range, --shard, --skip-existing, --summary (app/farm_options.hpp)
 };
 
 StageTimer g_stages;  // --timings (app/stage_timer.hpp)
+TaskSummary g_task;   // --summary, and the frames this task renders (app/farm_options.hpp)
 
 // The frame's fence returned: the --timings row of the first frame, before its PNG is written.
 class FirstFrameMark final : public FrameHook {
@@ -71,13 +74,15 @@ public:
 
 // The Vulkan part of `render`: device, pipelines, frames, PNGs. `messages` receives the
 // Context's validation message counter, which outlives the Context.
-int render_frames(const RenderArgs& args, const OutputName& output_name, const Scene& scene, Extent extent,
-                  std::optional<Variant> forced, std::shared_ptr<const vk::MessageCounter>& messages) {
+int render_frames(const RenderArgs& args, const OutputName& output_name, const std::vector<uint32_t>& frames,
+                  const Scene& scene, Extent extent, std::optional<Variant> forced,
+                  std::shared_ptr<const vk::MessageCounter>& messages) {
     vk::ContextOptions options;
     options.validation = args.validation;
     options.device_name = args.device;
     vk::Context ctx(options);
     messages = ctx.message_counter();
+    g_task.device = ctx.properties().deviceName;
     g_stages.mark("instance + device");
     try {
         check_extent(ctx, extent);  // before any pipeline is built
@@ -97,8 +102,8 @@ int render_frames(const RenderArgs& args, const OutputName& output_name, const S
     renderer.set_scene(scene, forced);
     g_stages.mark("upload + pipeline");
     if (args.explain) {
-        std::printf("device: %s\nvariant: %s (%s)\n", ctx.properties().deviceName, info(renderer.variant().variant).name,
-                    renderer.variant().reason.c_str());
+        std::printf("device: %s\n%s\nvariant: %s (%s)\n", ctx.properties().deviceName, cpu_budget_line(g_task).c_str(),
+                    info(renderer.variant().variant).name, renderer.variant().reason.c_str());
         if (args.msaa > 1) std::printf("anti-aliasing: %ux MSAA, resolved to one sample per pixel\n", args.msaa);
         std::printf("camera: %s\n", camera_json(scene.camera).c_str());  // a scene file's "camera" (app/camera_options.hpp)
         const ShaderFeatures& f = renderer.features().features;
@@ -115,12 +120,17 @@ int render_frames(const RenderArgs& args, const OutputName& output_name, const S
                                              : "their back faces are culled wherever the camera is outside them");
     }
     throw_if_interrupted();
+    g_task.startup_seconds = task_seconds();
     if (multi) {
         CaptureOptions capture;
         capture.frames = args.frames;
         capture.turn_degrees = args.turn_degrees;
         capture.model = model_stem(args.scene);
         capture.samples = args.msaa;
+        capture.frame_list = frames;
+        capture.frame_done = [&](uint32_t k, double seconds) {
+            g_task.frames.push_back({k, output_name.path(k, args.frames, capture.model).string(), FrameRecord::Status::written, seconds});
+        };
         if (::isatty(STDERR_FILENO) != 0) capture.progress = draw_progress;
         capture.cancelled = [] { return interrupted(); };  // Ctrl-C stops between frames; frames written are whole
         const CaptureStats stats = capture_frames(ctx, renderer, scene.camera, extent, output_name, capture);
@@ -137,6 +147,7 @@ int render_frames(const RenderArgs& args, const OutputName& output_name, const S
         FirstFrameMark first_frame;
         try {
             loop.render(renderer, scene.camera, &first_frame);
+            g_task.frames.push_back({0, output.string(), FrameRecord::Status::written, task_seconds() - g_task.startup_seconds});
         } catch (const WriteCancelled&) {
             throw_if_interrupted();
             throw;
@@ -173,17 +184,26 @@ int run_render(const RenderArgs& args) {
     scene_options.import.obj_flat_normals = args.flat_normals;
     scene_options.limits = args.limits;
     scene_options.camera = args.camera.request();
+    std::vector<uint32_t> frames;
+    try {
+        frames = plan_task(args.farm, args.frames, *output_name, model_stem(args.scene), g_task);
+    } catch (const FarmUsageError& e) {
+        std::fprintf(stderr, "lambert: %s\n", e.what());
+        return kExitUsage;
+    }
+    apply_cpu_budget(g_task);  // before any Vulkan instance: lavapipe reads LP_NUM_THREADS then
     install_interrupt_handlers();  // from here on Ctrl-C stops promptly, leaving no partial file (app/interrupt.hpp)
     if (args.timeout_seconds > 0.0) set_deadline(args.timeout_seconds);
     if (args.timings) g_stages.enable();
     const Scene scene = load_scene(args.scene, scene_options);
     g_stages.mark("parse + load");
     throw_if_interrupted();
+    if (frames.empty()) return kExitOk;  // every frame of this task exists, or its shard is empty: no device needed
 
     // Read after render_frames returned, i.e. after every Vulkan object, the device and the
     // instance are destroyed: the layer reports objects still alive at vkDestroyDevice.
     std::shared_ptr<const vk::MessageCounter> messages;
-    if (const int code = render_frames(args, *output_name, scene, *extent, forced, messages); code != kExitOk) return code;
+    if (const int code = render_frames(args, *output_name, frames, scene, *extent, forced, messages); code != kExitOk) return code;
     g_stages.mark("teardown");
     g_stages.print(stderr);
     if (messages->total() != 0) {
@@ -222,7 +242,8 @@ Action add_render_command(CLI::App& app) {
     add_msaa_option(*cmd, args->msaa);
     args->camera.add_to(*cmd);
     add_limit_options(*cmd, args->limits);
-    return [args] { return run_render(*args); };
+    add_farm_options(*cmd, args->farm);
+    return [args] { return run_task(args->farm, g_task, [args] { return run_render(*args); }); };
 }
 
 }  // namespace lambert

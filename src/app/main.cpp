@@ -1,20 +1,11 @@
-// lambert's command line: subcommands, and the one place where errors become messages and exit
-// codes.
-#include <csignal>
-#include <cstdio>
-#include <exception>
-#include <new>
-
+// lambert's command line: subcommands; errors become messages and exit codes in
+// run_reporting_errors (app/error_exit.hpp).
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
+#include "app/error_exit.hpp"
 #include "app/exit_codes.hpp"
-#include "app/interrupt.hpp"
 #include "app/top_level.hpp"
-#include "image/png_io.hpp"
-#include "scene/camera_request.hpp"
-#include "scene/input_error.hpp"
-#include "vk/check.hpp"
 
 int main(int argc, char** argv) {
     using namespace lambert;
@@ -39,37 +30,13 @@ int main(int argc, char** argv) {
         return kExitUsage;
     }
 
-    try {
+    return run_reporting_errors([&] {
         if (app.got_subcommand("render")) return render();
         if (app.got_subcommand("check-shaders")) return check_shaders();
         if (app.got_subcommand("bench")) return bench();
 #ifdef LAMBERT_HAS_VIEWER
         if (app.got_subcommand("view")) return view();
 #endif
-        return kExitUsage;
-    } catch (const Interrupted& e) {
-        std::fprintf(stderr, "lambert: %s: stopped at a safe point, no partial file left\n", e.what());
-        return interrupt_exit_code(e.signal());
-    } catch (const CameraRequestError& e) {  // camera options this scene cannot meet
-        std::fprintf(stderr, "lambert: %s\n", e.what());
-        return kExitUsage;
-    } catch (const InputError& e) {
-        std::fprintf(stderr, "lambert: %s\n", e.what());
-        return kExitInput;
-    } catch (const vk::NoDeviceError& e) {
-        std::fprintf(stderr, "lambert: %s\n", e.what());
-        return kExitNoDevice;
-    } catch (const vk::VulkanError& e) {
-        std::fprintf(stderr, "lambert: Vulkan error: %s\n", e.what());
-        return kExitVulkan;
-    } catch (const ImageFileError& e) {
-        std::fprintf(stderr, "lambert: %s\n", e.what());
-        return kExitOutput;
-    } catch (const std::bad_alloc&) {
-        std::fprintf(stderr, "lambert: out of memory\n");
-        return kExitInternal;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "lambert: internal error: %s\n", e.what());
-        return kExitInternal;
-    }
+        return int(kExitUsage);
+    });
 }

@@ -2,6 +2,9 @@
 
 #include <chrono>
 #include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "render/frame_loop.hpp"
 #include "render/png_sink.hpp"
@@ -10,16 +13,29 @@ namespace lambert {
 
 namespace {
 
-// Reports each frame once the sink has queued it.
+// Reports each frame once the sink has queued it: the progress bar and the per-frame record.
 class Progress final : public FrameHook {
 public:
-    explicit Progress(const CaptureOptions& o) : report_(o.progress), total_(o.frames) {}
-    void delivered(uint64_t frame) override { report_(static_cast<uint32_t>(frame), total_); }
+    Progress(const CaptureOptions& o, const std::vector<uint32_t>& list)
+        : options_(o), list_(list), last_(std::chrono::steady_clock::now()) {}
+    void delivered(uint64_t i) override {
+        if (options_.progress) options_.progress(static_cast<uint32_t>(i), static_cast<uint32_t>(list_.size()));
+        const auto now = std::chrono::steady_clock::now();
+        if (options_.frame_done) options_.frame_done(list_[i], std::chrono::duration<double>(now - last_).count());
+        last_ = now;
+    }
 
 private:
-    const std::function<void(uint32_t, uint32_t)>& report_;
-    uint32_t total_;
+    const CaptureOptions& options_;
+    const std::vector<uint32_t>& list_;
+    std::chrono::steady_clock::time_point last_;
 };
+
+std::vector<uint32_t> every_frame(uint32_t n) {
+    std::vector<uint32_t> all(n);
+    for (uint32_t k = 0; k < n; ++k) all[k] = k;
+    return all;
+}
 
 }  // namespace
 
@@ -27,23 +43,32 @@ CaptureStats capture_frames(const vk::Context& ctx, Renderer& renderer, const Ca
                             const OutputName& output, const CaptureOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     const uint32_t n = options.frames;
-    PngSink sink(ctx, extent, kCaptureSlots, [&](uint64_t k) { return output.path(uint32_t(k), n, options.model); }, {},
+    const std::vector<uint32_t> list = options.frame_list ? *options.frame_list : every_frame(n);
+    for (const uint32_t k : list)
+        if (k >= n) throw std::invalid_argument("capture_frames: frame " + std::to_string(k) + " of " + std::to_string(n));
+    const auto count = static_cast<uint32_t>(list.size());
+    // Frame i of the sequence is absolute frame list[i]: its name and its angle come from that
+    // number and n alone, so any task that renders it writes the same bytes.
+    PngSink sink(ctx, extent, kCaptureSlots, [&](uint64_t i) { return output.path(list[i], n, options.model); }, {},
                  static_cast<VkSampleCountFlagBits>(options.samples));
     FrameLoop loop(ctx, sink);
-    Progress progress(options);
+    Progress progress(options, list);
 
     FrameSequence sequence;
-    sequence.frames = n;
-    sequence.camera = [&](uint32_t k) { return turntable(camera, options.turn_degrees * std::numbers::pi / 180.0 * k / n); };
+    sequence.frames = count;
+    sequence.camera = [&](uint32_t i) {
+        const uint32_t k = list[i];
+        return turntable(camera, options.turn_degrees * std::numbers::pi / 180.0 * k / n);
+    };
     sequence.cancelled = options.cancelled;
-    if (options.progress) sequence.hook = &progress;
+    if (options.progress || options.frame_done) sequence.hook = &progress;
     const SequenceResult run = loop.run(renderer, sequence);
     if (run.cancelled) return {run.delivered, 0.0, true};  // the sink still writes what it queued
 
     sink.drain();
-    if (options.progress) options.progress(n, n);
+    if (options.progress) options.progress(count, count);
     const auto end = std::chrono::steady_clock::now();
-    return {n, std::chrono::duration<double>(end - start).count(), false};
+    return {count, std::chrono::duration<double>(end - start).count(), false};
 }
 
 }  // namespace lambert

@@ -7,7 +7,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "math/camera.hpp"
 #include "render/output_name.hpp"
@@ -24,16 +26,24 @@ struct CaptureOptions {
     // MSAA samples per pixel (a VkSampleCountFlagBits value: 1, 2, 4, 8); the renderer passed to
     // capture_frames must have been made with this sample count.
     uint32_t samples = 1;
-    // Optional: called with (k, N) once frame k is queued for writing, and with (N, N) when
-    // every frame is written.
+    // The absolute frame numbers to render, ascending, each below `frames` (a frame range, a
+    // shard); nullopt: all of 0 .. frames - 1. Frame k is turned by k/frames of the turn and
+    // named output.path(k, frames, model) whichever others are rendered with it.
+    std::optional<std::vector<uint32_t>> frame_list;
+    // Optional: called with (i, M) once the i-th of the M frames rendered is queued for writing,
+    // and with (M, M) when every frame is written.
     std::function<void(uint32_t done, uint32_t total)> progress;
     // Optional: polled between frames; true stops the capture (CaptureStats::cancelled). The
     // frames queued by then are still written whole; no other file is started.
     std::function<bool()> cancelled;
+    // Optional: called with a frame's absolute number once it is queued for writing (it is then
+    // written whole even if the capture stops), with the wall time since the previous one was
+    // queued (or since the capture started).
+    std::function<void(uint32_t frame, double seconds)> frame_done;
 };
 
 struct CaptureStats {
-    uint32_t written = 0;  // frames queued for writing (all N unless cancelled)
+    uint32_t written = 0;  // frames queued for writing (all of the list unless cancelled)
     double seconds = 0.0;
     bool cancelled = false;
 };
