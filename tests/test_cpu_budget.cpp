@@ -119,7 +119,7 @@ TEST(CpuBudget, UsableIsTheAffinityBoundedByTheQuota) {
     EXPECT_EQ(affinity_cpus(), 1u);
     EXPECT_EQ(cpu_budget().usable, 1u);
     ASSERT_EQ(sched_setaffinity(0, sizeof original, &original), 0);
-    EXPECT_EQ(lavapipe_threads(1), 0u);  // llvmpipe draws on the calling thread with one CPU
+    EXPECT_EQ(lavapipe_threads(1), 1u);  // one thread, not llvmpipe's own 0 for one CPU
     EXPECT_EQ(lavapipe_threads(2), 2u);
     EXPECT_EQ(lavapipe_threads(16), 16u);
 }
@@ -133,7 +133,7 @@ TEST(CpuBudget, RenderSetsLpNumThreadsFromTheAffinity) {
     EXPECT_EQ(r.exit_code, 5) << r.output;
     auto j = nlohmann::json::parse(std::ifstream(summary));
     EXPECT_EQ(j["cpus_usable"], 1);
-    EXPECT_EQ(j["lp_num_threads"]["value"], "0");
+    EXPECT_EQ(j["lp_num_threads"]["value"], "1");
     EXPECT_NE(j["lp_num_threads"]["from"].get<std::string>().find("1 CPU in the affinity mask"), std::string::npos) << j;
     EXPECT_EQ(j["exit_status"], 5);
     EXPECT_NE(j["error"].get<std::string>().find("no Vulkan driver"), std::string::npos) << j;

@@ -270,13 +270,13 @@ std::size_t llvmpipe_threads() {
 }
 
 TEST(LavapipeThreads, FollowLpNumThreads) {
-    for (const unsigned cpus : {1u, 2u, 3u}) {
+    for (const unsigned cpus : {1u, 2u, 3u}) {  // LP_NUM_THREADS 1, 2, 3
         ::setenv("LP_NUM_THREADS", std::to_string(lavapipe_threads(cpus)).c_str(), 1);
         vk::ContextOptions options;
         options.validation = true;
         vk::Context ctx(options);
         if (std::string(ctx.properties().deviceName).find("llvmpipe") == std::string::npos) GTEST_SKIP() << "not lavapipe";
-        EXPECT_EQ(llvmpipe_threads(), cpus > 1 ? cpus : 0u) << cpus << " CPUs";
+        EXPECT_EQ(llvmpipe_threads(), cpus) << cpus << " CPUs";
         EXPECT_EQ(ctx.message_counter()->total(), 0u);
     }
     ::unsetenv("LP_NUM_THREADS");

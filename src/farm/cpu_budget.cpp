@@ -146,6 +146,6 @@ CpuBudget cpu_budget(const fs::path& root) {
     return b;
 }
 
-unsigned lavapipe_threads(unsigned usable_cpus) { return usable_cpus > 1 ? usable_cpus : 0; }
+unsigned lavapipe_threads(unsigned usable_cpus) { return std::max(1u, usable_cpus); }
 
 }  // namespace lambert

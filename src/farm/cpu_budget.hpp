@@ -33,8 +33,9 @@ struct CpuBudget {
 
 CpuBudget cpu_budget(const std::filesystem::path& root = "/");
 
-// The budget as lavapipe's thread count: what llvmpipe itself picks for that many CPUs (one
-// rasterizer thread per CPU; none, i.e. drawing on the calling thread, for one CPU).
+// The budget as lavapipe's thread count: one rasterizer thread per usable CPU, and one for a
+// single CPU too. (llvmpipe itself picks none for one CPU, drawing on its queue thread; measured
+// here that costs about a fifth more CPU time a frame than one thread, docs/farm.md#cpu-budget.)
 unsigned lavapipe_threads(unsigned usable_cpus);
 
 }  // namespace lambert

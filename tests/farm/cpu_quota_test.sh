@@ -1,9 +1,8 @@
 #!/usr/bin/env bash
 # lavapipe's thread count follows a cgroup CPU quota: in a cgroup limited to one CPU (cgroup v2
-# cpu.max, or v1 cpu.cfs_quota_us where the cpu controller is on v1), lambert gives lavapipe no
-# rasterizer threads, as lavapipe itself does for one CPU in its affinity mask; with
-# LP_NUM_THREADS=2 set by the user the process has two, and outside the cgroup as many as the
-# machine has CPUs (lavapipe's own count). Counted from /proc/PID/task while the frames render.
+# cpu.max, or v1 cpu.cfs_quota_us where the cpu controller is on v1), lambert gives lavapipe one
+# rasterizer thread; with LP_NUM_THREADS=2 set by the user the process has two, and outside the
+# cgroup one per CPU of the machine. Counted from /proc/PID/task while the frames render.
 # Needs root and a writable cgroup file system (CI's fresh machine; this container's v1 cpu).
 #   bash tests/farm/cpu_quota_test.sh /path/to/lambert
 set -euo pipefail
@@ -65,10 +64,10 @@ threads_of() {
 
 cpus=$(nproc)
 n=$(threads_of in quota -u LP_NUM_THREADS)
-[[ $n == 0 ]] || fail "in a cgroup of one CPU ($cg) lavapipe ran $n rasterizer threads, not 0"
+[[ $n == 1 ]] || fail "in a cgroup of one CPU ($cg) lavapipe ran $n rasterizer threads, not 1"
 n=$(threads_of in quota-user LP_NUM_THREADS=2)
 [[ $n == 2 ]] || fail "with LP_NUM_THREADS=2 set by the user lavapipe ran $n threads, not 2"
 n=$(threads_of out free -u LP_NUM_THREADS)
-expected=$((cpus > 1 ? cpus : 0))
+expected=$cpus
 [[ $n == "$expected" ]] || fail "outside the cgroup lavapipe ran $n threads, not $expected for $cpus CPUs"
-echo "cpu quota: 1 CPU in $cg: 0 lavapipe threads; LP_NUM_THREADS=2: 2; no quota: $expected ($cpus CPUs)"
+echo "cpu quota: 1 CPU in $cg: 1 lavapipe thread; LP_NUM_THREADS=2: 2; no quota: $expected ($cpus CPUs)"

@@ -122,12 +122,13 @@ def main():
     ap.add_argument("--size", default="1920x1080")
     ap.add_argument("--budget-frames", type=int, default=48, help="frames of the CPU-budget rows")
     ap.add_argument("--no-slurm", action="store_true")
+    ap.add_argument("--budget-only", action="store_true", help="only the CPU-budget rows")
     a = ap.parse_args()
     lambert = str(Path(a.lambert).resolve())
     work = Path(tempfile.mkdtemp(prefix="lambert-throughput-"))
     slurm = None
     try:
-        if not a.no_slurm:
+        if not a.no_slurm and not a.budget_only:
             slurm = subprocess.Popen(["bash", "-c", f'source "{HERE}/slurm_cluster.sh"; trap slurm_stop EXIT; '
                                       f'slurm_start "{work}/slurm" || exit 1; echo "$SLURM_CONF"; read -r _'],
                                      stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
@@ -137,12 +138,9 @@ def main():
             os.environ["SLURM_CONF"] = conf
         rows = {}
         def add(name, wall, s, note=""):
-            r = rows.setdefault(name, {"wall": [], "cpu": [], "startup": [], "note": note})
-            r["wall"].append(wall)
-            r["cpu"].append(sum(x["cpu_seconds"] for x in s))
-            r["startup"].extend(x["startup_seconds"] for x in s)
+            add_to(rows, name, wall, s, note)
         latency, since_submit = [], []
-        for rnd in range(a.rounds):
+        for rnd in range(0 if a.budget_only else a.rounds):
             wall, s = tasks(lambert, a, work, 1)
             add("one process", wall, s)
             wall, s = tasks(lambert, a, work, 2)
@@ -154,21 +152,8 @@ def main():
                 latency.append(lat)
                 since_submit.append(span)
             print(f"round {rnd + 1} done", file=sys.stderr)
-        print(f"\n{a.frames} frames at {a.size}, {a.rounds} rounds, {os.cpu_count()} CPUs\n")
-        table(rows, a.frames)
-        if latency:
-            print(f"\nSlurm: submission to the first task's start {rng(latency)} s; submission to the last task's end "
-                  f"{rng(since_submit)} s ({rng([a.frames / x for x in since_submit])} frames/s)")
-        sizes = [p.stat().st_size for p in (work / "frames").glob("*.png")]
-        print(f"PNG size: median {statistics.median(sizes) / 1024:.0f} KiB")
-        # An empty task: every frame exists, so no device is opened (the floor of a task).
-        empty = []
-        for _ in range(5):
-            t = time.monotonic()
-            subprocess.run([lambert] + capture_args(a, work / "frames") + ["--skip-existing"], check=True)
-            empty.append(time.monotonic() - t)
-        print(f"empty task (all frames exist, no device): {rng(empty, '{:.3f}')} s")
-
+        if not a.budget_only:
+            report_throughput(rows, a, work, lambert, latency, since_submit)
         # ---- CPU budget ----
         b = argparse.Namespace(**vars(a))
         b.frames = a.budget_frames
@@ -178,23 +163,16 @@ def main():
         for _ in range(a.rounds):
             for name, env, prefix in [
                 ("2 CPUs, lambert's LP_NUM_THREADS (2)", {}, ()),
-                ("taskset -c 0, lambert's LP_NUM_THREADS (0)", {}, ("taskset", "-c", "0")),
+                ("taskset -c 0, lambert's LP_NUM_THREADS (1)", {}, ("taskset", "-c", "0")),
+                ("taskset -c 0, LP_NUM_THREADS=0 (lavapipe's own choice)", {"LP_NUM_THREADS": "0"}, ("taskset", "-c", "0")),
                 ("taskset -c 0, LP_NUM_THREADS=2", {"LP_NUM_THREADS": "2"}, ("taskset", "-c", "0")),
             ]:
                 os.environ.pop("LP_NUM_THREADS", None)
-                wall, s = tasks(lambert, b, work, 1, env, prefix)
-                r = brows.setdefault(name, {"wall": [], "cpu": [], "startup": []})
-                r["wall"].append(wall)
-                r["cpu"].append(sum(x["cpu_seconds"] for x in s))
-                r["startup"].extend(x["startup_seconds"] for x in s)
+                add_to(brows, name, *tasks(lambert, b, work, 1, env, prefix))
             if cg:
-                for name, env in [("cgroup quota 1 CPU, lambert's LP_NUM_THREADS (0)", {}),
-                                  ("cgroup quota 1 CPU, LP_NUM_THREADS=2", {"LP_NUM_THREADS": "2"})]:
-                    wall, s = tasks_in_cgroup(lambert, b, work, cg, env)
-                    r = brows.setdefault(name, {"wall": [], "cpu": [], "startup": []})
-                    r["wall"].append(wall)
-                    r["cpu"].append(sum(x["cpu_seconds"] for x in s))
-                    r["startup"].extend(x["startup_seconds"] for x in s)
+                for name, env in [("cgroup quota 1 CPU, lambert's LP_NUM_THREADS (1)", {}),
+                                  ("cgroup quota 1 CPU, LP_NUM_THREADS=2 (lavapipe's own choice)", {"LP_NUM_THREADS": "2"})]:
+                    add_to(brows, name, *tasks_in_cgroup(lambert, b, work, cg, env))
         table(brows, b.frames)
         if cg:
             cg.rmdir()
@@ -203,6 +181,31 @@ def main():
             slurm.stdin.close()
             slurm.wait()
         shutil.rmtree(work, ignore_errors=True)
+
+
+def add_to(rows, name, wall, s, note=""):
+    r = rows.setdefault(name, {"wall": [], "cpu": [], "startup": [], "note": note})
+    r["wall"].append(wall)
+    r["cpu"].append(sum(x["cpu_seconds"] for x in s))
+    r["startup"].extend(x["startup_seconds"] for x in s)
+
+
+def report_throughput(rows, a, work, lambert, latency, since_submit):
+    print(f"\n{a.frames} frames at {a.size}, {a.rounds} rounds, {os.cpu_count()} CPUs\n")
+    table(rows, a.frames)
+    if latency:
+        print(f"\nSlurm: submission to the first task's start {rng(latency)} s; submission to the last task's end "
+              f"{rng(since_submit)} s ({rng([a.frames / x for x in since_submit])} frames/s)")
+    sizes = [p.stat().st_size for p in (work / "frames").glob("*.png")]
+    print(f"PNG size: median {statistics.median(sizes) / 1024:.0f} KiB")
+    # An empty task: every frame exists, so no device is opened (the floor of a task).
+    empty = []
+    for _ in range(5):
+        t = time.monotonic()
+        subprocess.run([lambert] + capture_args(a, work / "frames") + ["--skip-existing"], check=True)
+        empty.append(time.monotonic() - t)
+    print(f"empty task (all frames exist, no device): {rng(empty, '{:.3f}')} s")
+
 
 
 def tasks_in_cgroup(lambert, a, work, cg, env_extra):

@@ -297,4 +297,9 @@ MUTATIONS = [
          replace="cpus && !best",
          what="the first cgroup quota on the path, not the tightest",
          tests=["test_cpu_budget:CgroupTree.*"]),
+    dict(id="farm-one-cpu-thread", file="src/farm/cpu_budget.cpp",
+         find="return std::max(1u, usable_cpus);",
+         replace="return usable_cpus > 1 ? usable_cpus : 0;",
+         what="one usable CPU gets lavapipe's own 0 threads",
+         tests=["test_cpu_budget"]),
 ]
