@@ -126,6 +126,12 @@ CONF
 
 slurm_stop() {
   local pid i
+  # Jobs first, so that no slurmstepd or task outlives the daemons (a test that fails in the middle
+  # of an array leaves tasks running). Every job of this private cluster is the test's own.
+  if ((${#slurm_pids[@]} >= 2)) && kill -0 "${slurm_pids[1]}" 2>/dev/null; then
+    scancel --quiet --user="$(id -un)" 2>/dev/null || true
+    for _ in $(seq 100); do [[ -z $(squeue -h 2>/dev/null) ]] && break; sleep 0.1; done
+  fi
   # Newest first: slurmd, slurmctld, munged.
   for ((i = ${#slurm_pids[@]} - 1; i >= 0; i--)); do
     pid=${slurm_pids[i]}
