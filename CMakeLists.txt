@@ -43,8 +43,9 @@ include(cmake/BuildInfo.cmake)
 # ---- shaders: compiled to SPIR-V at build time and embedded in the binary ----
 # The one table of shader modules. A module is lit.vert or lit.frag compiled with the defines
 # that change its interface (shaders/interface.glsl): the normal source and where the model is
-# evaluated (the presets below), whether the fragment stage receives the position (WORLD_POS)
-# and whether materials come from the Materials buffer (MATERIALS). Everything else a scene may
+# evaluated (the presets below), whether the fragment stage receives the position (WORLD_POS),
+# whether materials come from the Materials buffer (MATERIALS) and whether a vertex-colour
+# stream tints them (VERTEX_COLOR). Everything else a scene may
 # or may not use (each lighting term, each light kind) is a specialization constant of these
 # modules. The renderer, check-shaders and the tests find modules in this table by their
 # defines (src/render/shader_modules.cpp), never by a list of their own.
@@ -63,30 +64,43 @@ foreach(stage vert frag)
     list(GET parts 1 pdefines)
     foreach(pos 0 1)
       foreach(mat 0 1)
-        set(name "${pname}_${stage}")
-        set(defs "${pdefines}")
-        if(pos)
-          string(APPEND name "_pos")
-          string(APPEND defs ",WORLD_POS=1")
-        endif()
-        if(mat)
-          string(APPEND name "_mat")
-          string(APPEND defs ",MATERIALS=1")
-        endif()
-        list(APPEND shader_modules ${name} ${stage} shaders/lit.${stage} ${defs})
+        foreach(col 0 1)
+          set(name "${pname}_${stage}")
+          set(defs "${pdefines}")
+          if(pos)
+            string(APPEND name "_pos")
+            string(APPEND defs ",WORLD_POS=1")
+          endif()
+          if(mat)
+            string(APPEND name "_mat")
+            string(APPEND defs ",MATERIALS=1")
+          endif()
+          if(col)
+            string(APPEND name "_col")
+            string(APPEND defs ",VERTEX_COLOR=1")
+          endif()
+          list(APPEND shader_modules ${name} ${stage} shaders/lit.${stage} ${defs})
+        endforeach()
       endforeach()
     endforeach()
   endforeach()
 endforeach()
-# Per-vertex (Gouraud): the vertex stage shades, so there is no position to pass on.
+# Per-vertex (Gouraud): the vertex stage shades, so there is no position to pass on, and it
+# applies the vertex colour itself.
 foreach(mat 0 1)
-  set(suffix "")
-  set(defs "LIGHTING=2,SHADING=1")
-  if(mat)
-    set(suffix "_mat")
-    string(APPEND defs ",MATERIALS=1")
-  endif()
-  list(APPEND shader_modules gouraud_vert${suffix} vert shaders/lit.vert ${defs})
+  foreach(col 0 1)
+    set(suffix "")
+    set(defs "LIGHTING=2,SHADING=1")
+    if(mat)
+      string(APPEND suffix "_mat")
+      string(APPEND defs ",MATERIALS=1")
+    endif()
+    if(col)
+      string(APPEND suffix "_col")
+      string(APPEND defs ",VERTEX_COLOR=1")
+    endif()
+    list(APPEND shader_modules gouraud_vert${suffix} vert shaders/lit.vert ${defs})
+  endforeach()
 endforeach()
 list(APPEND shader_modules gouraud_frag frag shaders/lit.frag LIGHTING=2,SHADING=1)
 lambert_add_shader_library(lambert_shaders
@@ -119,6 +133,7 @@ add_library(lambert_core STATIC
   src/scene/mesh_shape.cpp
   src/scene/gltf_import.cpp
   src/scene/gltf_classic.cpp
+  src/scene/gltf_fs.cpp
   src/scene/gltf_prescan.cpp
   src/scene/obj_import.cpp
   src/scene/model_import.cpp

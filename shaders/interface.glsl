@@ -23,6 +23,7 @@
 // Vertex input locations and bindings (one stream per attribute).
 #define LAMBERT_ATTR_POSITION 0
 #define LAMBERT_ATTR_NORMAL 1
+#define LAMBERT_ATTR_COLOR 2     // VERTEX_COLOR == 1: linear RGB per vertex
 
 // ---- module defines: what changes a shader's interface is compiled in (CMakeLists.txt) ----
 // LIGHTING: where the normal comes from.
@@ -37,6 +38,9 @@
 // WORLD_POS 1: the fragment stage receives the camera-relative position (point and spot lights,
 // or specular with a local viewer, shaded per fragment). MATERIALS 1: the draw's material is a
 // record of the Materials buffer; 0: the pushed colour is ambient and diffuse, nothing else.
+// VERTEX_COLOR 1: a colour stream multiplies the material's ambient and diffuse colours (per
+// fragment: passed on as a varying at LAMBERT_VARYING_COLOR; per vertex: applied where it shades).
+#define LAMBERT_VARYING_COLOR 2
 
 // ---- specialization constants: the terms and light kinds a scene uses ----
 // Set when the pipeline is built (render/shader_features.cpp); a term switched off is folded

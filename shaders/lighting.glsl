@@ -13,6 +13,9 @@
 #ifndef MATERIALS
 #define MATERIALS 0
 #endif
+#ifndef VERTEX_COLOR
+#define VERTEX_COLOR 0
+#endif
 
 layout(set = 0, binding = LAMBERT_FRAME_BINDING, std140) uniform Frame {
     mat4 view_proj;    // projection * view rotation (camera-relative)
@@ -84,6 +87,13 @@ struct SurfaceMaterial {
 // The lecture's single colour: ambient = diffuse = c.
 SurfaceMaterial colour_material(vec3 c) {
     return SurfaceMaterial(c, c, vec3(0.0), 0.0, vec3(0.0));
+}
+
+// The surface's own colour `c` (a vertex colour) times the material's ambient and diffuse colours.
+SurfaceMaterial tinted(SurfaceMaterial m, vec3 c) {
+    m.ambient *= c;
+    m.diffuse *= c;
+    return m;
 }
 
 #if MATERIALS == 1

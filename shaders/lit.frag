@@ -2,7 +2,8 @@
 #extension GL_GOOGLE_include_directive : require
 // Fragment stage: the classic model per fragment (lighting.glsl), or, with SHADING ==
 // LAMBERT_SHADING_VERTEX (Gouraud), only the colours the vertex stage made. LIGHTING ==
-// LAMBERT_LIGHTING_AMBIENT has no normal input; WORLD_POS and MATERIALS as in lit.vert.
+// LAMBERT_LIGHTING_AMBIENT has no normal input; WORLD_POS, MATERIALS and VERTEX_COLOR as in
+// lit.vert.
 #include "interface.glsl"
 #include "lighting.glsl"
 
@@ -23,6 +24,9 @@ layout(location = 0) in vec3 in_normal;
 #if WORLD_POS == 1
 layout(location = 1) in vec3 in_position;
 #endif
+#if VERTEX_COLOR == 1
+layout(location = LAMBERT_VARYING_COLOR) in vec3 in_color;
+#endif
 #endif
 layout(location = 0) out vec4 out_color;
 
@@ -34,6 +38,9 @@ void main() {
     SurfaceMaterial m = buffer_material(draw.material);
 #else
     SurfaceMaterial m = colour_material(draw.color.rgb);
+#endif
+#if VERTEX_COLOR == 1
+    m = tinted(m, in_color);
 #endif
 #if LIGHTING != LAMBERT_LIGHTING_AMBIENT
     // Renormalize after interpolation; a back face (seen only on double-sided surfaces, the

@@ -2,8 +2,9 @@
 #extension GL_GOOGLE_include_directive : require
 // Vertex stage of every lambert pipeline. The module defines (interface.glsl) pick its interface:
 // LIGHTING the normal source (none at all for LAMBERT_LIGHTING_AMBIENT), SHADING == VERTEX
-// evaluates the model here (Gouraud), WORLD_POS passes the camera-relative position on, and
-// MATERIALS says where the Gouraud stage finds the material.
+// evaluates the model here (Gouraud), WORLD_POS passes the camera-relative position on,
+// MATERIALS says where the Gouraud stage finds the material, and VERTEX_COLOR reads the colour
+// stream (applied here when Gouraud, passed on otherwise).
 #include "interface.glsl"
 #include "lighting.glsl"
 
@@ -26,6 +27,9 @@ layout(push_constant, std430) uniform Draw {
 #if LIGHTING != LAMBERT_LIGHTING_AMBIENT
 layout(location = LAMBERT_ATTR_NORMAL) in vec3 in_normal;
 #endif
+#if VERTEX_COLOR == 1
+layout(location = LAMBERT_ATTR_COLOR) in vec3 in_color;
+#endif
 #if SHADING == LAMBERT_SHADING_VERTEX
 // Gouraud: the model for both sides, each clamped to [0, 1] as GL clamps vertex colours (an
 // 8-bit target; a float target keeps the values unclamped); the fragment stage picks by
@@ -40,6 +44,9 @@ layout(location = 0) out vec3 out_normal;  // world space, not normalized
 #endif
 #if WORLD_POS == 1
 layout(location = 1) out vec3 out_position;  // camera-relative world position
+#endif
+#if VERTEX_COLOR == 1
+layout(location = LAMBERT_VARYING_COLOR) out vec3 out_color;
 #endif
 #endif
 
@@ -61,6 +68,9 @@ void main() {
 #else
     SurfaceMaterial m = colour_material(draw.color.rgb);
 #endif
+#if VERTEX_COLOR == 1
+    m = tinted(m, in_color);
+#endif
     vec3 un = safe_normalize(n);
     out_front_color = vertex_color(lambert_shade(m, p.xyz, un));
     out_back_color = vertex_color(lambert_shade(m, p.xyz, -un));
@@ -70,6 +80,9 @@ void main() {
 #endif
 #if WORLD_POS == 1
     out_position = p.xyz;
+#endif
+#if VERTEX_COLOR == 1
+    out_color = in_color;
 #endif
 #endif
 }

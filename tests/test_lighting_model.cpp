@@ -296,7 +296,7 @@ TEST_F(LightingModel, TheChosenPipelineDrawsWhatTheWidestDraws) {
                 },
                 [&](const Renderer& r) { widest = r.features().features; });
             EXPECT_FALSE(chosen == widest);
-            EXPECT_TRUE(widest.material_buffer && widest.emission && widest.light_ambient && widest.attenuation);
+            EXPECT_TRUE(widest.material_buffer && widest.emission && widest.light_ambient && widest.attenuation && widest.vertex_color);
             int lit = 0;
             for (std::size_t i = 0; i < a.pixels.size(); i += 4) lit += a.pixels[i] > 0;
             EXPECT_GT(lit, 1000);

@@ -6,6 +6,7 @@
 // InverseSqrt (32) per normalized vector. The interface is checked on the module itself: no
 // normal input where no term reads one. Each check has its control: the same search on a scene
 // that uses the term finds it.
+#include <algorithm>
 #include <map>
 #include <span>
 #include <string>
@@ -177,6 +178,28 @@ TEST(TermElimination, TheMaterialsBufferOnlyWhenOneColourIsNotEnough) {
     const ShaderFeatures two = build(sphere_scene(m, directional())).features;
     EXPECT_TRUE(two.material_buffer);
     EXPECT_EQ(two.mat_stride, 2u);  // ambient and diffuse, nothing else
+}
+
+TEST(TermElimination, VertexColoursOnlyWhenAMeshHasThem) {
+    // Without COLOR_0 no colour stream and no varying: the modules have no input at their
+    // locations (and so no instruction that tints).
+    const Scene plain = sphere_scene(Material::colored({0.6, 0.5, 0.4}), directional());
+    const ShaderFeatures f = build(plain).features;
+    EXPECT_FALSE(f.vertex_color);
+    EXPECT_EQ(input_locations(embedded_spirv(shader_modules(f).vertex)),
+              (std::vector<uint32_t>{LAMBERT_ATTR_POSITION, LAMBERT_ATTR_NORMAL}));
+    EXPECT_EQ(input_locations(embedded_spirv(shader_modules(f).fragment)), std::vector<uint32_t>{0});
+    // Control: the same sphere with a colour per vertex reads the stream and passes it on.
+    Scene coloured = plain;
+    coloured.meshes[0].colors.assign(coloured.meshes[0].positions.size(), glm::vec3(0.5f, 0.25f, 1.0f));
+    const ShaderFeatures c = build(coloured).features;
+    EXPECT_TRUE(c.vertex_color);
+    std::vector<uint32_t> vert = input_locations(embedded_spirv(shader_modules(c).vertex));
+    std::sort(vert.begin(), vert.end());
+    EXPECT_EQ(vert, (std::vector<uint32_t>{LAMBERT_ATTR_POSITION, LAMBERT_ATTR_NORMAL, LAMBERT_ATTR_COLOR}));
+    std::vector<uint32_t> frag = input_locations(embedded_spirv(shader_modules(c).fragment));
+    std::sort(frag.begin(), frag.end());
+    EXPECT_EQ(frag, (std::vector<uint32_t>{0, LAMBERT_VARYING_COLOR}));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "render/gpu_mesh.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -16,6 +17,8 @@ void check_mesh(const Mesh& mesh, bool with_normals) {
         throw std::invalid_argument("mesh '" + mesh.name + "' has no triangles");
     if (with_normals && mesh.normals.size() != mesh.positions.size())
         throw std::invalid_argument("mesh '" + mesh.name + "' has no normals for every vertex");
+    if (!mesh.colors.empty() && mesh.colors.size() != mesh.positions.size())
+        throw std::invalid_argument("mesh '" + mesh.name + "' has vertex colours, but not one per vertex");
     if (mesh.indices.size() % 3 != 0)
         throw std::invalid_argument("mesh '" + mesh.name + "' has an index count that is not a multiple of 3");
     for (const uint32_t i : mesh.indices)
@@ -25,7 +28,7 @@ void check_mesh(const Mesh& mesh, bool with_normals) {
 
 }  // namespace
 
-GpuMeshes::GpuMeshes(const vk::Context& ctx, std::span<const Mesh> meshes, bool with_normals) {
+GpuMeshes::GpuMeshes(const vk::Context& ctx, std::span<const Mesh> meshes, bool with_normals, bool with_colors) {
     uint64_t vertices = 0, indices = 0;
     for (const Mesh& m : meshes) {
         check_mesh(m, with_normals);
@@ -39,10 +42,12 @@ GpuMeshes::GpuMeshes(const vk::Context& ctx, std::span<const Mesh> meshes, bool 
     const VkBufferUsageFlags vb = VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
     positions_ = vk::Buffer(ctx, sizeof(glm::vec3) * vertices, vb, vk::HostAccess::Write);
     if (with_normals) normals_ = vk::Buffer(ctx, sizeof(glm::vec3) * vertices, vb, vk::HostAccess::Write);
+    if (with_colors) colors_ = vk::Buffer(ctx, sizeof(glm::vec3) * vertices, vb, vk::HostAccess::Write);
     indices_ = vk::Buffer(ctx, sizeof(uint32_t) * indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, vk::HostAccess::Write);
 
     auto* pos = static_cast<glm::vec3*>(positions_.mapped());
     auto* nrm = with_normals ? static_cast<glm::vec3*>(normals_.mapped()) : nullptr;
+    auto* col = with_colors ? static_cast<glm::vec3*>(colors_.mapped()) : nullptr;
     auto* idx = static_cast<uint32_t*>(indices_.mapped());
     uint32_t vertex_at = 0, index_at = 0;
     ranges_.reserve(meshes.size());
@@ -52,6 +57,8 @@ GpuMeshes::GpuMeshes(const vk::Context& ctx, std::span<const Mesh> meshes, bool 
         const VertexOrder order = optimize_vertex_order(m.indices, m.positions.size());
         apply_vertex_order<glm::vec3>(order, m.positions, pos + vertex_at);
         if (nrm) apply_vertex_order<glm::vec3>(order, m.normals, nrm + vertex_at);
+        if (col && !m.colors.empty()) apply_vertex_order<glm::vec3>(order, m.colors, col + vertex_at);
+        if (col && m.colors.empty()) std::fill_n(col + vertex_at, order.vertex_count, glm::vec3(1.0f));
         std::memcpy(idx + index_at, order.indices.data(), sizeof(uint32_t) * order.indices.size());
         ranges_.push_back({index_at, static_cast<uint32_t>(order.indices.size()), static_cast<int32_t>(vertex_at)});
         vertex_at += static_cast<uint32_t>(order.vertex_count);
@@ -59,6 +66,7 @@ GpuMeshes::GpuMeshes(const vk::Context& ctx, std::span<const Mesh> meshes, bool 
     }
     positions_.flush();
     if (nrm) normals_.flush();
+    if (col) colors_.flush();
     indices_.flush();
 }
 

@@ -148,7 +148,7 @@ void Renderer::set_scene(const Scene& scene, std::optional<Variant> force) {
     }
     const VariantInfo& vi = info(choice.features.variant);
 
-    auto meshes = std::make_unique<GpuMeshes>(ctx_, scene.meshes, vi.normals);
+    auto meshes = std::make_unique<GpuMeshes>(ctx_, scene.meshes, vi.normals, choice.features.vertex_color);
     std::vector<MeshBox> boxes;
     for (const Mesh& m : scene.meshes) boxes.push_back(mesh_box(m.positions));
     std::vector<bool> two_sided(scene.meshes.size(), false), closed(scene.meshes.size(), false);
@@ -200,6 +200,7 @@ void Renderer::create_pipeline() {
     desc.fragment_spirv = spirv(modules.fragment);
     desc.streams.push_back({LAMBERT_ATTR_POSITION, VK_FORMAT_R32G32B32_SFLOAT, sizeof(glm::vec3)});
     if (v.normals) desc.streams.push_back({LAMBERT_ATTR_NORMAL, VK_FORMAT_R32G32B32_SFLOAT, sizeof(glm::vec3)});
+    if (f.vertex_color) desc.streams.push_back({LAMBERT_ATTR_COLOR, VK_FORMAT_R32G32B32_SFLOAT, sizeof(glm::vec3)});
     desc.layout = layout.get();
     desc.color_format = format_.color;
     desc.depth_format = format_.depth;
@@ -273,11 +274,12 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &sets_[slot], 0, nullptr);
 
-    if (!draws_.draws.empty()) {  // every mesh lives in the same three buffers: bound once
-        const bool normals = info(choice_.features.variant).normals;
-        const VkBuffer buffers[2] = {meshes_->positions(), meshes_->normals()};
-        const VkDeviceSize offsets[2] = {0, 0};
-        vkCmdBindVertexBuffers(cmd, 0, normals ? 2 : 1, buffers, offsets);
+    if (!draws_.draws.empty()) {  // every mesh lives in the same buffers: bound once, binding == location
+        const VkDeviceSize offset = 0;
+        const VkBuffer positions = meshes_->positions(), normals = meshes_->normals(), colors = meshes_->colors();
+        vkCmdBindVertexBuffers(cmd, LAMBERT_ATTR_POSITION, 1, &positions, &offset);
+        if (info(choice_.features.variant).normals) vkCmdBindVertexBuffers(cmd, LAMBERT_ATTR_NORMAL, 1, &normals, &offset);
+        if (choice_.features.vertex_color) vkCmdBindVertexBuffers(cmd, LAMBERT_ATTR_COLOR, 1, &colors, &offset);
         vkCmdBindIndexBuffer(cmd, meshes_->indices(), 0, VK_INDEX_TYPE_UINT32);
     }
     culled_ = 0;

@@ -180,6 +180,11 @@ FeatureChoice choose_features(const DrawList& list, const MaterialSummary& mater
     set_material_layout(f);
     e.push_back(on_off(f.material_buffer, "materials buffer",
                        f.material_buffer ? "a live term needs more than one colour per draw" : "one pushed colour per draw is enough"));
+    f.vertex_color = list.features.vertex_colors && (ambient || f.diffuse);
+    e.push_back(on_off(f.vertex_color, "vertex colours",
+                       f.vertex_color                ? "a mesh has them (COLOR_0): they tint ambient and diffuse"
+                       : list.features.vertex_colors ? "no ambient or diffuse term reads them"
+                                                     : "no mesh has them"));
     return out;
 }
 
@@ -194,6 +199,7 @@ void keep_material_layout(ShaderFeatures& f, const ShaderFeatures& up) {
     f.local_viewer = f.local_viewer && f.specular;
     f.world_position = !info(f.variant).per_vertex && (f.point + f.spot > 0 || f.local_viewer);
     f.material_buffer = up.material_buffer;
+    f.vertex_color = up.vertex_color;  // the uploaded streams
     f.shared_ambient = up.shared_ambient;
     f.mat_stride = up.mat_stride;
     f.mat_ambient = up.mat_ambient;
@@ -208,6 +214,7 @@ void widen_to_all_terms(ShaderFeatures& f) {
     f.diffuse = f.specular = f.local_viewer = vi.normals;  // without normals there is no n
     f.world_position = !vi.per_vertex;
     f.material_buffer = true;
+    f.vertex_color = true;  // meshes without colours get white ones
     f.shared_ambient = false;
     set_material_layout(f);
 }
@@ -256,11 +263,12 @@ ModulePair shader_modules(const ShaderFeatures& f) {
     const VariantInfo& vi = info(f.variant);
     std::map<std::string, int> common{{"MATERIALS", f.material_buffer ? 1 : 0},
                                       {"WORLD_POS", f.world_position ? 1 : 0},
+                                      {"VERTEX_COLOR", f.vertex_color ? 1 : 0},
                                       {"SHADING", vi.per_vertex ? LAMBERT_SHADING_VERTEX : LAMBERT_SHADING_FRAGMENT}};
     std::map<std::string, int> vert = common, frag = common;
     vert["LIGHTING"] = vi.vertex_lighting;
     frag["LIGHTING"] = vi.fragment_lighting;
-    if (vi.per_vertex) frag["MATERIALS"] = 0;  // the Gouraud fragment stage reads no material
+    if (vi.per_vertex) frag["MATERIALS"] = frag["VERTEX_COLOR"] = 0;  // the Gouraud fragment stage reads neither
     return {find_module("vert", vert), find_module("frag", frag)};
 }
 
@@ -268,17 +276,20 @@ std::vector<PipelineShape> all_pipeline_shapes() {
     std::vector<PipelineShape> out;
     for (Variant v : kAllVariants)
         for (bool pos : {false, true})
-            for (bool mat : {false, true}) {
-                if (pos && info(v).per_vertex) continue;  // shaded per vertex: nothing to pass on
-                ShaderFeatures f;
-                f.variant = v;
-                f.world_position = pos;
-                f.material_buffer = mat;
-                std::string label = info(v).name;
-                if (pos) label += "+position";
-                if (mat) label += "+materials";
-                out.push_back({f, shader_modules(f), push_constant_bytes(f), label});
-            }
+            for (bool mat : {false, true})
+                for (bool col : {false, true}) {
+                    if (pos && info(v).per_vertex) continue;  // shaded per vertex: nothing to pass on
+                    ShaderFeatures f;
+                    f.variant = v;
+                    f.world_position = pos;
+                    f.material_buffer = mat;
+                    f.vertex_color = col;
+                    std::string label = info(v).name;
+                    if (pos) label += "+position";
+                    if (mat) label += "+materials";
+                    if (col) label += "+colours";
+                    out.push_back({f, shader_modules(f), push_constant_bytes(f), label});
+                }
     return out;
 }
 

@@ -24,6 +24,7 @@ struct ShaderFeatures {
     Variant variant = Variant::Full;
     bool world_position = false;   // WORLD_POS: the fragment stage gets the position
     bool material_buffer = false;  // MATERIALS: materials come from the Materials buffer
+    bool vertex_color = false;     // VERTEX_COLOR: a colour stream tints ambient and diffuse
     uint32_t directional = 0, point = 0, spot = 0;
     bool ambient = false, light_ambient = false, diffuse = false, specular = false, emission = false;
     bool attenuation = false, range = false, smooth_cone = false, phong = false, local_viewer = false;
@@ -80,10 +81,10 @@ struct ModulePair {
 };
 ModulePair shader_modules(const ShaderFeatures& f);
 
-// Every pipeline shape lambert can build: each variant with and without the position varying
-// and the materials buffer. check-shaders and the tests go through this list.
+// Every pipeline shape lambert can build: each variant with and without the position varying,
+// the materials buffer and the vertex colours. check-shaders and the tests go through this list.
 struct PipelineShape {
-    ShaderFeatures features;  // variant, world_position, material_buffer set; terms as chosen for a lit scene
+    ShaderFeatures features;  // variant, world_position, material_buffer, vertex_color set; terms as for a lit scene
     ModulePair modules;
     uint32_t push_constant_bytes;
     std::string label;        // e.g. "full+position+materials"

@@ -13,6 +13,7 @@ DrawList prepare_draws(const Scene& scene) {
     for (const Draw& d : scene.draws) {
         mat_diffuse = mat_diffuse || any(d.material.diffuse);
         mat_specular = mat_specular || any(d.material.specular);
+        if (d.mesh < scene.meshes.size() && !scene.meshes[d.mesh].colors.empty()) list.features.vertex_colors = true;
     }
     list.features.diffuse = light_diffuse && mat_diffuse;
     list.features.specular = light_specular && mat_specular;

@@ -20,6 +20,7 @@ struct Features {
     bool specular = false;        // a light with non-zero specular and a draw with non-zero specular material
     bool general_transform = false;  // some draw is General or Singular: needs the normal matrix
     bool mirrored = false;        // some draw has det < 0 (front face flipped for it)
+    bool vertex_colors = false;   // some draw's mesh has vertex colours (Mesh::colors)
 };
 
 struct DrawList {

@@ -20,12 +20,14 @@
 #include <string_view>
 #include <vector>
 
+#include <glm/common.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "scene/tinygltf.hpp"
 
 #include "scene/gltf_classic.hpp"
+#include "scene/gltf_fs.hpp"
 #include "scene/gltf_prescan.hpp"
 #include "scene/input_error.hpp"
 #include "scene/limits.hpp"
@@ -45,65 +47,6 @@ constexpr std::size_t kMaxUnbackedElementsPerFile = std::size_t{1} << 20;
 // file can make many primitives read the same large or unbacked accessor, so the per-accessor
 // caps alone do not bound memory and time. 2^25 is e.g. 5 million triangles with normals.
 constexpr std::size_t kMaxComponentsPerFile = std::size_t{1} << 25;
-
-// ---- tinygltf callbacks ----
-
-bool ignore_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
-    return true;  // textures play no part in the lighting model
-}
-// tinygltf looks an external buffer or image up as JoinPath(basedir, uri), then as
-// JoinPath(".", uri). lambert passes a base folder name no real path has, so that the callbacks
-// see the uri itself and open it beneath the model's folder through InputFiles; the second,
-// working-directory lookup is refused. Images are never opened: textures play no part in the
-// lighting model, and a 200 MB texture must not be read for nothing.
-const std::string kBaseMark = "\x01model-folder";
-
-struct FsContext {
-    InputFiles& files;
-    const InputFile& gltf;
-    std::set<std::string> image_only;  // uris, decoded as tinygltf does, of images but no buffer
-    std::string refusal;               // the first InputError of a read, reported as it is
-    uint64_t delivered = 0;            // bytes handed to tinygltf, every copy counted
-};
-
-// The uri tinygltf asked for, or nullopt for a lookup outside the model's folder.
-std::optional<std::string> reference_of(const std::string& path) {
-    if (path.size() <= kBaseMark.size() + 1 || path.compare(0, kBaseMark.size(), kBaseMark) != 0 ||
-        path[kBaseMark.size()] != '/')
-        return std::nullopt;
-    return path.substr(kBaseMark.size() + 1);
-}
-
-bool fs_exists(const std::string& path, void* user) {
-    const auto* ctx = static_cast<const FsContext*>(user);
-    const std::optional<std::string> ref = reference_of(path);
-    return ref && !ctx->image_only.count(*ref);  // existence is settled when it is opened
-}
-std::string fs_expand(const std::string& path, void*) { return path; }  // no shell-style expansion
-bool fs_read(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
-    auto* ctx = static_cast<FsContext*>(user);
-    const std::optional<std::string> ref = reference_of(path);
-    try {
-        if (!ref) throw InputError(ctx->gltf.name + ": a buffer is looked up outside the model's folder");
-        const InputFile& f = ctx->files.open_reference(ctx->gltf, *ref, "buffer uri", kMaxGltfBytes);
-        // A file read once can still be handed to tinygltf for many buffers, each a copy: the
-        // copies count against the input's budget too.
-        ctx->delivered += f.bytes->size();
-        if (ctx->delivered > ctx->files.limits().max_bytes)
-            throw InputError(ctx->gltf.name + ": buffer uri '" + quote_input(*ref) + "': the file's buffers hold more than " +
-                             std::to_string(ctx->files.limits().max_bytes) + " bytes in all (--max-input-bytes)");
-        out->assign(f.bytes->begin(), f.bytes->end());
-        return true;
-    } catch (const InputError& e) {
-        if (ctx->refusal.empty()) ctx->refusal = e.what();
-        if (err) *err += std::string(e.what()) + "\n";
-        return false;
-    }
-}
-bool fs_write(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
-    if (err) *err += "writing is disabled\n";
-    return false;
-}
 
 // ---- the reader ----
 
@@ -125,6 +68,7 @@ private:
     // Index into out_.meshes of the converted primitive (built once per distinct geometry and
     // shared by every draw of it); nullopt when the primitive has no non-degenerate triangle.
     std::optional<uint32_t> primitive_mesh(int mesh, std::size_t prim);
+    std::vector<glm::vec3> vertex_colors(int accessor, std::size_t vertices, const std::string& ctx);
     Draw primitive_draw(const tinygltf::Primitive& prim) const;
     void check_graph(std::vector<int>& roots);
     void apply_transform(const tinygltf::Node& node, int index);
@@ -138,9 +82,9 @@ private:
     Scene& out_;
     std::optional<Material> material_;  // replaces every primitive's material when set
     std::size_t max_draws_;
-    // (POSITION, NORMAL, indices accessors, mode) -> out_.meshes index, or -1 (no triangles).
-    // Primitives that differ only in material, in one glTF mesh or several, share one Mesh.
-    std::map<std::array<int, 4>, int64_t> geometry_;
+    // (POSITION, NORMAL, COLOR_0, indices accessors, mode) -> out_.meshes index, or -1 (no
+    // triangles). Primitives that differ only in material, in one glTF mesh or several, share one Mesh.
+    std::map<std::array<int, 5>, int64_t> geometry_;
     std::size_t components_read_ = 0;  // against kMaxComponentsPerFile
     std::size_t unbacked_read_ = 0;    // against kMaxUnbackedElementsPerFile
     std::map<int, std::vector<double>> decoded_;  // accessor index -> values
@@ -213,8 +157,17 @@ std::size_t component_size(int ct) {
     }
 }
 
-// Accessor `index` read for `role` (e.g. "POSITION"), which needs element type `type` (VEC3 or
-// SCALAR): count * components values with the sparse substitution applied, all finite.
+const char* type_name(int type) {
+    switch (type) {
+        case TINYGLTF_TYPE_SCALAR: return "SCALAR";
+        case TINYGLTF_TYPE_VEC2: return "VEC2";
+        case TINYGLTF_TYPE_VEC3: return "VEC3";
+        default: return "VEC4";
+    }
+}
+
+// Accessor `index` read for `role` (e.g. "POSITION"), which needs element type `type` (SCALAR,
+// VEC2, VEC3 or VEC4): count * components values with the sparse substitution applied, all finite.
 const std::vector<double>& GltfReader::read_accessor(int index, const std::string& role, int type) {
     const std::string ctx = "accessor " + std::to_string(index) + " (" + role + ")";
     if (index < 0 || static_cast<std::size_t>(index) >= m_.accessors.size()) fail(ctx + " does not exist");
@@ -222,7 +175,7 @@ const std::vector<double>& GltfReader::read_accessor(int index, const std::strin
     const std::size_t csize = component_size(a.componentType);
     if (csize == 0) fail(ctx + ": componentType " + std::to_string(a.componentType) + " is not valid");
     if (a.type != type)
-        fail(ctx + ": type must be " + (type == TINYGLTF_TYPE_SCALAR ? "SCALAR" : "VEC3") + ", got code " + std::to_string(a.type));
+        fail(ctx + ": type must be " + type_name(type) + ", got code " + std::to_string(a.type));
     if (a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT || a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
         fail(ctx + ": normalized is not allowed for this componentType");
     const std::size_t ncomp = static_cast<std::size_t>(tinygltf::GetNumComponentsInType(static_cast<uint32_t>(type)));
@@ -293,6 +246,31 @@ const char* mode_name(int mode) {
     }
 }
 
+// COLOR_0: FLOAT, or normalized UNSIGNED_BYTE / UNSIGNED_SHORT (k / 255, k / 65535), VEC3 or
+// VEC4 (alpha dropped: lambert draws opaque surfaces), one per vertex; clamped to [0, 1].
+std::vector<glm::vec3> GltfReader::vertex_colors(int accessor, std::size_t vertices, const std::string& ctx) {
+    const std::string role = "COLOR_0 of " + ctx;
+    if (accessor < 0 || static_cast<std::size_t>(accessor) >= m_.accessors.size())
+        fail("accessor " + std::to_string(accessor) + " (" + role + ") does not exist");
+    const tinygltf::Accessor& a = m_.accessors[static_cast<std::size_t>(accessor)];
+    const bool unorm = a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                                        a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+    if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !unorm)
+        fail("accessor " + std::to_string(accessor) + " (" + role + "): componentType must be FLOAT or normalized "
+             "UNSIGNED_BYTE or UNSIGNED_SHORT");
+    if (a.type != TINYGLTF_TYPE_VEC3 && a.type != TINYGLTF_TYPE_VEC4)
+        fail("accessor " + std::to_string(accessor) + " (" + role + "): type must be VEC3 or VEC4");
+    const std::vector<double>& c = read_accessor(accessor, role, a.type);
+    const std::size_t n = a.type == TINYGLTF_TYPE_VEC3 ? 3 : 4;
+    if (c.size() != vertices * n)
+        fail(ctx + ": COLOR_0 has " + std::to_string(c.size() / n) + " elements, POSITION " + std::to_string(vertices));
+    std::vector<glm::vec3> out;
+    out.reserve(vertices);
+    for (std::size_t i = 0; i < c.size(); i += n)
+        out.emplace_back(glm::clamp(glm::dvec3(c[i], c[i + 1], c[i + 2]), 0.0, 1.0));
+    return out;
+}
+
 std::optional<uint32_t> GltfReader::primitive_mesh(int mesh_index, std::size_t p) {
     const tinygltf::Mesh& gm = m_.meshes[static_cast<std::size_t>(mesh_index)];
     const tinygltf::Primitive& prim = gm.primitives[p];
@@ -302,7 +280,9 @@ std::optional<uint32_t> GltfReader::primitive_mesh(int mesh_index, std::size_t p
     const auto pos = prim.attributes.find("POSITION");
     if (pos == prim.attributes.end()) fail(ctx + ": has no POSITION attribute");
     const auto nrm = prim.attributes.find("NORMAL");
-    const std::array<int, 4> key = {pos->second, nrm == prim.attributes.end() ? -1 : nrm->second, prim.indices, prim.mode};
+    const auto col = prim.attributes.find("COLOR_0");
+    const std::array<int, 5> key = {pos->second, nrm == prim.attributes.end() ? -1 : nrm->second,
+                                    col == prim.attributes.end() ? -1 : col->second, prim.indices, prim.mode};
     if (const auto hit = geometry_.find(key); hit != geometry_.end())
         return hit->second < 0 ? std::nullopt : std::optional<uint32_t>(static_cast<uint32_t>(hit->second));
 
@@ -334,6 +314,7 @@ std::optional<uint32_t> GltfReader::primitive_mesh(int mesh_index, std::size_t p
             fail(ctx + ": NORMAL has " + std::to_string(n.size() / 3) + " elements, POSITION " + std::to_string(xyz.size() / 3));
         for (std::size_t i = 0; i + 2 < n.size(); i += 3) mesh.normals.emplace_back(n[i], n[i + 1], n[i + 2]);
     }
+    if (col != prim.attributes.end()) mesh.colors = vertex_colors(col->second, mesh.positions.size(), ctx);
     validate_mesh(mesh, file_ + ": " + ctx);  // index range, normals non-zero (before any indexing)
     drop_degenerate(mesh.indices, mesh.positions);
     if (mesh.normals.empty()) make_flat(mesh);  // the spec's rule for missing normals
@@ -566,16 +547,16 @@ void import_gltf(InputFiles& files, const InputFile& file, ModelStack& stack, Sc
     }
     check_json_depth(json, json_size, name);
 
-    FsContext fs{files, file, image_only_uris(json, json_size), {}, 0};
+    GltfFsContext fs{files, file, image_only_uris(json, json_size), {}, 0};
     tinygltf::TinyGLTF loader;
-    loader.SetImageLoader(&ignore_image, nullptr);
-    loader.SetFsCallbacks(tinygltf::FsCallbacks{&fs_exists, &fs_expand, &fs_read, &fs_write, &fs});
+    loader.SetImageLoader(&gltf_ignore_image, nullptr);
+    loader.SetFsCallbacks(gltf_fs_callbacks(fs));
     tinygltf::Model model;
     std::string err, warn;  // warnings (e.g. a texture image not read) do not stop the import
     const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
     const auto size = static_cast<unsigned int>(bytes.size());
-    const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, size, kBaseMark)
-                           : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), size, kBaseMark);
+    const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, size, kGltfBaseMark)
+                           : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), size, kGltfBaseMark);
     if (!fs.refusal.empty()) throw InputError(fs.refusal);  // confinement or budget: its own words
     if (!ok) throw InputError(name + ": " + one_line(err, "tinygltf reported an unspecified error"));
     GltfReader(name, model, stack, out, std::move(material), max_draws).run();

@@ -165,9 +165,11 @@ std::vector<glm::vec3> smooth_normals(std::span<const glm::vec3> positions, std:
 }
 
 void make_flat(Mesh& mesh) {
-    std::vector<glm::vec3> positions, normals;
+    std::vector<glm::vec3> positions, normals, colors;
     positions.reserve(mesh.indices.size());
     normals.reserve(mesh.indices.size());
+    const bool with_colors = !mesh.colors.empty();
+    if (with_colors) colors.reserve(mesh.indices.size());
     std::vector<uint32_t> indices;
     indices.reserve(mesh.indices.size());
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
@@ -176,14 +178,16 @@ void make_flat(Mesh& mesh) {
         const glm::dvec3 n = area_normal(a, b, c);
         const double len = glm::length(n);
         const glm::vec3 unit = len > 0.0 && std::isfinite(len) ? glm::vec3(n / len) : glm::vec3(0, 0, 1);
-        for (const glm::vec3& p : {a, b, c}) {
+        for (std::size_t k = 0; k < 3; ++k) {
             indices.push_back(static_cast<uint32_t>(positions.size()));
-            positions.push_back(p);
+            positions.push_back(mesh.positions[mesh.indices[t + k]]);
             normals.push_back(unit);
+            if (with_colors) colors.push_back(mesh.colors[mesh.indices[t + k]]);
         }
     }
     mesh.positions = std::move(positions);
     mesh.normals = std::move(normals);
+    mesh.colors = std::move(colors);
     mesh.indices = std::move(indices);
 }
 
@@ -201,6 +205,9 @@ void validate_mesh(Mesh& mesh, const std::string& context) {
             // The value is not quoted: it may come from a buffer, whose bytes stay private.
             throw InputError(context + ": triangle index " + std::to_string(i) + " is out of range (" +
                              std::to_string(mesh.positions.size()) + " vertices)");
+    if (!mesh.colors.empty() && mesh.colors.size() != mesh.positions.size())
+        throw InputError(context + ": " + std::to_string(mesh.colors.size()) + " vertex colours for " +
+                         std::to_string(mesh.positions.size()) + " positions");
     if (mesh.normals.empty()) return;
     if (mesh.normals.size() != mesh.positions.size())
         throw InputError(context + ": " + std::to_string(mesh.normals.size()) + " normals for " +

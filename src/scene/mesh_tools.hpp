@@ -45,12 +45,13 @@ std::vector<uint32_t> triangulate_polygon(std::span<const glm::dvec3> polygon);
 std::vector<glm::vec3> smooth_normals(std::span<const glm::vec3> positions,
                                       std::span<const uint32_t> triangles);
 // Gives every triangle its own three vertices carrying the triangle's face normal (what a
-// faceted look needs). Replaces positions, normals and indices; a degenerate triangle gets +Z.
+// faceted look needs). Replaces positions, normals, colours (when present) and indices; a
+// degenerate triangle gets +Z.
 void make_flat(Mesh& mesh);
 
 // Throws InputError("<context>: ...") unless: every position is finite, indices.size() is a
-// multiple of 3, every index < positions.size(), and normals is empty or one finite normal per
-// position. Non-unit (but non-zero) normals are normalized; zero normals are an error.
+// multiple of 3, every index < positions.size(), normals is empty or one finite normal per
+// position, and colors is empty or one per position. Non-unit (but non-zero) normals are normalized; zero normals are an error.
 void validate_mesh(Mesh& mesh, const std::string& context);
 
 }  // namespace lambert

@@ -17,11 +17,14 @@
 
 namespace lambert {
 
-// Triangle mesh in model space. normals is empty or has one unit normal per position.
+// Triangle mesh in model space. normals is empty or has one unit normal per position; colors
+// is empty or has one linear RGB colour in [0, 1] per position (glTF COLOR_0, alpha dropped),
+// which multiplies the ambient and diffuse colours of the draw's material.
 struct Mesh {
     std::string name;
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;
+    std::vector<glm::vec3> colors;
     std::vector<uint32_t> indices;  // triangle list, counter-clockwise front faces
 };
 

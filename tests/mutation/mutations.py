@@ -173,6 +173,28 @@ MUTATIONS = [
          what="unknown JSON keys accepted",
          tests=["test_bad_corpus:*unknown_key*"]),
 
+    # ---- vertex colours ----
+    dict(id="vertex-colour-shader", file=GLSL,
+         find="    m.diffuse *= c;\n",
+         replace="",
+         what="vertex colour does not tint diffuse",
+         tests=["test_vertex_colors:VertexColors.*"]),
+    dict(id="vertex-colour-choice", file="src/render/shader_features.cpp",
+         find="f.vertex_color = list.features.vertex_colors && (ambient || f.diffuse);",
+         replace="f.vertex_color = list.features.vertex_colors && f.diffuse;",
+         what="vertex colours left out of ambient-only scenes",
+         tests=["test_vertex_colors"]),
+    dict(id="vertex-colour-white", file="src/render/gpu_mesh.cpp",
+         find="std::fill_n(col + vertex_at, order.vertex_count, glm::vec3(1.0f));",
+         replace="std::fill_n(col + vertex_at, order.vertex_count, glm::vec3(0.5f));",
+         what="a mesh without colours in a coloured pipeline is not white",
+         tests=["test_lighting_model:*Widest*"]),
+    dict(id="vertex-colour-unorm16", file="src/scene/gltf_import.cpp",
+         find="uint16_t v; std::memcpy(&v, p, 2); return normalized ? v / 65535.0 : v;",
+         replace="uint16_t v; std::memcpy(&v, p, 2); return normalized ? v / 65536.0 : v;",
+         what="UNORM16 divided by 2^16",
+         tests=["test_vertex_colors:VertexColorImport.*"]),
+
     # ---- output ----
     dict(id="png-filter", file="src/image/png_encode.cpp", ci=True,
          find="    out[0] = 2;\n",
