@@ -34,6 +34,7 @@ find_package(Threads REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)        # libtinygltf (compiled, Debian)
 find_package(tinyobjloader CONFIG REQUIRED)
 find_package(meshoptimizer CONFIG REQUIRED)  # libmeshoptimizer-dev: vertex-cache order at upload
+find_package(OpenEXR CONFIG REQUIRED)        # libopenexr-dev: .exr output and `lambert diff` of .exr files
 
 include(GNUInstallDirs)  # install folders (cmake/Install.cmake), the data path of cmake/BuildInfo.cmake
 include(cmake/Warnings.cmake)
@@ -122,6 +123,7 @@ add_library(lambert_core STATIC
   src/vk/memory.cpp
   src/vk/pipeline.cpp
   src/io/atomic_file.cpp
+  src/io/standard_output.cpp
   src/io/open_beneath.cpp
   src/scene/input_error.cpp
   src/scene/input_files.cpp
@@ -159,6 +161,9 @@ add_library(lambert_core STATIC
   src/render/frustum.cpp
   src/render/vertex_order.cpp
   src/image/image.cpp
+  src/image/exr_io.cpp
+  src/image/image_write.cpp
+  src/image/output_format.cpp
   src/image/png_encode.cpp
   src/image/png_io.cpp
   src/image/png_queue.cpp
@@ -172,7 +177,7 @@ target_include_directories(lambert_core PUBLIC
 target_link_libraries(lambert_core
   PUBLIC Vulkan::Vulkan $<BUILD_INTERFACE:glm::glm> lambert_shaders Threads::Threads
   PRIVATE PNG::PNG ZLIB::ZLIB PkgConfig::ISAL $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> TinyGLTF::TinyGLTF
-          tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer)
+          tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer OpenEXR::OpenEXR)
 target_compile_definitions(lambert_core PUBLIC
   $<BUILD_INTERFACE:GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL>)
 set_source_files_properties(src/lambert/headless.cpp PROPERTIES COMPILE_DEFINITIONS LAMBERT_VERSION="${PROJECT_VERSION}")
@@ -216,6 +221,7 @@ add_library(lambert_bench STATIC
   src/bench/accuracy_plot.cpp
   # `lambert bench perf`: frames against floors and peers (glmark2, f3d), capture, load
   src/bench/perf_scenes.cpp
+  src/bench/perf_encode.cpp
   src/bench/perf_frames.cpp
   src/bench/perf_process.cpp
   src/bench/perf_peers.cpp
@@ -241,6 +247,7 @@ add_executable(lambert
   src/app/number_option.cpp
   src/app/error_exit.cpp
   src/app/farm_options.cpp
+  src/app/output_options.cpp
 )
 # --version and the development-build data lookup (cmake/BuildInfo.cmake, src/app/build_info.hpp).
 lambert_add_build_info(lambert_build_info EXECUTABLE lambert)

@@ -89,6 +89,9 @@ lambert_add_gtest(test_camera_options gpu test_camera_options.cpp)
 # The farm contract through the CLI: byte-identical frames across tasks, resume, summaries.
 lambert_add_gtest(test_farm_cli gpu test_farm_cli.cpp)
 target_link_libraries(test_farm_cli PRIVATE nlohmann_json::nlohmann_json)
+# Output formats through the CLI, read back with libpng and OpenEXR themselves.
+lambert_add_gtest(test_output_formats gpu test_output_formats.cpp)
+target_link_libraries(test_output_formats PRIVATE PNG::PNG OpenEXR::OpenEXR)
 # Positive controls: rules broken on purpose must be reported (proves the layer is really on).
 lambert_add_gtest(test_validation_control gpu test_validation_control.cpp)
 # Faults and limits through the CLI (Ctrl-C, unwritable outputs, huge inputs) and determinism.

@@ -17,9 +17,11 @@
 #include "app/interrupt.hpp"
 #include "app/limit_options.hpp"
 #include "app/msaa_option.hpp"
+#include "app/output_options.hpp"
 #include "app/size_option.hpp"
 #include "app/stage_timer.hpp"
 #include "image/png_io.hpp"
+#include "io/standard_output.hpp"
 #include "render/capture.hpp"
 #include "render/frame_images.hpp"
 #include "render/frame_loop.hpp"
@@ -61,6 +63,7 @@ struct RenderArgs {
     double timeout_seconds = 0.0;  // 0: none
     SceneLimits limits;
     FarmArgs farm;  // --frame-range, --shard, --skip-existing, --summary (app/farm_options.hpp)
+    OutputOptions out;  // app/output_options.hpp
 };
 
 StageTimer g_stages;  // --timings (app/stage_timer.hpp)
@@ -74,8 +77,8 @@ public:
 
 // The Vulkan part of `render`: device, pipelines, frames, PNGs. `messages` receives the
 // Context's validation message counter, which outlives the Context.
-int render_frames(const RenderArgs& args, const OutputName& output_name, const std::vector<uint32_t>& frames,
-                  const Scene& scene, Extent extent, std::optional<Variant> forced,
+int render_frames(const RenderArgs& args, const OutputName& output_name, const OutputPlan& plan,
+                  const std::vector<uint32_t>& frames, const Scene& scene, Extent extent, std::optional<Variant> forced,
                   std::shared_ptr<const vk::MessageCounter>& messages) {
     vk::ContextOptions options;
     options.validation = args.validation;
@@ -96,8 +99,10 @@ int render_frames(const RenderArgs& args, const OutputName& output_name, const s
     }
     throw_if_interrupted();
     const bool multi = args.frames > 1;
-    const TargetFormat format{FrameImages::kFormat.color, FrameImages::kFormat.depth, sample_bits(args.msaa)};
+    const TargetFormat format = FrameImages::format_of(
+        plan.spec.needs_float() ? ColorPrecision::Float32 : ColorPrecision::Unorm8, sample_bits(args.msaa));
     Renderer renderer(ctx, format, multi ? kCaptureSlots : 1);
+    renderer.set_transparent(plan.spec.alpha);
     renderer.set_closed_back_culling(!args.draw_back_faces);
     renderer.set_scene(scene, forced);
     g_stages.mark("upload + pipeline");
@@ -131,6 +136,7 @@ int render_frames(const RenderArgs& args, const OutputName& output_name, const s
         capture.frame_done = [&](uint32_t k, double seconds) {
             g_task.frames.push_back({k, output_name.path(k, args.frames, capture.model).string(), FrameRecord::Status::written, seconds});
         };
+        capture.output = plan.spec;
         if (::isatty(STDERR_FILENO) != 0) capture.progress = draw_progress;
         capture.cancelled = [] { return interrupted(); };  // Ctrl-C stops between frames; frames written are whole
         const CaptureStats stats = capture_frames(ctx, renderer, scene.camera, extent, output_name, capture);
@@ -141,7 +147,8 @@ int render_frames(const RenderArgs& args, const OutputName& output_name, const s
         // The PNG is written on this thread once the frame is done, giving up (no file left) once
         // Ctrl-C or SIGTERM arrived; WriteCancelled then becomes Interrupted.
         const std::filesystem::path output = output_name.path(0, 1, model_stem(args.scene));
-        PngSink sink(ctx, extent, 1, [&](uint64_t) { return output; }, [] { return interrupted(); }, format.samples);
+        PngSink sink(ctx, extent, 1, [&](uint64_t) { return output; }, [] { return interrupted(); }, format.samples,
+                     plan.spec);
         FrameLoop loop(ctx, sink);
         g_stages.mark("images");
         FirstFrameMark first_frame;
@@ -172,13 +179,23 @@ int run_render(const RenderArgs& args) {
         }
     }
     std::optional<OutputName> output_name;
+    OutputPlan plan;
     try {
         output_name.emplace(args.output);
         output_name->check_frames(args.frames);
+        plan = resolve_output(args.out, args.output, args.frames);
     } catch (const OutputNameError& e) {
         std::fprintf(stderr, "lambert: %s\n", e.what());
         return kExitUsage;
+    } catch (const OutputFormatError& e) {
+        std::fprintf(stderr, "lambert: %s\n", e.what());
+        return kExitUsage;
     }
+    if (plan.to_stdout && ::isatty(STDOUT_FILENO) != 0) {
+        std::fprintf(stderr, "lambert: -o -: standard output is a terminal; redirect it to a file or a pipe\n");
+        return kExitUsage;
+    }
+    if (plan.to_stdout) reserve_standard_output();  // from here on only the image reaches stdout
     SceneFileOptions scene_options;
     scene_options.aspect = extent->aspect();
     scene_options.import.obj_flat_normals = args.flat_normals;
@@ -195,7 +212,8 @@ int run_render(const RenderArgs& args) {
     install_interrupt_handlers();  // from here on Ctrl-C stops promptly, leaving no partial file (app/interrupt.hpp)
     if (args.timeout_seconds > 0.0) set_deadline(args.timeout_seconds);
     if (args.timings) g_stages.enable();
-    const Scene scene = load_scene(args.scene, scene_options);
+    Scene scene = load_scene(args.scene, scene_options);
+    plan.apply(scene);
     g_stages.mark("parse + load");
     throw_if_interrupted();
     if (frames.empty()) return kExitOk;  // every frame of this task exists, or its shard is empty: no device needed
@@ -203,7 +221,8 @@ int run_render(const RenderArgs& args) {
     // Read after render_frames returned, i.e. after every Vulkan object, the device and the
     // instance are destroyed: the layer reports objects still alive at vkDestroyDevice.
     std::shared_ptr<const vk::MessageCounter> messages;
-    if (const int code = render_frames(args, *output_name, frames, scene, *extent, forced, messages); code != kExitOk) return code;
+    if (const int code = render_frames(args, *output_name, plan, frames, scene, *extent, forced, messages); code != kExitOk)
+        return code;
     g_stages.mark("teardown");
     g_stages.print(stderr);
     if (messages->total() != 0) {
@@ -219,7 +238,8 @@ Action add_render_command(CLI::App& app) {
     auto args = std::make_shared<RenderArgs>();
     CLI::App* cmd = app.add_subcommand("render", "Render one frame headless and write it as a PNG");
     cmd->add_option("scene", args->scene, "Scene: 'default' or 'clear' (built in), a scene file (.json) or a model (.gltf, .glb, .obj)")->capture_default_str();
-    cmd->add_option("-o,--output", args->output, "Output PNG path or name template: {frame}, {frame:04}, {model} (written atomically)")->capture_default_str();
+    cmd->add_option("-o,--output", args->output,
+                    "Output .png or .exr path, or name template: {frame}, {frame:04}, {model} (written atomically); - for standard output")->capture_default_str();
     cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     cmd->add_option("--variant", args->variant, "Force a pipeline variant: ambient, rigid or full");
     cmd->add_option("--frames", args->frames,
@@ -241,6 +261,7 @@ Action add_render_command(CLI::App& app) {
         ->check(CLI::Range(0.0, 1e9));
     add_msaa_option(*cmd, args->msaa);
     args->camera.add_to(*cmd);
+    add_output_options(*cmd, args->out);
     add_limit_options(*cmd, args->limits);
     add_farm_options(*cmd, args->farm);
     return [args] { return run_task(args->farm, g_task, [args] { return run_render(*args); }); };

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "bench/frame_timer.hpp"
+#include "bench/perf_encode.hpp"
 #include "bench/perf_frames.hpp"
 #include "bench/perf_peers.hpp"
 #include "bench/perf_report.hpp"
@@ -12,7 +13,7 @@
 namespace lambert::bench {
 
 uint32_t run_perf_bench(const PerfOptions& o, PerfResult& result, std::FILE* log) {
-    const bool all = !o.terms_only && !o.msaa_only;
+    const bool all = !o.terms_only && !o.msaa_only && !o.encode_only;
     if (all) run_load_rows(o, result, log);
     std::shared_ptr<const vk::MessageCounter> messages;
     {
@@ -28,8 +29,9 @@ uint32_t run_perf_bench(const PerfOptions& o, PerfResult& result, std::FILE* log
                                    : "none: the queue has no timestamps (CPU wall time only)";
         std::fprintf(log, "device: %s%s\n", result.device.c_str(), ctx.validation_enabled() ? ", validation layer on" : "");
         if (all) run_frame_rows(ctx, o, result, log);
-        if (!o.msaa_only) run_term_rows(ctx, o, result, log);
-        if (!o.terms_only) run_msaa_rows(ctx, o, result, log);
+        if (all || o.terms_only) run_term_rows(ctx, o, result, log);
+        if (all || o.msaa_only) run_msaa_rows(ctx, o, result, log);
+        if (all || o.encode_only) run_encode_rows(ctx, o, result, log);
         if (all) run_capture_rows(ctx, o, result, log);
         messages = ctx.message_counter();
     }  // messages sent while the device is destroyed count too

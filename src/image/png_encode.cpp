@@ -4,9 +4,11 @@
 #include <array>
 #include <cerrno>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <isa-l/igzip_lib.h>
@@ -119,25 +121,30 @@ void filter_row_up(const uint8_t* __restrict cur, const uint8_t* __restrict up, 
     std::memcpy(rgb + 3 * std::size_t(width - 1), diff + 4 * std::size_t(width - 1), 3);
 }
 
-}  // namespace
-
-EncodeOutcome encode_png(std::FILE* out, const ImageView8& image, const std::function<bool()>& cancel) {
+void check_size(uint32_t width, uint32_t height) {
     constexpr uint32_t kMax = uint32_t(std::numeric_limits<int32_t>::max());
-    if (image.width == 0 || image.height == 0 || image.width > kMax || image.height > kMax)
-        throw PngEncodeError("image size " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+    if (width == 0 || height == 0 || width > kMax || height > kMax)
+        throw PngEncodeError("image size " + std::to_string(width) + "x" + std::to_string(height) +
                              " cannot be stored in a PNG");
+}
+
+// The container and the compression shared by every layout: signature, IHDR, the filtered rows
+// (`filter(y, dst)` writes row y's filter byte and filtered bytes, `row_bytes` in all), IEND.
+EncodeOutcome encode_filtered(std::FILE* out, uint32_t width, uint32_t height, uint8_t bit_depth, uint8_t colour_type,
+                              std::size_t row_bytes, const std::function<void(uint32_t, uint8_t*)>& filter,
+                              const std::function<bool()>& cancel) {
+    check_size(width, height);
     ChunkWriter writer(out);
     static constexpr uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     writer.raw(kSignature, sizeof kSignature);
     std::array<uint8_t, 13> ihdr{};
-    put_u32(ihdr.data(), image.width);
-    put_u32(ihdr.data() + 4, image.height);
-    ihdr[8] = 8;  // bit depth
-    ihdr[9] = 2;  // colour type: truecolour (RGB)
+    put_u32(ihdr.data(), width);
+    put_u32(ihdr.data() + 4, height);
+    ihdr[8] = bit_depth;
+    ihdr[9] = colour_type;  // 2: truecolour (RGB), 6: truecolour with alpha (RGBA)
     // [10] compression 0 (deflate), [11] filter method 0, [12] interlace 0 (none): all zero
     writer.chunk("IHDR", ihdr.data(), ihdr.size());
 
-    const std::size_t row_bytes = 1 + 3 * std::size_t(image.width);
     const uint32_t rows_per_block = static_cast<uint32_t>(std::max<std::size_t>(1, kBlockBytes / row_bytes));
     // Zero-padded, and the tail after a short last block zeroed: igzip's vector code may look at
     // bytes past avail_in (they never reach the stream's content, but they can steer which match
@@ -145,15 +152,12 @@ EncodeOutcome encode_png(std::FILE* out, const ImageView8& image, const std::fun
     // were seen to differ in one compressed byte (same pixels) before this.
     constexpr std::size_t kTailPad = 256;
     std::vector<uint8_t> block(row_bytes * rows_per_block + kTailPad, 0);
-    std::vector<uint8_t> diff(4 * std::size_t(image.width)), zero_row(4 * std::size_t(image.width), 0);
     Deflater deflater(writer);
     uint32_t in_block = 0;
-    for (uint32_t y = 0; y < image.height; ++y) {
+    for (uint32_t y = 0; y < height; ++y) {
         if (cancel && y % kCancelRows == 0 && cancel()) return EncodeOutcome::cancelled;
-        const uint8_t* row = image.data + y * image.row_pitch;
-        const uint8_t* up = y == 0 ? zero_row.data() : row - image.row_pitch;
-        filter_row_up(row, up, image.width, diff.data(), block.data() + in_block * row_bytes);
-        const bool last = y + 1 == image.height;
+        filter(y, block.data() + in_block * row_bytes);
+        const bool last = y + 1 == height;
         if (++in_block == rows_per_block || last) {
             std::fill(block.begin() + static_cast<std::ptrdiff_t>(in_block * row_bytes), block.end(), uint8_t{0});
             deflater.feed(block.data(), in_block * row_bytes, last);
@@ -162,6 +166,48 @@ EncodeOutcome encode_png(std::FILE* out, const ImageView8& image, const std::fun
     }
     writer.chunk("IEND", nullptr, 0);
     return EncodeOutcome::complete;
+}
+
+// Filter type 2 (Up) over rows of raw bytes that `raw(y, dst)` produces (`n` bytes a row).
+class UpFilter {
+public:
+    static constexpr uint8_t kUp = 2;  // PNG filter type
+    UpFilter(std::size_t n, std::function<void(uint32_t, uint8_t*)> raw)
+        : n_(n), raw_(std::move(raw)), cur_(n), prev_(n, 0) {}
+    void operator()(uint32_t y, uint8_t* out) {
+        raw_(y, cur_.data());
+        out[0] = kUp;
+        for (std::size_t i = 0; i < n_; ++i) out[1 + i] = static_cast<uint8_t>(cur_[i] - prev_[i]);
+        std::swap(cur_, prev_);
+    }
+
+private:
+    std::size_t n_;
+    std::function<void(uint32_t, uint8_t*)> raw_;
+    std::vector<uint8_t> cur_, prev_;
+};
+
+}  // namespace
+
+EncodeOutcome encode_png(std::FILE* out, const ImageView8& image, const std::function<bool()>& cancel) {
+    check_size(image.width, image.height);
+    std::vector<uint8_t> diff(4 * std::size_t(image.width)), zero_row(4 * std::size_t(image.width), 0);
+    const auto filter = [&](uint32_t y, uint8_t* dst) {
+        const uint8_t* row = image.data + y * image.row_pitch;
+        const uint8_t* up = y == 0 ? zero_row.data() : row - image.row_pitch;
+        filter_row_up(row, up, image.width, diff.data(), dst);
+    };
+    return encode_filtered(out, image.width, image.height, 8, 2, 1 + 3 * std::size_t(image.width), filter, cancel);
+}
+
+EncodeOutcome encode_png_rows(std::FILE* out, const PngRows& rows, const std::function<bool()>& cancel) {
+    if (rows.bit_depth != 8 && rows.bit_depth != 16) throw PngEncodeError("PNG bit depth must be 8 or 16");
+    if (rows.channels != 3 && rows.channels != 4) throw PngEncodeError("PNG rows must be RGB or RGBA");
+    check_size(rows.width, rows.height);
+    const std::size_t n = std::size_t(rows.width) * rows.channels * (rows.bit_depth / 8);
+    UpFilter filter(n, rows.row);
+    return encode_filtered(out, rows.width, rows.height, rows.bit_depth, rows.channels == 4 ? 6 : 2, 1 + n,
+                           std::ref(filter), cancel);
 }
 
 }  // namespace lambert

@@ -32,36 +32,37 @@ struct FileCloser {
 };
 using File = std::unique_ptr<std::FILE, FileCloser>;
 
-constexpr const char* kCancelled = "cancelled";
-
-// Returns an empty string on success, kCancelled when `cancel` said stop, the reason otherwise.
-std::string encode(std::FILE* f, const ImageView8& image, const std::function<bool()>& cancel) {
-    try {
-        return encode_png(f, image, cancel) == EncodeOutcome::cancelled ? kCancelled : std::string();
-    } catch (const PngEncodeError& e) {
-        return e.what();
-    }
-}
-
 }  // namespace
 
-void write_png(const std::filesystem::path& path, const ImageView8& image, const std::function<bool()>& cancel) {
-    if (image.width == 0 || image.height == 0) throw ImageFileError(path.string() + ": cannot write an empty image");
+void write_encoded(const std::filesystem::path& path, const Encoder& encoder, const std::function<bool()>& cancel) {
     try {
         AtomicFile out(path);  // removed on every way out of this function unless committed
         std::FILE* raw = ::fdopen(::dup(out.fd()), "wb");
         if (!raw) throw ImageFileError("cannot write " + path.string() + ": " + std::strerror(errno));
         File f(raw);
-        std::string error = encode(f.get(), image, cancel);
+        std::string error = encoder(f.get());
         if (error.empty() && std::fflush(f.get()) != 0) error = std::strerror(errno);
         if (std::fclose(f.release()) != 0 && error.empty()) error = std::strerror(errno);
-        if (error.empty() && cancel && cancel()) error = kCancelled;
-        if (error == kCancelled) throw WriteCancelled("writing " + path.string() + " was cancelled; nothing was written");
+        if (error.empty() && cancel && cancel()) error = kEncodeCancelled;
+        if (error == kEncodeCancelled) throw WriteCancelled("writing " + path.string() + " was cancelled; nothing was written");
         if (!error.empty()) throw ImageFileError("cannot write " + path.string() + ": " + error);
         out.commit();
     } catch (const OutputFileError& e) {
         throw ImageFileError(e.what());
     }
+}
+
+std::string png_outcome(const std::function<EncodeOutcome()>& encode) {
+    try {
+        return encode() == EncodeOutcome::cancelled ? kEncodeCancelled : std::string();
+    } catch (const PngEncodeError& e) {
+        return e.what();
+    }
+}
+
+void write_png(const std::filesystem::path& path, const ImageView8& image, const std::function<bool()>& cancel) {
+    if (image.width == 0 || image.height == 0) throw ImageFileError(path.string() + ": cannot write an empty image");
+    write_encoded(path, [&](std::FILE* f) { return png_outcome([&] { return encode_png(f, image, cancel); }); }, cancel);
 }
 
 RgbaImage read_png(const std::filesystem::path& path) {

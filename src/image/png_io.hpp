@@ -1,11 +1,14 @@
 // PNG files: written by png_encode (ISA-L igzip), read by libpng.
 #pragma once
 
+#include <cstdio>
 #include <filesystem>
+#include <string>
 #include <functional>
 #include <stdexcept>
 
 #include "image/image.hpp"
+#include "image/png_encode.hpp"
 
 namespace lambert {
 
@@ -32,6 +35,18 @@ public:
 // returns true the temporary file is removed and WriteCancelled is thrown. It must not throw.
 // Throws ImageFileError naming the path and the reason.
 void write_png(const std::filesystem::path& path, const ImageView8& image, const std::function<bool()>& cancel = {});
+
+// What write_encoded runs: writes a whole file to the stream and returns "" on success,
+// kEncodeCancelled when its cancel callback said stop, or the reason it failed.
+using Encoder = std::function<std::string(std::FILE*)>;
+inline constexpr const char* kEncodeCancelled = "cancelled";
+
+// The write contract of write_png for any encoder: through AtomicFile, `cancel` polled once more
+// before the rename, WriteCancelled or ImageFileError naming `path`.
+void write_encoded(const std::filesystem::path& path, const Encoder& encoder, const std::function<bool()>& cancel = {});
+
+// An Encoder's result from a PNG encoding: "" complete, kEncodeCancelled, or PngEncodeError's text.
+std::string png_outcome(const std::function<EncodeOutcome()>& encode);
 
 // Reads any PNG as 8-bit RGBA. Throws ImageFileError naming the path and the reason.
 RgbaImage read_png(const std::filesystem::path& path);

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "image/png_io.hpp"
+#include "image/image_write.hpp"
 
 namespace lambert {
 
@@ -26,11 +26,11 @@ void PngQueue::rethrow_locked() {
     }
 }
 
-void PngQueue::push(const ImageView8& image, std::filesystem::path path) {
+void PngQueue::push(const FramePixels& image, std::filesystem::path path, const OutputSpec& spec) {
     std::unique_lock lock(mutex_);
     changed_.wait(lock, [&] { return jobs_.size() < capacity_ || error_; });
     rethrow_locked();
-    jobs_.push_back({image, std::move(path)});
+    jobs_.push_back({image, std::move(path), spec});
     changed_.notify_all();
 }
 
@@ -59,7 +59,7 @@ void PngQueue::work() {
         }
         std::exception_ptr failure;
         try {
-            write_png(job.path, job.image);
+            write_image(job.path, job.image, job.spec);
         } catch (...) {
             failure = std::current_exception();
         }

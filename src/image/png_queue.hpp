@@ -1,4 +1,4 @@
-// PngQueue: PNG encoding on a worker thread, so that a capture loop can render frame k+1 while
+// PngQueue: image encoding (PNG or OpenEXR, image/image_write.hpp) on a worker thread, so that a capture loop can render frame k+1 while
 // frame k is compressed. The queue holds at most `capacity` jobs: push() blocks when it is full,
 // which bounds memory to the caller's images. Jobs are encoded in order.
 #pragma once
@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "image/image.hpp"
+#include "image/output_format.hpp"
 
 namespace lambert {
 
@@ -22,10 +23,10 @@ public:
     PngQueue(const PngQueue&) = delete;
     PngQueue& operator=(const PngQueue&) = delete;
 
-    // Queues `image` for writing to `path` with write_png. The pixels must stay valid and
-    // unchanged until the job has completed (see wait_completed). Rethrows, on the caller's
-    // thread, the first error of an earlier job; after an error, queued jobs are dropped.
-    void push(const ImageView8& image, std::filesystem::path path);
+    // Queues `image` for writing to `path` with write_image as `spec` says. The pixels must stay
+    // valid and unchanged until the job has completed (see wait_completed). Rethrows, on the
+    // caller's thread, the first error of an earlier job; after an error, queued jobs are dropped.
+    void push(const FramePixels& image, std::filesystem::path path, const OutputSpec& spec = {});
     // Waits until at least `count` jobs (counted from the first push) have completed; rethrows
     // the first error.
     void wait_completed(uint64_t count);
@@ -34,8 +35,9 @@ public:
 
 private:
     struct Job {
-        ImageView8 image;
+        FramePixels image;
         std::filesystem::path path;
+        OutputSpec spec;
     };
     void work();
     void rethrow_locked();

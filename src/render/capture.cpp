@@ -50,7 +50,7 @@ CaptureStats capture_frames(const vk::Context& ctx, Renderer& renderer, const Ca
     // Frame i of the sequence is absolute frame list[i]: its name and its angle come from that
     // number and n alone, so any task that renders it writes the same bytes.
     PngSink sink(ctx, extent, kCaptureSlots, [&](uint64_t i) { return output.path(list[i], n, options.model); }, {},
-                 static_cast<VkSampleCountFlagBits>(options.samples));
+                 static_cast<VkSampleCountFlagBits>(options.samples), options.output);
     FrameLoop loop(ctx, sink);
     Progress progress(options, list);
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "image/output_format.hpp"
 #include "math/camera.hpp"
 #include "render/output_name.hpp"
 
@@ -30,6 +31,9 @@ struct CaptureOptions {
     // shard); nullopt: all of 0 .. frames - 1. Frame k is turned by k/frames of the turn and
     // named output.path(k, frames, model) whichever others are rendered with it.
     std::optional<std::vector<uint32_t>> frame_list;
+    // The files' format (image/output_format.hpp); the renderer must have been made with the
+    // colour format it needs (float for every format but 8-bit PNG).
+    OutputSpec output;
     // Optional: called with (i, M) once the i-th of the M frames rendered is queued for writing,
     // and with (M, M) when every frame is written.
     std::function<void(uint32_t done, uint32_t total)> progress;

@@ -2,13 +2,17 @@
 
 #include <utility>
 
+#include "image/image_write.hpp"
 #include "image/png_io.hpp"
 
 namespace lambert {
 
 PngSink::PngSink(const vk::Context& ctx, Extent extent, uint32_t slots, PathOf path_of, std::function<bool()> cancel,
-                 VkSampleCountFlagBits samples)
-    : frames_(ctx, extent, slots, samples), path_of_(std::move(path_of)), cancel_(std::move(cancel)) {
+                 VkSampleCountFlagBits samples, const OutputSpec& spec)
+    : frames_(ctx, extent, slots, samples, spec.needs_float() ? ColorPrecision::Float32 : ColorPrecision::Unorm8),
+      path_of_(std::move(path_of)),
+      cancel_(std::move(cancel)),
+      spec_(spec) {
     if (slots > 1) queue_ = std::make_unique<PngQueue>(slots - 1);
 }
 
@@ -27,13 +31,22 @@ FrameImages* PngSink::acquire(uint32_t slot, uint64_t frame, FrameSync& sync) {
     return frames_.acquire(slot, frame, sync);
 }
 
+FramePixels PngSink::pixels(uint32_t slot) const {
+    FramePixels p;
+    if (frames_.precision() == ColorPrecision::Float32)
+        p.rgbaf = frames_.pixels_float(slot);
+    else
+        p.rgba8 = frames_.pixels(slot);
+    return p;
+}
+
 void PngSink::deliver(uint32_t slot, uint64_t frame) {
     if (queue_) {
-        queue_->push(frames_.pixels(slot), path_of_(frame));
+        queue_->push(pixels(slot), path_of_(frame), spec_);
         return;
     }
     if (cancel_ && cancel_()) throw WriteCancelled("cancelled before writing " + path_of_(frame).string());
-    write_png(path_of_(frame), frames_.pixels(slot), cancel_);
+    write_image(path_of_(frame), pixels(slot), spec_, cancel_);
 }
 
 }  // namespace lambert

@@ -242,7 +242,9 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
     color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    color.clearValue.color = {{float(background_.r), float(background_.g), float(background_.b), 1.0f}};
+    color.clearValue.color = transparent_ ? VkClearColorValue{{0.0f, 0.0f, 0.0f, 0.0f}}
+                                          : VkClearColorValue{{float(background_.r), float(background_.g),
+                                                               float(background_.b), 1.0f}};
     if (target.samples != VK_SAMPLE_COUNT_1_BIT) {
         color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
         color.resolveImageView = target.resolve;

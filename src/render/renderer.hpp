@@ -78,6 +78,12 @@ public:
     // overrides stay in place and the error propagates.
     void set_spirv_overrides(std::map<std::string, std::vector<uint32_t>> overrides);
     const glm::dvec3& background() const { return background_; }
+    // Transparent background (off by default; kept across set_scene): record() clears colour to
+    // (0, 0, 0, 0) instead of (background, 1), so alpha is 0 where nothing is drawn, 1 where a
+    // surface covers the pixel and, with MSAA, the covered share of its samples after the resolve;
+    // colour is then premultiplied by that alpha. Surfaces write alpha 1.
+    void set_transparent(bool on) { transparent_ = on; }
+    bool transparent() const { return transparent_; }
 
     // Records clear + all draws into `cmd` (between vkCmdBeginRendering/EndRendering it makes
     // itself). Writes the uniform buffer of `slot` from the host now: the caller guarantees the
@@ -144,6 +150,7 @@ private:
     DrawList draws_;
     Lighting lighting_;
     glm::dvec3 background_{0.0};
+    bool transparent_ = false;
 };
 
 }  // namespace lambert
