@@ -161,7 +161,10 @@ add_library(lambert_core STATIC
   src/render/frustum.cpp
   src/render/vertex_order.cpp
   src/image/image.cpp
+  src/image/exr_check.cpp
   src/image/exr_io.cpp
+  src/image/image_compare.cpp
+  src/image/image_read.cpp
   src/image/image_write.cpp
   src/image/output_format.cpp
   src/image/png_encode.cpp
@@ -248,6 +251,8 @@ add_executable(lambert
   src/app/error_exit.cpp
   src/app/farm_options.cpp
   src/app/output_options.cpp
+  src/app/reference_check.cpp
+  src/app/cmd_diff.cpp
 )
 # --version and the development-build data lookup (cmake/BuildInfo.cmake, src/app/build_info.hpp).
 lambert_add_build_info(lambert_build_info EXECUTABLE lambert)

@@ -1,5 +1,5 @@
-# libFuzzer targets for lambert's input loaders: fuzz_scene (scene files), fuzz_obj (OBJ + MTL)
-# and fuzz_gltf (glTF/GLB). Included by the top-level CMakeLists.txt when LAMBERT_FUZZ=ON, which
+# libFuzzer targets for lambert's input loaders: fuzz_scene (scene files), fuzz_obj (OBJ + MTL),
+# fuzz_gltf (glTF/GLB), and for the image readers of `lambert diff`: fuzz_image (PNG, OpenEXR). Included by the top-level CMakeLists.txt when LAMBERT_FUZZ=ON, which
 # then builds nothing else: no Vulkan, no shaders, no GLFW. Needs clang with libFuzzer (Debian:
 # clang-14 libclang-rt-14-dev, `bash cmake/install-deps.sh fuzz`):
 #
@@ -64,6 +64,24 @@ target_include_directories(lambert_fuzz_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_compile_definitions(lambert_fuzz_harness PRIVATE LAMBERT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(lambert_fuzz_harness PUBLIC lambert_loaders)
 lambert_set_warnings(lambert_fuzz_harness)
+
+# The image readers of `lambert diff` (PNG, OpenEXR); libpng and OpenEXR are Debian's, not
+# instrumented, lambert's code around them is.
+find_package(PNG REQUIRED)
+find_package(OpenEXR CONFIG REQUIRED)
+add_library(lambert_image_readers STATIC
+  ${PROJECT_SOURCE_DIR}/src/image/image.cpp
+  ${PROJECT_SOURCE_DIR}/src/image/image_read.cpp
+  ${PROJECT_SOURCE_DIR}/src/image/exr_check.cpp
+  ${PROJECT_SOURCE_DIR}/src/image/exr_io.cpp
+)
+target_include_directories(lambert_image_readers PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(lambert_image_readers PUBLIC PNG::PNG OpenEXR::OpenEXR)
+lambert_set_warnings(lambert_image_readers)
+add_executable(fuzz_image fuzz_image.cpp)
+target_link_libraries(fuzz_image PRIVATE lambert_image_readers)
+target_link_options(fuzz_image PRIVATE -fsanitize=fuzzer)
+lambert_set_warnings(fuzz_image)
 
 foreach(target scene obj gltf)
   add_executable(fuzz_${target} fuzz_${target}.cpp)

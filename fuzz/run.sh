@@ -2,7 +2,7 @@
 # Runs each libFuzzer target for a bounded time, seeded with the repository's inputs, and fails on
 # any finding (crash, sanitizer report, leak, a unit over 2 s, more than 2 GiB of memory).
 #
-#   fuzz/run.sh [BUILD_DIR] [SECONDS_PER_TARGET] [TARGET...]     (defaults: build-fuzz 60 scene obj gltf)
+#   fuzz/run.sh [BUILD_DIR] [SECONDS_PER_TARGET] [TARGET...]     (defaults: build-fuzz 60 scene obj gltf image)
 #
 # With LAMBERT_FUZZ_RUNS=N (and LAMBERT_FUZZ_SEED, default 1) each target instead runs exactly N
 # inputs from a fixed seed: the same commit then explores the same inputs on every machine, so a
@@ -20,7 +20,7 @@ build=${1:-build-fuzz}
 seconds=${2:-60}
 shift $(( $# < 2 ? $# : 2 ))
 targets=("$@")
-[[ ${#targets[@]} -gt 0 ]] || targets=(scene obj gltf)
+[[ ${#targets[@]} -gt 0 ]] || targets=(scene obj gltf image)
 
 # The seed files of each target, as find(1) name tests.
 seed_names() {
@@ -28,6 +28,7 @@ seed_names() {
     scene) echo "-name *.json" ;;
     obj) echo "-iname *.obj" ;;
     gltf) echo "-name *.gltf -o -name *.glb" ;;
+    image) echo "-iname *.png -o -iname *.exr" ;;
   esac
 }
 

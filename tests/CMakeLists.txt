@@ -89,6 +89,13 @@ lambert_add_gtest(test_camera_options gpu test_camera_options.cpp)
 # The farm contract through the CLI: byte-identical frames across tasks, resume, summaries.
 lambert_add_gtest(test_farm_cli gpu test_farm_cli.cpp)
 target_link_libraries(test_farm_cli PRIVATE nlohmann_json::nlohmann_json)
+# Reference images: the metric, render --ref, lambert diff, the image readers on broken files.
+lambert_add_gtest(test_reference_images gpu test_reference_images.cpp)
+target_link_libraries(test_reference_images PRIVATE PNG::PNG)
+# A project that uses lambert render --ref as the image check of its CI (tests/reference_ci).
+add_test(NAME reference_ci COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reference_ci/run.sh $<TARGET_FILE:lambert>
+                                   ${CMAKE_CURRENT_BINARY_DIR}/reference_ci)
+set_tests_properties(reference_ci PROPERTIES LABELS gpu TIMEOUT 120)
 # Output formats through the CLI, read back with libpng and OpenEXR themselves.
 lambert_add_gtest(test_output_formats gpu test_output_formats.cpp)
 target_link_libraries(test_output_formats PRIVATE PNG::PNG OpenEXR::OpenEXR)

@@ -63,7 +63,7 @@ TEST_F(Cli, UnknownOrMissingSubcommandNamesTheValidOnes) {
     const auto r = run_lambert("x");
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.output.find("lambert: unknown subcommand 'x'; " + list), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("check-shaders, bench"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("check-shaders, diff, bench"), std::string::npos) << r.output;
     const auto none = run_lambert("");
     EXPECT_EQ(none.exit_code, 2);
     EXPECT_NE(none.output.find("lambert: a subcommand is required; " + list), std::string::npos) << none.output;

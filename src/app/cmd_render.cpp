@@ -18,6 +18,7 @@
 #include "app/limit_options.hpp"
 #include "app/msaa_option.hpp"
 #include "app/output_options.hpp"
+#include "app/reference_check.hpp"
 #include "app/size_option.hpp"
 #include "app/stage_timer.hpp"
 #include "image/png_io.hpp"
@@ -64,6 +65,8 @@ struct RenderArgs {
     SceneLimits limits;
     FarmArgs farm;  // --frame-range, --shard, --skip-existing, --summary (app/farm_options.hpp)
     OutputOptions out;  // app/output_options.hpp
+    ReferenceOptions ref;  // --ref, --ref-threshold, --ref-allowed, --diff (app/reference_check.hpp)
+    bool output_given = false;  // -o on the command line (with --ref and without it, no file is written)
 };
 
 StageTimer g_stages;  // --timings (app/stage_timer.hpp)
@@ -146,7 +149,9 @@ int render_frames(const RenderArgs& args, const OutputName& output_name, const O
     } else {
         // The PNG is written on this thread once the frame is done, giving up (no file left) once
         // Ctrl-C or SIGTERM arrived; WriteCancelled then becomes Interrupted.
-        const std::filesystem::path output = output_name.path(0, 1, model_stem(args.scene));
+        // --ref without -o compares without writing a file (an empty path: PngSink writes nothing).
+        const bool write = args.ref.ref.empty() || args.output_given;
+        const std::filesystem::path output = write ? output_name.path(0, 1, model_stem(args.scene)) : std::filesystem::path();
         PngSink sink(ctx, extent, 1, [&](uint64_t) { return output; }, [] { return interrupted(); }, format.samples,
                      plan.spec);
         FrameLoop loop(ctx, sink);
@@ -160,6 +165,7 @@ int render_frames(const RenderArgs& args, const OutputName& output_name, const O
             throw;
         }
         g_stages.mark("PNG");
+        if (!args.ref.ref.empty()) return compare_frame(sink.pixels(0), plan.spec, args.ref, model_stem(args.scene));
     }
     return kExitOk;
 }
@@ -183,7 +189,10 @@ int run_render(const RenderArgs& args) {
     try {
         output_name.emplace(args.output);
         output_name->check_frames(args.frames);
-        plan = resolve_output(args.out, args.output, args.frames);
+        // --ref without -o writes no file: the render is compared in the reference's format.
+        const bool ref_only = !args.ref.ref.empty() && !args.output_given;
+        plan = resolve_output(args.out, ref_only ? args.ref.ref : args.output, args.frames);
+        check_reference_request(args.ref, args.frames);
     } catch (const OutputNameError& e) {
         std::fprintf(stderr, "lambert: %s\n", e.what());
         return kExitUsage;
@@ -221,15 +230,15 @@ int run_render(const RenderArgs& args) {
     // Read after render_frames returned, i.e. after every Vulkan object, the device and the
     // instance are destroyed: the layer reports objects still alive at vkDestroyDevice.
     std::shared_ptr<const vk::MessageCounter> messages;
-    if (const int code = render_frames(args, *output_name, plan, frames, scene, *extent, forced, messages); code != kExitOk)
-        return code;
+    const int code = render_frames(args, *output_name, plan, frames, scene, *extent, forced, messages);
+    if (code != kExitOk && code != kExitDiffers) return code;
     g_stages.mark("teardown");
     g_stages.print(stderr);
     if (messages->total() != 0) {
         std::fprintf(stderr, "lambert: %u validation message(s)\n", messages->total());
         return kExitVulkan;
     }
-    return kExitOk;
+    return code;  // kExitDiffers: --ref found the image different
 }
 
 }  // namespace
@@ -238,7 +247,7 @@ Action add_render_command(CLI::App& app) {
     auto args = std::make_shared<RenderArgs>();
     CLI::App* cmd = app.add_subcommand("render", "Render one frame headless and write it as a PNG");
     cmd->add_option("scene", args->scene, "Scene: 'default' or 'clear' (built in), a scene file (.json) or a model (.gltf, .glb, .obj)")->capture_default_str();
-    cmd->add_option("-o,--output", args->output,
+    CLI::Option* output = cmd->add_option("-o,--output", args->output,
                     "Output .png or .exr path, or name template: {frame}, {frame:04}, {model} (written atomically); - for standard output")->capture_default_str();
     cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     cmd->add_option("--variant", args->variant, "Force a pipeline variant: ambient, rigid or full");
@@ -262,9 +271,13 @@ Action add_render_command(CLI::App& app) {
     add_msaa_option(*cmd, args->msaa);
     args->camera.add_to(*cmd);
     add_output_options(*cmd, args->out);
+    add_reference_options(*cmd, args->ref);
     add_limit_options(*cmd, args->limits);
     add_farm_options(*cmd, args->farm);
-    return [args] { return run_task(args->farm, g_task, [args] { return run_render(*args); }); };
+    return [args, output] {
+        args->output_given = output->count() > 0;
+        return run_task(args->farm, g_task, [args] { return run_render(*args); });
+    };
 }
 
 }  // namespace lambert

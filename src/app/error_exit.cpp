@@ -6,6 +6,7 @@
 
 #include "app/exit_codes.hpp"
 #include "app/interrupt.hpp"
+#include "image/image_read.hpp"
 #include "image/png_io.hpp"
 #include "scene/camera_request.hpp"
 #include "scene/input_error.hpp"
@@ -31,6 +32,8 @@ int run_reporting_errors(const std::function<int()>& action, std::string* messag
     } catch (const CameraRequestError& e) {  // camera options this scene cannot meet
         return report(kExitUsage, e.what(), message);
     } catch (const InputError& e) {
+        return report(kExitInput, e.what(), message);
+    } catch (const ImageReadError& e) {  // a reference image or a `diff` input
         return report(kExitInput, e.what(), message);
     } catch (const vk::NoDeviceError& e) {
         return report(kExitNoDevice, e.what(), message);

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     const Action view = add_view_command(app);
 #endif
     const Action check_shaders = add_check_shaders_command(app);
+    const Action diff = add_diff_command(app);
     const Action bench = add_bench_command(app);
 
     if (const auto code = handle_top_level(app, argc, argv)) return *code;  // help, missing or unknown subcommand
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
     return run_reporting_errors([&] {
         if (app.got_subcommand("render")) return render();
         if (app.got_subcommand("check-shaders")) return check_shaders();
+        if (app.got_subcommand("diff")) return diff();
         if (app.got_subcommand("bench")) return bench();
 #ifdef LAMBERT_HAS_VIEWER
         if (app.got_subcommand("view")) return view();

@@ -1,6 +1,9 @@
 #include "image/exr_io.hpp"
 
+#include "image/exr_check.hpp"
+
 #include <algorithm>
+#include <utility>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -19,6 +22,7 @@ namespace {
 
 constexpr int kLinesPerPoll = 64;  // a multiple of ZIP's 16-line blocks
 constexpr int kMaxSide = 1 << 16;  // widest and tallest data window read
+constexpr int kMaxTile = 1 << 10;  // tiled files: the largest tile (the library allocates a tile's buffer)
 // zlib level 1 rather than the library's default 4: at 1080p ~20 % less CPU for a file 5-30 %
 // larger (docs/performance.md#output-formats).
 constexpr int kZipLevel = 1;
@@ -58,6 +62,14 @@ private:
     std::size_t pos_ = 0;
 };
 
+// The header(s) walked before OpenEXR reads them. The library allocates what a header states
+// before it checks it against the file: an attribute's stated size (an unknown type of 1.8 GB
+// took 6 s and as many page faults in the fuzz build), and for a header without the attributes
+// the format requires, defaults and tables that took 5 s more. So here every attribute's size
+// must fit in the bytes after it, the attributes OpenEXR requires of every header must be there,
+// and the data window must be within `max_pixels`. Layout: magic, version (4 + 4 bytes), then
+// per header attributes of name\0 type\0 int32-size data, ended by an empty name; a multi-part
+// file (version bit 12) has headers until an empty one.
 }  // namespace
 
 bool is_exr(std::span<const uint8_t> bytes) {
@@ -123,7 +135,8 @@ RgbaImageF decode_exr(std::span<const uint8_t> bytes, const std::string& name, u
         // The library's own limit, checked while it reads the header (before it sizes its
         // offset tables); the pixel budget below is checked before lambert allocates.
         Imf::Header::setMaxImageSize(kMaxSide, kMaxSide);
-        Imf::Header::setMaxTileSize(kMaxSide, kMaxSide);
+        Imf::Header::setMaxTileSize(kMaxTile, kMaxTile);
+        check_exr_file(bytes, max_pixels);  // before the library allocates anything the file states
         MemoryIn in(bytes);
         Imf::InputFile file(in, 1);
         const Imath::Box2i dw = file.header().dataWindow();

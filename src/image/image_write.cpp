@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -120,6 +121,26 @@ void write_stdout(const Encoder& encoder) {
 }
 
 }  // namespace
+
+std::vector<uint8_t> encode_image(const FramePixels& pixels, const OutputSpec& spec) {
+    char* buf = nullptr;
+    std::size_t size = 0;
+    std::FILE* f = ::open_memstream(&buf, &size);
+    if (!f) throw ImageFileError(std::string("cannot encode the image in memory: ") + std::strerror(errno));
+    std::string error;
+    try {
+        error = encoder_for(pixels, spec, {})(f);
+    } catch (...) {
+        std::fclose(f);
+        std::free(buf);
+        throw;
+    }
+    if (std::fclose(f) != 0 && error.empty()) error = std::strerror(errno);
+    std::vector<uint8_t> bytes(reinterpret_cast<uint8_t*>(buf), reinterpret_cast<uint8_t*>(buf) + size);
+    std::free(buf);
+    if (!error.empty()) throw ImageFileError("cannot encode the image in memory: " + error);
+    return bytes;
+}
 
 void write_image(const std::filesystem::path& path, const FramePixels& pixels, const OutputSpec& spec,
                  const std::function<bool()>& cancel) {

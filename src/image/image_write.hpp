@@ -4,7 +4,9 @@
 #pragma once
 
 #include <filesystem>
+#include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "image/output_format.hpp"
 
@@ -21,6 +23,9 @@ namespace lambert {
 // OpenEXR keeps rgbaf as it is (premultiplied, as its convention is).
 void write_image(const std::filesystem::path& path, const FramePixels& pixels, const OutputSpec& spec,
                  const std::function<bool()>& cancel = {});
+
+// The bytes write_image would write for `pixels` (a whole file, in memory). Throws ImageFileError.
+std::vector<uint8_t> encode_image(const FramePixels& pixels, const OutputSpec& spec);
 
 // round(65535 * clamp(v, 0, 1)); NaN is 0.
 uint16_t to_unorm16(float v);

@@ -41,6 +41,7 @@ FramePixels PngSink::pixels(uint32_t slot) const {
 }
 
 void PngSink::deliver(uint32_t slot, uint64_t frame) {
+    if (path_of_(frame).empty()) return;  // compared only (render --ref without -o): nothing to write
     if (queue_) {
         queue_->push(pixels(slot), path_of_(frame), spec_);
         return;

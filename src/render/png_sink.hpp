@@ -21,7 +21,8 @@ namespace vk { class Context; }
 
 class PngSink final : public FrameTarget {
 public:
-    // The file of frame f, f counted from 0 by the sink's FrameLoop (one loop per sink).
+    // The file of frame f, f counted from 0 by the sink's FrameLoop (one loop per sink); an empty
+    // path: the frame is rendered and read back (pixels()) but not written.
     using PathOf = std::function<std::filesystem::path(uint64_t frame)>;
 
     // One slot: a frame is written when the loop delivers it, on the loop's thread (write_png):
