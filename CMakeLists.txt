@@ -224,6 +224,7 @@ add_library(lambert_bench STATIC
   src/bench/accuracy_plot.cpp
   # `lambert bench perf`: frames against floors and peers (glmark2, f3d), capture, load
   src/bench/perf_scenes.cpp
+  src/bench/perf_batch.cpp
   src/bench/perf_encode.cpp
   src/bench/perf_frames.cpp
   src/bench/perf_process.cpp
@@ -252,6 +253,7 @@ add_executable(lambert
   src/app/farm_options.cpp
   src/app/output_options.cpp
   src/app/reference_check.cpp
+  src/app/render_batch.cpp
   src/app/cmd_diff.cpp
 )
 # --version and the development-build data lookup (cmake/BuildInfo.cmake, src/app/build_info.hpp).

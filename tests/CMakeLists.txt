@@ -89,6 +89,8 @@ lambert_add_gtest(test_camera_options gpu test_camera_options.cpp)
 # The farm contract through the CLI: byte-identical frames across tasks, resume, summaries.
 lambert_add_gtest(test_farm_cli gpu test_farm_cli.cpp)
 target_link_libraries(test_farm_cli PRIVATE nlohmann_json::nlohmann_json)
+# Batches: several inputs in one render, against separate runs; the renderer's pipeline cache.
+lambert_add_gtest(test_batch gpu test_batch.cpp)
 # Reference images: the metric, render --ref, lambert diff, the image readers on broken files.
 lambert_add_gtest(test_reference_images gpu test_reference_images.cpp)
 target_link_libraries(test_reference_images PRIVATE PNG::PNG)

@@ -29,6 +29,7 @@ struct PerfArgs {
     bool terms_only = false;
     bool msaa_only = false;
     bool encode_only = false;
+    bool batch_only = false;
     std::string model;  // empty: the 1M-triangle glb (--quick: Box.glb) of the assets folder
     std::string out = "bench-results";
     bool validation = false;
@@ -57,6 +58,7 @@ int run_perf(const PerfArgs& a) {
     o.terms_only = a.terms_only;
     o.msaa_only = a.msaa_only;
     o.encode_only = a.encode_only;
+    o.batch_only = a.batch_only;
     o.validation = a.validation;
     o.device = a.device;
     o.lambert = running_executable();
@@ -116,6 +118,11 @@ Action add_bench_perf_command(CLI::App& bench, CLI::App** command) {
                   "Only the rows of the cost of writing each output format (paired against 8-bit PNG)")
         ->excludes("--terms-only")
         ->excludes("--msaa-only");
+    cmd->add_flag("--batch-only", a->batch_only,
+                  "Only the rows of what a batch of inputs saves against a process per input")
+        ->excludes("--terms-only")
+        ->excludes("--msaa-only")
+        ->excludes("--encode-only");
     cmd->add_flag("--no-culling", a->no_culling, "Turn frustum culling off in every case (for before/after rows)");
     cmd->add_option("--out", a->out, "Output folder for perf.csv and perf.md")->capture_default_str();
     cmd->add_flag("--validation", a->validation, "Enable the Khronos validation layer; any message fails the run");

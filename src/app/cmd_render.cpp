@@ -1,4 +1,4 @@
-// `lambert render [SCENE] -o out.png --size WxH`: one frame, headless, to a PNG.
+// `lambert render [SCENE...] -o out.png --size WxH`: frames of one or several inputs, headless, to image files.
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -19,6 +19,7 @@
 #include "app/msaa_option.hpp"
 #include "app/output_options.hpp"
 #include "app/reference_check.hpp"
+#include "app/render_batch.hpp"
 #include "app/size_option.hpp"
 #include "app/stage_timer.hpp"
 #include "image/png_io.hpp"
@@ -47,7 +48,7 @@ void draw_progress(uint32_t done, uint32_t total) {
 }
 
 struct RenderArgs {
-    std::string scene = "default";
+    std::vector<std::string> scenes;  // empty: "default"; several: a batch on one device (app/render_batch.hpp)
     std::string output = "lambert.png";
     std::string size = "1920x1080";
     std::string variant;  // empty: chosen from the scene
@@ -78,35 +79,52 @@ public:
     void completed(uint64_t) override { g_stages.mark("first frame (incl. readback)"); }
 };
 
-// The Vulkan part of `render`: device, pipelines, frames, PNGs. `messages` receives the
-// Context's validation message counter, which outlives the Context.
-int render_frames(const RenderArgs& args, const OutputName& output_name, const OutputPlan& plan,
-                  const std::vector<uint32_t>& frames, const Scene& scene, Extent extent, std::optional<Variant> forced,
-                  std::shared_ptr<const vk::MessageCounter>& messages) {
+// The device and the renderer of a run, made once and shared by every input of a batch (the
+// renderer keeps the pipelines it built, render/renderer.hpp). The renderer goes first.
+struct Device {
+    std::unique_ptr<vk::Context> ctx;
+    std::unique_ptr<Renderer> renderer;
+};
+
+// Opens the device and makes the renderer. `messages` receives the Context's validation message
+// counter, which outlives the Context. Returns kExitUsage for a size or sample count the device
+// cannot render.
+int open_device(const RenderArgs& args, const OutputPlan& plan, Extent extent, Device& dev,
+                std::shared_ptr<const vk::MessageCounter>& messages) {
     vk::ContextOptions options;
     options.validation = args.validation;
     options.device_name = args.device;
-    vk::Context ctx(options);
-    messages = ctx.message_counter();
-    g_task.device = ctx.properties().deviceName;
+    dev.ctx = std::make_unique<vk::Context>(options);
+    messages = dev.ctx->message_counter();
+    g_task.device = dev.ctx->properties().deviceName;
     g_stages.mark("instance + device");
     try {
-        check_extent(ctx, extent);  // before any pipeline is built
+        check_extent(*dev.ctx, extent);  // before any pipeline is built
     } catch (const std::invalid_argument& e) {
         std::fprintf(stderr, "lambert: --size: %s\n", e.what());
         return kExitUsage;
     }
-    if (const auto refusal = msaa_refusal(ctx, args.msaa)) {
+    if (const auto refusal = msaa_refusal(*dev.ctx, args.msaa)) {
         std::fprintf(stderr, "lambert: %s\n", refusal->c_str());
         return kExitUsage;
     }
     throw_if_interrupted();
-    const bool multi = args.frames > 1;
     const TargetFormat format = FrameImages::format_of(
         plan.spec.needs_float() ? ColorPrecision::Float32 : ColorPrecision::Unorm8, sample_bits(args.msaa));
-    Renderer renderer(ctx, format, multi ? kCaptureSlots : 1);
-    renderer.set_transparent(plan.spec.alpha);
-    renderer.set_closed_back_culling(!args.draw_back_faces);
+    dev.renderer = std::make_unique<Renderer>(*dev.ctx, format, args.frames > 1 ? kCaptureSlots : 1);
+    dev.renderer->set_transparent(plan.spec.alpha);
+    dev.renderer->set_closed_back_culling(!args.draw_back_faces);
+    return kExitOk;
+}
+
+// The frames of one input (`model` its {model} name): pipelines, frames, files, --ref.
+int render_input(const RenderArgs& args, Device& dev, const OutputName& output_name, const OutputPlan& plan,
+                 const std::vector<uint32_t>& frames, const Scene& scene, const std::string& model, Extent extent,
+                 std::optional<Variant> forced) {
+    vk::Context& ctx = *dev.ctx;
+    Renderer& renderer = *dev.renderer;
+    const bool multi = args.frames > 1;
+    const TargetFormat format = renderer.format();
     renderer.set_scene(scene, forced);
     g_stages.mark("upload + pipeline");
     if (args.explain) {
@@ -116,8 +134,9 @@ int render_frames(const RenderArgs& args, const OutputName& output_name, const O
         std::printf("camera: %s\n", camera_json(scene.camera).c_str());  // a scene file's "camera" (app/camera_options.hpp)
         const ShaderFeatures& f = renderer.features().features;
         const ModulePair modules = shader_modules(f);
-        std::printf("shader modules: %s + %s, %u push-constant bytes\nterms and inputs (+ kept, - left out):\n",
-                    modules.vertex, modules.fragment, push_constant_bytes(f));
+        std::printf("shader modules: %s + %s, %u push-constant bytes; pipelines built in this run: %u\n"
+                    "terms and inputs (+ kept, - left out):\n",
+                    modules.vertex, modules.fragment, push_constant_bytes(f), renderer.pipelines_built());
         for (const std::string& line : renderer.features().explain) std::printf("%s\n", line.c_str());
         uint32_t two_sided = 0;
         for (const Draw& d : scene.draws) two_sided += d.double_sided ? 1u : 0u;
@@ -133,7 +152,7 @@ int render_frames(const RenderArgs& args, const OutputName& output_name, const O
         CaptureOptions capture;
         capture.frames = args.frames;
         capture.turn_degrees = args.turn_degrees;
-        capture.model = model_stem(args.scene);
+        capture.model = model;
         capture.samples = args.msaa;
         capture.frame_list = frames;
         capture.frame_done = [&](uint32_t k, double seconds) {
@@ -151,7 +170,7 @@ int render_frames(const RenderArgs& args, const OutputName& output_name, const O
         // Ctrl-C or SIGTERM arrived; WriteCancelled then becomes Interrupted.
         // --ref without -o compares without writing a file (an empty path: PngSink writes nothing).
         const bool write = args.ref.ref.empty() || args.output_given;
-        const std::filesystem::path output = write ? output_name.path(0, 1, model_stem(args.scene)) : std::filesystem::path();
+        const std::filesystem::path output = write ? output_name.path(0, 1, model) : std::filesystem::path();
         PngSink sink(ctx, extent, 1, [&](uint64_t) { return output; }, [] { return interrupted(); }, format.samples,
                      plan.spec);
         FrameLoop loop(ctx, sink);
@@ -165,12 +184,13 @@ int render_frames(const RenderArgs& args, const OutputName& output_name, const O
             throw;
         }
         g_stages.mark("PNG");
-        if (!args.ref.ref.empty()) return compare_frame(sink.pixels(0), plan.spec, args.ref, model_stem(args.scene));
+        if (!args.ref.ref.empty()) return compare_frame(sink.pixels(0), plan.spec, args.ref, model);
     }
     return kExitOk;
 }
 
 int run_render(const RenderArgs& args) {
+    const std::vector<std::string> inputs = args.scenes.empty() ? std::vector<std::string>{"default"} : args.scenes;
     const auto extent = parse_size(args.size);
     if (!extent) {
         std::fprintf(stderr, "lambert: --size: '%s' is not WIDTHxHEIGHT with both at least 1\n", args.size.c_str());
@@ -193,6 +213,7 @@ int run_render(const RenderArgs& args) {
         const bool ref_only = !args.ref.ref.empty() && !args.output_given;
         plan = resolve_output(args.out, ref_only ? args.ref.ref : args.output, args.frames);
         check_reference_request(args.ref, args.frames);
+        check_batch(inputs, *output_name, args.ref, args.output_given, plan.to_stdout);
     } catch (const OutputNameError& e) {
         std::fprintf(stderr, "lambert: %s\n", e.what());
         return kExitUsage;
@@ -210,9 +231,11 @@ int run_render(const RenderArgs& args) {
     scene_options.import.obj_flat_normals = args.flat_normals;
     scene_options.limits = args.limits;
     scene_options.camera = args.camera.request();
-    std::vector<uint32_t> frames;
+    // Each input's frames first (a bad --frame-range or --shard is exit 2 before anything loads).
+    std::vector<std::vector<uint32_t>> frames;
     try {
-        frames = plan_task(args.farm, args.frames, *output_name, model_stem(args.scene), g_task);
+        for (const std::string& input : inputs)
+            frames.push_back(plan_task(args.farm, args.frames, *output_name, model_stem(input), g_task));
     } catch (const FarmUsageError& e) {
         std::fprintf(stderr, "lambert: %s\n", e.what());
         return kExitUsage;
@@ -221,17 +244,29 @@ int run_render(const RenderArgs& args) {
     install_interrupt_handlers();  // from here on Ctrl-C stops promptly, leaving no partial file (app/interrupt.hpp)
     if (args.timeout_seconds > 0.0) set_deadline(args.timeout_seconds);
     if (args.timings) g_stages.enable();
-    Scene scene = load_scene(args.scene, scene_options);
-    plan.apply(scene);
-    g_stages.mark("parse + load");
-    throw_if_interrupted();
-    if (frames.empty()) return kExitOk;  // every frame of this task exists, or its shard is empty: no device needed
 
-    // Read after render_frames returned, i.e. after every Vulkan object, the device and the
-    // instance are destroyed: the layer reports objects still alive at vkDestroyDevice.
+    // Inputs in order on one device; the first error ends the run with its code (the files of
+    // earlier inputs stay); a --ref difference lets the rest run and makes the exit code 8.
+    // `messages` is read after `dev` is gone: the layer reports objects still alive at
+    // vkDestroyDevice.
     std::shared_ptr<const vk::MessageCounter> messages;
-    const int code = render_frames(args, *output_name, plan, frames, scene, *extent, forced, messages);
-    if (code != kExitOk && code != kExitDiffers) return code;
+    int code = kExitOk;
+    {
+        Device dev;
+        for (std::size_t i = 0; i < inputs.size(); ++i) {
+            Scene scene = load_scene(inputs[i], scene_options);
+            plan.apply(scene);
+            g_stages.mark("parse + load");
+            throw_if_interrupted();
+            if (frames[i].empty()) continue;  // every frame of this task exists, or its shard is empty
+            if (!dev.ctx)
+                if (const int c = open_device(args, plan, *extent, dev, messages); c != kExitOk) return c;
+            const int c = render_input(args, dev, *output_name, plan, frames[i], scene, model_stem(inputs[i]), *extent, forced);
+            if (c == kExitDiffers) code = c;
+            else if (c != kExitOk) return c;
+        }
+    }
+    if (!messages) return code;  // nothing to render: no device was needed
     g_stages.mark("teardown");
     g_stages.print(stderr);
     if (messages->total() != 0) {
@@ -245,8 +280,10 @@ int run_render(const RenderArgs& args) {
 
 Action add_render_command(CLI::App& app) {
     auto args = std::make_shared<RenderArgs>();
-    CLI::App* cmd = app.add_subcommand("render", "Render one frame headless and write it as a PNG");
-    cmd->add_option("scene", args->scene, "Scene: 'default' or 'clear' (built in), a scene file (.json) or a model (.gltf, .glb, .obj)")->capture_default_str();
+    CLI::App* cmd = app.add_subcommand("render", "Render one or several inputs headless to PNG or OpenEXR files");
+    cmd->add_option("scene", args->scenes,
+                    "Scenes: 'default' (the default) or 'clear' (built in), scene files (.json) or models (.gltf, .glb, "
+                    ".obj); several are rendered in order on one device, named by {model} in -o");
     CLI::Option* output = cmd->add_option("-o,--output", args->output,
                     "Output .png or .exr path, or name template: {frame}, {frame:04}, {model} (written atomically); - for standard output")->capture_default_str();
     cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "bench/frame_timer.hpp"
+#include "bench/perf_batch.hpp"
 #include "bench/perf_encode.hpp"
 #include "bench/perf_frames.hpp"
 #include "bench/perf_peers.hpp"
@@ -13,7 +14,7 @@
 namespace lambert::bench {
 
 uint32_t run_perf_bench(const PerfOptions& o, PerfResult& result, std::FILE* log) {
-    const bool all = !o.terms_only && !o.msaa_only && !o.encode_only;
+    const bool all = !o.terms_only && !o.msaa_only && !o.encode_only && !o.batch_only;
     if (all) run_load_rows(o, result, log);
     std::shared_ptr<const vk::MessageCounter> messages;
     {
@@ -36,6 +37,7 @@ uint32_t run_perf_bench(const PerfOptions& o, PerfResult& result, std::FILE* log
         messages = ctx.message_counter();
     }  // messages sent while the device is destroyed count too
     if (all) run_peer_rows(o, result, log);
+    if (all || o.batch_only) run_batch_rows(o, result, log);
     write_perf_csv(o.out / "perf.csv", result);
     write_perf_markdown(o.out / "perf.md", result);
     for (const std::string& s : result.skipped) std::fprintf(log, "skipped: %s\n", s.c_str());

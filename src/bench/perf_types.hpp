@@ -29,6 +29,7 @@ struct PerfOptions {
     bool terms_only = false;          // only the "term" rows (the cost of each lighting term)
     bool msaa_only = false;           // only the "msaa" rows (the cost of 4x and 8x MSAA)
     bool encode_only = false;         // only the "encode" rows (the cost of each output format)
+    bool batch_only = false;          // only the "batch" rows (what a batch of inputs saves)
     int term_rounds = 5;              // paired rounds per lighting term (median and range reported)
 };
 

@@ -121,11 +121,22 @@ void Renderer::set_lighting(const Lighting& lighting) {
 void Renderer::set_spirv_overrides(std::map<std::string, std::vector<uint32_t>> overrides) {
     std::swap(overrides_, overrides);
     try {
-        create_pipeline();
+        // Other SPIR-V: every cached pipeline is stale. Built first, so that a failure leaves the
+        // cache and the current pipeline as they were.
+        BuiltPipeline built = build_pipeline(choice_.features);
+        built_.clear();
+        built_.push_back(std::move(built));
+        use(built_.back());
     } catch (...) {
         std::swap(overrides_, overrides);
         throw;
     }
+}
+
+void Renderer::use(const BuiltPipeline& b) {
+    pipeline_ = b.pipeline.get();
+    layout_ = b.layout.get();
+    pipeline_features_ = b.features;
 }
 
 std::span<const uint32_t> Renderer::spirv(const char* name) const {
@@ -175,12 +186,21 @@ void Renderer::set_scene(const Scene& scene, std::optional<Variant> force) {
     choice_ = std::move(choice);
     lighting_ = scene.lighting;
     background_ = scene.background;
-    retired_.clear();
     create_pipeline();
 }
 
 void Renderer::create_pipeline() {
     const ShaderFeatures& f = choice_.features;
+    for (const BuiltPipeline& b : built_)
+        if (b.features == f) {  // this shape was built before (an earlier scene, or lighting)
+            use(b);
+            return;
+        }
+    built_.push_back(build_pipeline(f));
+    use(built_.back());
+}
+
+Renderer::BuiltPipeline Renderer::build_pipeline(const ShaderFeatures& f) {
     const VariantInfo& v = info(f.variant);
     const VkDevice dev = ctx_.device();
     VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, push_constant_bytes(f)};
@@ -207,18 +227,13 @@ void Renderer::create_pipeline() {
     desc.samples = format_.samples;
     desc.specialization = specialization_constants(f, clamps_color(format_.color));
     vk::UniquePipeline pipeline = vk::create_graphics_pipeline(dev, desc);
-    // Replace only once both exist: a failure above leaves the previous pipeline working.
-    pipeline_ = std::move(pipeline);
-    layout_ = std::move(layout);
-    pipeline_features_ = f;
+    ++pipelines_built_;
+    return {f, std::move(pipeline), std::move(layout)};
 }
 
 void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, const Attachments& target) {
     if (!pipeline_) throw std::logic_error("Renderer::record before set_scene");
-    if (!(choice_.features == pipeline_features_)) {  // set_lighting changed the terms or light kinds
-        retired_.emplace_back(std::move(pipeline_), std::move(layout_));
-        create_pipeline();
-    }
+    if (!(choice_.features == pipeline_features_)) create_pipeline();  // set_lighting changed the terms or light kinds
     if (target.samples != format_.samples || (target.samples != VK_SAMPLE_COUNT_1_BIT && !target.resolve))
         throw std::logic_error("Renderer::record: the attachments' sample count differs from the renderer's format, or a "
                                "multisampled target has no resolve image");
@@ -273,8 +288,8 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     // GREATER, not GREATER_OR_EQUAL: at equal depth the first draw keeps the pixel, as with LESS before.
     vkCmdSetDepthCompareOp(cmd, reverse ? VK_COMPARE_OP_GREATER : VK_COMPARE_OP_LESS);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &sets_[slot], 0, nullptr);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &sets_[slot], 0, nullptr);
 
     if (!draws_.draws.empty()) {  // every mesh lives in the same buffers: bound once, binding == location
         const VkDeviceSize offset = 0;
@@ -304,7 +319,7 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
         // Meshes wind front faces counter-clockwise; the y-flipped projection and Vulkan's
         // y-down framebuffer cancel out, so CCW stays front. A mirrored transform reverses it.
         vkCmdSetFrontFace(cmd, d.normal.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
-        to_shader(cmd, layout_.get(), choice_.features, make_draw_constants(d, camera, choice_.features, draw_material_[i]));
+        to_shader(cmd, layout_, choice_.features, make_draw_constants(d, camera, choice_.features, draw_material_[i]));
         vkCmdDrawIndexed(cmd, mesh.index_count, 1, mesh.first_index, mesh.vertex_offset, 0);
     }
     vkCmdEndRendering(cmd);

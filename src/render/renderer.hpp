@@ -59,6 +59,7 @@ public:
     // hold is a std::logic_error.
     void set_scene(const Scene& scene, std::optional<Variant> force = std::nullopt);
     const VariantChoice& variant() const { return choice_.variant; }
+    const TargetFormat& format() const { return format_; }
     // The terms and inputs kept and left out, and why (render/shader_features.hpp).
     const FeatureChoice& features() const { return choice_; }
 
@@ -113,8 +114,22 @@ public:
     // How many of the scene's meshes are closed and outward (only double-sided ones are analysed).
     uint32_t closed_meshes() const;
 
+    // Pipelines are cached by the features they are specialized on (their shape): set_scene of a
+    // scene whose features an earlier scene had, or a set_lighting back to earlier features,
+    // reuses the built pipeline (a batch of inputs builds each shape once). The cache lives as
+    // long as the renderer; set_spirv_overrides empties it. pipelines_built() counts the
+    // pipelines created since construction.
+    uint32_t pipelines_built() const { return pipelines_built_; }
+
 private:
-    void create_pipeline();
+    struct BuiltPipeline {
+        ShaderFeatures features;
+        vk::UniquePipeline pipeline;
+        vk::UniquePipelineLayout layout;
+    };
+    void create_pipeline();  // the current features' pipeline: from the cache, or built into it
+    BuiltPipeline build_pipeline(const ShaderFeatures& f);
+    void use(const BuiltPipeline& b);
     std::span<const uint32_t> spirv(const char* name) const;
 
     const vk::Context& ctx_;
@@ -130,14 +145,16 @@ private:
     ShaderFeatures uploaded_;              // of the scene as set_scene uploaded it
     MaterialSummary materials_summary_;    // of the scene's draws, for set_lighting
     std::vector<uint32_t> draw_material_;  // per draw: its record in materials_
-    vk::UniquePipelineLayout layout_;
-    vk::UniquePipeline pipeline_;
-    // The pipeline is specialized on the features (shaders/interface.glsl). A set_lighting that
-    // changes them makes record() build a new one; the old ones may still be used by frames in
-    // flight, so they are kept until set_scene.
+    // The current pipeline, owned by built_. It is specialized on the features
+    // (shaders/interface.glsl); a set_lighting that changes them makes record() switch to (or
+    // build) another. Pipelines stay in built_ until the renderer goes, so a frame in flight
+    // never loses the one it uses.
+    VkPipelineLayout layout_ = VK_NULL_HANDLE;
+    VkPipeline pipeline_ = VK_NULL_HANDLE;
     ShaderFeatures pipeline_features_;
+    std::vector<BuiltPipeline> built_;
+    uint32_t pipelines_built_ = 0;
     bool all_terms_ = false;
-    std::vector<std::pair<vk::UniquePipeline, vk::UniquePipelineLayout>> retired_;
     std::map<std::string, std::vector<uint32_t>> overrides_;
     std::unique_ptr<GpuMeshes> meshes_;
     std::vector<MeshBox> boxes_;  // model-space bounds of each mesh, computed at set_scene
