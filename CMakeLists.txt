@@ -142,6 +142,7 @@ add_library(lambert_core STATIC
   src/scene/json_reader.cpp
   src/scene/bounds.cpp
   src/scene/camera_request.cpp
+  src/scene/default_light.cpp
   src/scene/scene_file.cpp
   src/scene/scene_source.cpp
   src/render/variant.cpp
@@ -159,6 +160,7 @@ add_library(lambert_core STATIC
   src/farm/cpu_budget.cpp
   src/farm/task_summary.cpp
   src/render/frustum.cpp
+  src/render/empty_frame.cpp
   src/render/vertex_order.cpp
   src/image/image.cpp
   src/image/exr_check.cpp
@@ -255,6 +257,8 @@ add_executable(lambert
   src/app/reference_check.cpp
   src/app/render_batch.cpp
   src/app/cmd_diff.cpp
+  src/app/normal_options.cpp
+  src/app/feedback.cpp
 )
 # --version and the development-build data lookup (cmake/BuildInfo.cmake, src/app/build_info.hpp).
 lambert_add_build_info(lambert_build_info EXECUTABLE lambert)

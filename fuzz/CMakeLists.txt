@@ -42,6 +42,7 @@ add_library(lambert_loaders STATIC
   ${PROJECT_SOURCE_DIR}/src/scene/json_reader.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/bounds.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/camera_request.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/default_light.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/scene_file.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/scene_source.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/default_scene.cpp

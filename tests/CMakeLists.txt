@@ -101,6 +101,7 @@ set_tests_properties(reference_ci PROPERTIES LABELS gpu TIMEOUT 120)
 # Output formats through the CLI, read back with libpng and OpenEXR themselves.
 lambert_add_gtest(test_output_formats gpu test_output_formats.cpp)
 target_link_libraries(test_output_formats PRIVATE PNG::PNG OpenEXR::OpenEXR)
+lambert_add_gtest(test_feedback gpu test_feedback.cpp)
 # Positive controls: rules broken on purpose must be reported (proves the layer is really on).
 lambert_add_gtest(test_validation_control gpu test_validation_control.cpp)
 # Faults and limits through the CLI (Ctrl-C, unwritable outputs, huge inputs) and determinism.

@@ -148,15 +148,27 @@ TEST(Import, FlatNormalsArePerpendicularToTheirTriangles) {
     expect_flat(spot);
 }
 
-TEST(Import, ObjWithoutNormalsIsSmoothByDefault) {
+// spot.obj has neither normals nor `s` lines: flat by default (each corner carries its face's
+// normal), smooth with a crease angle of 180 degrees.
+TEST(Import, ObjWithoutNormalsOrGroupsIsFlatByDefault) {
     const Scene s = load(model_path("spot-obj/spot.obj"));
     ASSERT_EQ(s.meshes.size(), 1u);
-    EXPECT_LT(s.meshes[0].positions.size(), triangles(s));  // vertices are shared
-    std::size_t agree = 0;
     const auto tris = world_triangles(s);
     for (const Tri& t : tris)
-        for (const glm::dvec3& n : t.n) agree += glm::dot(n, area_normal(t.p[0], t.p[1], t.p[2])) > 0.0;
-    EXPECT_GT(agree, tris.size() * 3 * 97 / 100);  // smooth normals lean towards the faces
+        for (const glm::dvec3& n : t.n) ASSERT_LT(glm::length(n - glm::normalize(area_normal(t.p[0], t.p[1], t.p[2]))), 1e-6);
+
+    ImportOptions smooth;
+    smooth.obj_smooth_angle = 180.0;
+    std::size_t agree = 0, faceted = 0;
+    const auto soft = world_triangles(load(model_path("spot-obj/spot.obj"), std::nullopt, smooth));
+    for (const Tri& t : soft)
+        for (const glm::dvec3& n : t.n) {
+            const glm::dvec3 face = glm::normalize(area_normal(t.p[0], t.p[1], t.p[2]));
+            agree += glm::dot(n, face) > 0.0;
+            faceted += glm::length(n - face) < 1e-6;
+        }
+    EXPECT_GT(agree, soft.size() * 3 * 97 / 100);  // smooth normals lean towards the faces
+    EXPECT_LT(faceted, soft.size() * 3 / 100);     // and are not the faces' own
 }
 
 TEST(Import, StripsAndFansMatchTheTrianglesVersion) {

@@ -126,7 +126,7 @@ TEST(Import, ObjSmoothingGroups) {
         o.obj_flat_normals = flat;
         return load(dir.write("s.obj", geometry + faces), std::nullopt, o).meshes.at(0).positions.size();
     };
-    EXPECT_EQ(vertices("f 1 2 3\nf 2 4 3\n"), 4u);              // no `s`: smooth everywhere
+    EXPECT_EQ(vertices("f 1 2 3\nf 2 4 3\n"), 6u);              // no `s`: flat (as Blender and f3d)
     EXPECT_EQ(vertices("s 1\nf 1 2 3\nf 2 4 3\n"), 4u);         // one group: smooth
     EXPECT_EQ(vertices("s 1\nf 1 2 3\ns 2\nf 2 4 3\n"), 6u);    // two groups: split along the crease
     EXPECT_EQ(vertices("s off\nf 1 2 3\nf 2 4 3\n"), 6u);       // off: flat
@@ -135,6 +135,57 @@ TEST(Import, ObjSmoothingGroups) {
     EXPECT_EQ(vertices("f 1// 2// 3//\n"), 3u);                // empty normal slots
     EXPECT_THROW(vertices("f 1 2 5\n"), InputError);           // vertex index out of range
     EXPECT_THROW(vertices("f 1 2 -5\n"), InputError);
+}
+
+// The normals of the folded pair above, from the geometry: the first triangle's is +Z, the
+// second's (1,1,1)-(1,0,0) x (0,1,0)-(1,0,0) = (-1, -1, 1), normalized; the faces meet at
+// acos(1/sqrt(3)) = 54.7 degrees. Smoothing weights each face by its area (its cross product's
+// length): at the shared corners (0, 0, 1) + (-1, -1, 1) = (-1, -1, 2), normalized.
+TEST(Import, ObjNormalsFollowGroupsOrTheCreaseAngle) {
+    TempDir dir;
+    const std::string file = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 1\n";
+    const glm::dvec3 up(0, 0, 1), tilted = glm::normalize(glm::dvec3(-1, -1, 1)), shared = glm::normalize(glm::dvec3(-1, -1, 2));
+    // The normal at every corner, keyed by (position, the triangle's own normal is +Z).
+    const auto normals = [&](const std::string& text, ImportOptions o) {
+        const Scene s = load(dir.write("n.obj", file + text), std::nullopt, o);
+        std::map<std::pair<std::array<float, 3>, bool>, glm::dvec3> out;
+        const Mesh& m = s.meshes.at(0);
+        for (std::size_t t = 0; t < m.indices.size(); t += 3) {
+            const glm::dvec3 a(m.positions[m.indices[t]]), b(m.positions[m.indices[t + 1]]), c(m.positions[m.indices[t + 2]]);
+            const bool first = glm::normalize(glm::cross(b - a, c - a)).z > 0.99;
+            for (int k = 0; k < 3; ++k) {
+                const glm::vec3 p = m.positions[m.indices[t + k]];
+                out[{{p.x, p.y, p.z}, first}] = glm::dvec3(m.normals[m.indices[t + k]]);
+            }
+        }
+        return out;
+    };
+    const auto expect = [&](const std::string& text, ImportOptions o, bool smooth, const std::string& what) {
+        const auto n = normals(text, o);
+        ASSERT_EQ(n.size(), 6u) << what;
+        for (const auto& [key, normal] : n) {
+            const bool edge = key.first == std::array<float, 3>{1, 0, 0} || key.first == std::array<float, 3>{0, 1, 0};
+            const glm::dvec3 want = smooth && edge ? shared : key.second ? up : tilted;
+            EXPECT_LT(glm::length(normal - want), 1e-6) << what << " at " << key.first[0] << "," << key.first[1] << ","
+                                                        << key.first[2];
+        }
+    };
+    const std::string faces = "f 1 2 3\nf 2 4 3\n";
+    ImportOptions none, crease_50, crease_60, crease_180, flat;
+    crease_50.obj_smooth_angle = 50.0;
+    crease_60.obj_smooth_angle = 60.0;
+    crease_180.obj_smooth_angle = 180.0;
+    flat.obj_flat_normals = true;
+    expect(faces, none, false, "no s: flat");
+    expect("s 1\n" + faces, none, true, "one group: smooth");
+    expect("s off\n" + faces, none, false, "s off: flat");
+    expect("s 1\n" + faces, flat, false, "--flat-normals over a group");
+    expect(faces, crease_60, true, "crease 60 > 54.7: smooth across the fold");
+    expect(faces, crease_50, false, "crease 50 < 54.7: a hard edge");
+    expect("s 1\nf 1 2 3\ns 2\nf 2 4 3\n", crease_60, true, "the crease angle decides over the groups");
+    // 180 degrees smooths exactly as one group does (the same sums in the same order).
+    const auto a = normals(faces, crease_180), b = normals("s 1\n" + faces, none);
+    EXPECT_EQ(a, b);
 }
 
 TEST(Import, ObjMaterialsGiveKdPerDraw) {

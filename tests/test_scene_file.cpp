@@ -1,8 +1,10 @@
 // Scene files: the JSON format drives the ModelStack exactly like code does, and every
 // malformed file is refused with the file, the JSON path and the reason.
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <set>
 #include <string>
 
 #include <unistd.h>
@@ -158,6 +160,33 @@ Scene load_text(const test::TempDir& dir, const std::string& text, const std::st
 
 // Reverse-Z depth: without "far" there is no far plane; without "near" the near plane is as far
 // out as the bounds allow (the cube spans z in [-1, 1], so its nearest corner is 4 from the eye).
+// A mesh file's "flat_normals" and "smooth_angle": the fold of two triangles meeting at 54.7
+// degrees (tests/test_import_obj.cpp) is split or smoothed per node, one import per rule.
+TEST(SceneFile, ObjNormalKeysOfAMeshFile) {
+    test::TempDir dir;
+    dir.write("fold.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 1\nf 1 2 3\nf 2 4 3\n");
+    const auto normals_at_corner = [&](const std::string& mesh) {
+        const Scene s = load_text(dir, with("", R"({"mesh": {"file": "fold.obj")" + mesh + "}}"));
+        std::set<std::array<float, 3>> out;  // the distinct normals at (1, 0, 0)
+        const Mesh& m = s.meshes.at(0);
+        for (std::size_t v = 0; v < m.positions.size(); ++v)
+            if (m.positions[v] == glm::vec3(1, 0, 0)) out.insert({m.normals[v].x, m.normals[v].y, m.normals[v].z});
+        return out.size();
+    };
+    EXPECT_EQ(normals_at_corner(""), 2u);                              // no `s`: flat, two normals there
+    EXPECT_EQ(normals_at_corner(R"(, "smooth_angle": 60)"), 1u);       // smoothed across the fold
+    EXPECT_EQ(normals_at_corner(R"(, "smooth_angle": 50)"), 2u);       // a hard edge
+    EXPECT_EQ(normals_at_corner(R"(, "flat_normals": false)"), 2u);
+    try {
+        load_text(dir, with("", R"({"mesh": {"file": "fold.obj", "flat_normals": true, "smooth_angle": 60}})"));
+        ADD_FAILURE() << "flat_normals with smooth_angle accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("nodes[0].mesh.smooth_angle: cannot be combined with \"flat_normals\": true"),
+                  std::string::npos) << e.what();
+    }
+    EXPECT_THROW(load_text(dir, with("", R"({"mesh": {"file": "fold.obj", "smooth_angle": 200}})")), InputError);
+}
+
 TEST(SceneFile, NearAloneOrNeitherGivesAnInfiniteFarPlane) {
     test::TempDir dir;
     const std::string cam = R"("camera": {"eye": [0, 0, 5], "target": [0, 0, 0])";

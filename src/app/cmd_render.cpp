@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -14,9 +15,11 @@
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
 #include "app/farm_options.hpp"
+#include "app/feedback.hpp"
 #include "app/interrupt.hpp"
 #include "app/limit_options.hpp"
 #include "app/msaa_option.hpp"
+#include "app/normal_options.hpp"
 #include "app/output_options.hpp"
 #include "app/reference_check.hpp"
 #include "app/render_batch.hpp"
@@ -31,21 +34,12 @@
 #include "render/png_sink.hpp"
 #include "render/renderer.hpp"
 #include "render/shader_features.hpp"
+#include "scene/default_light.hpp"
 #include "scene/scene_source.hpp"
 #include "vk/context.hpp"
 
 namespace lambert {
 namespace {
-
-// The progress bar of --frames on a terminal.
-void draw_progress(uint32_t done, uint32_t total) {
-    constexpr int kWidth = 40;
-    const int filled = int(double(done) / total * kWidth);
-    std::fprintf(stderr, "\r[%.*s%*s] %u/%u frames", filled, "########################################", kWidth - filled,
-                 "", done, total);
-    if (done == total) std::fputc('\n', stderr);
-    std::fflush(stderr);
-}
 
 struct RenderArgs {
     std::vector<std::string> scenes;  // empty: "default"; several: a batch on one device (app/render_batch.hpp)
@@ -55,12 +49,13 @@ struct RenderArgs {
     std::string device;
     bool explain = false;
     bool validation = false;
-    bool flat_normals = false;
+    NormalOptions normals;
     bool draw_back_faces = false;
     uint32_t frames = 1;
     uint32_t msaa = 1;  // samples per pixel
     CameraOptions camera;
     double turn_degrees = 360.0;
+    bool fail_on_empty = false;
     bool timings = false;
     double timeout_seconds = 0.0;  // 0: none
     SceneLimits limits;
@@ -114,6 +109,7 @@ int open_device(const RenderArgs& args, const OutputPlan& plan, Extent extent, D
     dev.renderer = std::make_unique<Renderer>(*dev.ctx, format, args.frames > 1 ? kCaptureSlots : 1);
     dev.renderer->set_transparent(plan.spec.alpha);
     dev.renderer->set_closed_back_culling(!args.draw_back_faces);
+    dev.renderer->set_coverage_query(true);  // for the warning when a frame covers nothing (app/feedback.hpp)
     return kExitOk;
 }
 
@@ -132,6 +128,9 @@ int render_input(const RenderArgs& args, Device& dev, const OutputName& output_n
                     info(renderer.variant().variant).name, renderer.variant().reason.c_str());
         if (args.msaa > 1) std::printf("anti-aliasing: %ux MSAA, resolved to one sample per pixel\n", args.msaa);
         std::printf("camera: %s\n", camera_json(scene.camera).c_str());  // a scene file's "camera" (app/camera_options.hpp)
+        if (scene.default_light)
+            std::printf("light: %s (lambert's default light: the scene has none of its own)\n",
+                        light_json(scene.lighting.lights.front()).c_str());
         const ShaderFeatures& f = renderer.features().features;
         const ModulePair modules = shader_modules(f);
         std::printf("shader modules: %s + %s, %u push-constant bytes; pipelines built in this run: %u\n"
@@ -159,12 +158,24 @@ int render_input(const RenderArgs& args, Device& dev, const OutputName& output_n
             g_task.frames.push_back({k, output_name.path(k, args.frames, capture.model).string(), FrameRecord::Status::written, seconds});
         };
         capture.output = plan.spec;
-        if (::isatty(STDERR_FILENO) != 0) capture.progress = draw_progress;
+        capture.progress = capture_progress(::isatty(STDERR_FILENO) != 0);
         capture.cancelled = [] { return interrupted(); };  // Ctrl-C stops between frames; frames written are whole
         const CaptureStats stats = capture_frames(ctx, renderer, scene.camera, extent, output_name, capture);
         if (stats.cancelled) throw_if_interrupted();
         if (args.explain)
             std::printf("frames: %u in %.3f s (%.1f frames/s)\n", stats.written, stats.seconds, stats.written / stats.seconds);
+        std::fprintf(stderr, "lambert: wrote %u frames, %s to %s, in %.2f s (%.1f frames/s)%s\n", stats.written,
+                     output_name.path(frames.front(), args.frames, model).c_str(),
+                     output_name.path(frames.back(), args.frames, model).c_str(), stats.seconds, stats.written / stats.seconds,
+                     stats.empty ? (", " + std::to_string(stats.empty) + " of them empty").c_str() : "");
+        if (stats.empty != 0) {
+            warn_empty(scene, turntable(scene.camera, args.turn_degrees * std::numbers::pi / 180.0 * stats.first_empty / args.frames),
+                       extent, (args.scenes.size() > 1 ? model + ": " : "") +
+                                   (stats.empty == stats.written ? std::string("every frame")
+                                                                 : "frame " + std::to_string(stats.first_empty) + " (the first of " +
+                                                                       std::to_string(stats.empty) + ")"));
+            if (args.fail_on_empty) return kExitEmpty;
+        }
     } else {
         // The PNG is written on this thread once the frame is done, giving up (no file left) once
         // Ctrl-C or SIGTERM arrived; WriteCancelled then becomes Interrupted.
@@ -184,6 +195,10 @@ int render_input(const RenderArgs& args, Device& dev, const OutputName& output_n
             throw;
         }
         g_stages.mark("PNG");
+        if (renderer.covered_samples(0) == uint64_t{0}) {
+            warn_empty(scene, scene.camera, extent, (args.scenes.size() > 1 ? model + ": " : "") + "the frame");
+            if (args.fail_on_empty) return kExitEmpty;
+        }
         if (!args.ref.ref.empty()) return compare_frame(sink.pixels(0), plan.spec, args.ref, model);
     }
     return kExitOk;
@@ -228,7 +243,7 @@ int run_render(const RenderArgs& args) {
     if (plan.to_stdout) reserve_standard_output();  // from here on only the image reaches stdout
     SceneFileOptions scene_options;
     scene_options.aspect = extent->aspect();
-    scene_options.import.obj_flat_normals = args.flat_normals;
+    args.normals.apply(scene_options.import);
     scene_options.limits = args.limits;
     scene_options.camera = args.camera.request();
     // Each input's frames first (a bad --frame-range or --shard is exit 2 before anything loads).
@@ -262,7 +277,9 @@ int run_render(const RenderArgs& args) {
             if (!dev.ctx)
                 if (const int c = open_device(args, plan, *extent, dev, messages); c != kExitOk) return c;
             const int c = render_input(args, dev, *output_name, plan, frames[i], scene, model_stem(inputs[i]), *extent, forced);
-            if (c == kExitDiffers) code = c;
+            if (c == kExitDiffers || c == kExitEmpty) {  // the other inputs still run; the first such code stays
+                if (code == kExitOk) code = c;
+            }
             else if (c != kExitOk) return c;
         }
     }
@@ -273,7 +290,7 @@ int run_render(const RenderArgs& args) {
         std::fprintf(stderr, "lambert: %u validation message(s)\n", messages->total());
         return kExitVulkan;
     }
-    return code;  // kExitDiffers: --ref found the image different
+    return code;  // kExitDiffers: --ref found the image different; kExitEmpty: --fail-on-empty
 }
 
 }  // namespace
@@ -294,7 +311,9 @@ Action add_render_command(CLI::App& app) {
     cmd->add_option("--turn", args->turn_degrees, "Total camera turn over all frames, degrees")
         ->capture_default_str()
         ->check(CLI::Range(-1e6, 1e6));
-    cmd->add_flag("--flat-normals", args->flat_normals, "OBJ files without normals get flat normals (default: smooth)");
+    args->normals.add_to(*cmd);
+    cmd->add_flag("--fail-on-empty", args->fail_on_empty,
+                  "Exit 9 when a frame covers no pixel (the image is background only; the PNG is still written)");
     cmd->add_flag("--draw-back-faces", args->draw_back_faces,
                   "Draw the back faces of double-sided closed meshes too (default: culled when the camera is outside "
                   "them, where they cannot be seen)");

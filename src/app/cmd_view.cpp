@@ -10,6 +10,7 @@
 #include "app/exit_codes.hpp"
 #include "app/limit_options.hpp"
 #include "app/msaa_option.hpp"
+#include "app/normal_options.hpp"
 #include "app/size_option.hpp"
 #include "viewer/viewer.hpp"
 
@@ -21,6 +22,7 @@ struct ViewArgs {
     std::string size = "1280x720";
     std::string variant;
     CameraOptions camera;
+    NormalOptions normals;
 };
 
 int run_view(ViewArgs& args) {
@@ -31,6 +33,7 @@ int run_view(ViewArgs& args) {
     }
     args.options.size = *extent;
     args.options.camera = args.camera.request();
+    args.normals.apply(args.options.import);
     if (args.options.shader_dir.empty())
         std::fprintf(stderr, "lambert: view: lambert's shader sources were not found (%s): the reload key reloads the "
                              "scene only; pass --shader-dir DIR\n", find_data_dir("shaders").tried_text().c_str());
@@ -79,6 +82,7 @@ Action add_view_command(CLI::App& app) {
     cmd->add_flag("--frame-times", args->options.print_frame_times, "Print the median frame time at exit");
     add_msaa_option(*cmd, args->options.msaa);
     args->camera.add_to(*cmd);
+    args->normals.add_to(*cmd);
     add_limit_options(*cmd, args->options.limits);
     cmd->footer(std::string("\n") + viewer_keys_help());
     return [args] { return run_view(*args); };

@@ -13,6 +13,7 @@ enum ExitCode : int {
     kExitVulkan = 6,     // a Vulkan call failed while rendering
     kExitShader = 7,     // check-shaders: a shader failed to compile, validate or match the C++ layout
     kExitDiffers = 8,    // render --ref, diff: the image differs from the reference beyond the threshold
+    kExitEmpty = 9,      // render --fail-on-empty: a frame covered no pixel (the files are written)
     kExitTimeout = 124,      // render --timeout ran out (as timeout(1)); no partial output
     kExitInterrupted = 130,  // SIGINT (Ctrl-C): stopped at a safe point, no partial output (128 + 2)
     kExitTerminated = 143,   // SIGTERM: likewise (128 + 15); see app/interrupt.hpp

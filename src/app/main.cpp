@@ -9,6 +9,9 @@
 
 int main(int argc, char** argv) {
     using namespace lambert;
+    // Whole lines, in order, whether stdout and stderr are terminals, pipes or files.
+    std::setvbuf(stdout, nullptr, _IOLBF, BUFSIZ);
+    std::setvbuf(stderr, nullptr, _IOLBF, BUFSIZ);
     CLI::App app{"lambert: the classic ambient + diffuse lighting model on Vulkan (headless on lavapipe)"};
     app.require_subcommand(1);
     add_top_level_options(app);  // --version, and `lambert help` in the footer

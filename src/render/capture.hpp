@@ -50,6 +50,10 @@ struct CaptureStats {
     uint32_t written = 0;  // frames queued for writing (all of the list unless cancelled)
     double seconds = 0.0;
     bool cancelled = false;
+    // Frames that covered no sample, and the absolute number of the first, when the renderer counts coverage
+    // (Renderer::set_coverage_query); 0 otherwise.
+    uint32_t empty = 0;
+    uint32_t first_empty = 0;
 };
 
 // Frames in flight in a capture: the renderer passed to capture_frames must have at least this

@@ -280,7 +280,12 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
     ri.colorAttachmentCount = 1;
     ri.pColorAttachments = &color;
     ri.pDepthAttachment = &depth;
+    if (coverage_) vkCmdResetQueryPool(cmd, coverage_.get(), slot, 1);
     vkCmdBeginRendering(cmd, &ri);
+    if (coverage_) {
+        vkCmdBeginQuery(cmd, coverage_.get(), slot, 0);
+        coverage_recorded_.at(slot) = true;
+    }
 
     const VkViewport viewport{0.0f, 0.0f, float(target.extent.width), float(target.extent.height), 0.0f, 1.0f};
     const VkRect2D scissor{{0, 0}, target.extent};
@@ -322,7 +327,32 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
         to_shader(cmd, layout_, choice_.features, make_draw_constants(d, camera, choice_.features, draw_material_[i]));
         vkCmdDrawIndexed(cmd, mesh.index_count, 1, mesh.first_index, mesh.vertex_offset, 0);
     }
+    if (coverage_) vkCmdEndQuery(cmd, coverage_.get(), slot);
     vkCmdEndRendering(cmd);
+}
+
+void Renderer::set_coverage_query(bool on) {
+    if (!on) {
+        coverage_ = {};
+        coverage_recorded_.clear();
+        return;
+    }
+    if (coverage_) return;
+    VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+    qi.queryType = VK_QUERY_TYPE_OCCLUSION;
+    qi.queryCount = static_cast<uint32_t>(uniforms_.size());  // one per frame slot
+    VkQueryPool pool = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateQueryPool(ctx_.device(), &qi, nullptr, &pool));
+    coverage_ = vk::Unique<VkQueryPool, vkDestroyQueryPool>(ctx_.device(), pool);
+    coverage_recorded_.assign(uniforms_.size(), false);
+}
+
+std::optional<uint64_t> Renderer::covered_samples(uint32_t slot) const {
+    if (!coverage_ || !coverage_recorded_.at(slot)) return std::nullopt;
+    uint64_t samples = 0;
+    VK_CHECK(vkGetQueryPoolResults(ctx_.device(), coverage_.get(), slot, 1, sizeof samples, &samples, sizeof samples,
+                                   VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+    return samples;
 }
 
 }  // namespace lambert

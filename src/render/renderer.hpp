@@ -121,6 +121,14 @@ public:
     // pipelines created since construction.
     uint32_t pipelines_built() const { return pipelines_built_; }
 
+    // Coverage counting (off by default; turn it on before the first record()): every record()
+    // also counts, with an occlusion query of its slot, the samples of its draws that pass the
+    // depth test. After the fence of the slot's last frame, covered_samples(slot) is 0 exactly
+    // when no draw covered any sample (the count is not precise otherwise: only "some"); nullopt
+    // while off or before the slot's first frame.
+    void set_coverage_query(bool on);
+    std::optional<uint64_t> covered_samples(uint32_t slot) const;
+
 private:
     struct BuiltPipeline {
         ShaderFeatures features;
@@ -161,6 +169,8 @@ private:
     std::vector<bool> closed_;    // analyse_shape(mesh).outward, for meshes of double-sided draws
     bool culling_ = true;
     uint32_t culled_ = 0;
+    vk::Unique<VkQueryPool, vkDestroyQueryPool> coverage_;  // one occlusion query per frame slot
+    std::vector<bool> coverage_recorded_;
     bool closed_back_culling_ = true;
     uint32_t back_culled_ = 0;
     DepthMapping depth_mapping_ = DepthMapping::Reverse;

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scene/bounds.hpp"
+#include "scene/default_light.hpp"
 
 namespace lambert {
 namespace {
@@ -109,6 +110,7 @@ void apply_camera_request(Scene& scene, const CameraRequest& r, double aspect) {
     const std::optional<Bounds> bounds = world_bounds(scene);
     if (!bounds) fail("the camera options need something to look at, and " + scene.name + " draws nothing");
 
+    const Camera before = scene.camera;
     // 1. The base, and whether it is a fitted camera.
     Camera cam = r.file_camera ? file_camera(scene, *r.file_camera, *bounds) : scene.camera;
     bool fitted = !r.file_camera && scene.fit_direction.has_value();
@@ -166,6 +168,8 @@ void apply_camera_request(Scene& scene, const CameraRequest& r, double aspect) {
         }
     }
     scene.camera = cam;
+    if (scene.default_light && !scene.lighting.lights.empty())  // it keeps its place relative to the camera
+        scene.lighting.lights.front() = turned_with_camera(scene.lighting.lights.front(), before, cam);
 }
 
 std::string camera_json(const Camera& c) {

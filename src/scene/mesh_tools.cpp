@@ -1,6 +1,7 @@
 #include "scene/mesh_tools.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include <glm/geometric.hpp>
@@ -160,6 +161,46 @@ std::vector<glm::vec3> smooth_normals(std::span<const glm::vec3> positions, std:
         if (len > 0.0 && std::isfinite(len)) out[v] = glm::vec3(sum[v] / len);
         else if (first[v] != glm::dvec3(0.0)) out[v] = glm::vec3(first[v]);
         else out[v] = glm::vec3(0, 0, 1);
+    }
+    return out;
+}
+
+std::vector<glm::vec3> crease_normals(std::span<const glm::vec3> positions, std::span<const uint32_t> triangles,
+                                      double crease_degrees) {
+    const std::size_t n = triangles.size() / 3;
+    std::vector<glm::dvec3> area(n), unit(n, glm::dvec3(0.0));
+    for (std::size_t t = 0; t < n; ++t) {
+        area[t] = area_normal(positions[triangles[3 * t]], positions[triangles[3 * t + 1]], positions[triangles[3 * t + 2]]);
+        const double len = glm::length(area[t]);
+        if (len > 0.0 && std::isfinite(len)) unit[t] = area[t] / len;
+    }
+    // The triangles around each vertex, in triangle order (compressed rows).
+    std::vector<std::size_t> start(positions.size() + 1, 0);
+    for (std::size_t k = 0; k < 3 * n; ++k) ++start[triangles[k] + 1];
+    for (std::size_t v = 0; v < positions.size(); ++v) start[v + 1] += start[v];
+    std::vector<std::size_t> around(3 * n), fill(start.begin(), start.end() - 1);
+    for (std::size_t k = 0; k < 3 * n; ++k) around[fill[triangles[k]]++] = k / 3;
+
+    const std::vector<glm::vec3> smooth = smooth_normals(positions, triangles);  // the fallback
+    const double limit = std::cos(crease_degrees * 3.141592653589793 / 180.0) - 1e-12;
+    std::vector<glm::vec3> out(3 * n);
+    for (std::size_t k = 0; k < 3 * n; ++k) {
+        const std::size_t own = k / 3;
+        const uint32_t v = triangles[k];
+        if (unit[own] == glm::dvec3(0.0)) {
+            out[k] = smooth[v];
+            continue;
+        }
+        glm::dvec3 sum(0.0);
+        std::size_t last = SIZE_MAX;  // a triangle that uses v twice counts once
+        for (std::size_t i = start[v]; i < start[v + 1]; ++i) {
+            const std::size_t t = around[i];
+            if (t == last) continue;
+            last = t;
+            if (t == own || glm::dot(unit[t], unit[own]) >= limit) sum += area[t];
+        }
+        const double len = glm::length(sum);
+        out[k] = len > 0.0 && std::isfinite(len) ? glm::vec3(sum / len) : glm::vec3(unit[own]);
     }
     return out;
 }

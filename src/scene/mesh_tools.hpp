@@ -44,6 +44,14 @@ std::vector<uint32_t> triangulate_polygon(std::span<const glm::dvec3> polygon);
 // its first non-degenerate triangle, else +Z.
 std::vector<glm::vec3> smooth_normals(std::span<const glm::vec3> positions,
                                       std::span<const uint32_t> triangles);
+// One unit normal per corner of `triangles` (indices into `positions`), corner k of the list
+// getting out[k]: the area-weighted average of the normals of the triangles that use the
+// corner's vertex and whose normal lies within `crease_degrees` of the corner's own triangle's
+// (which always counts), summed in triangle order. 180 gives smooth_normals' normal at every
+// corner; below the smallest angle between neighbours, each triangle's own normal. A
+// degenerate triangle's corners get smooth_normals' fallback.
+std::vector<glm::vec3> crease_normals(std::span<const glm::vec3> positions, std::span<const uint32_t> triangles,
+                                      double crease_degrees);
 // Gives every triangle its own three vertices carrying the triangle's face normal (what a
 // faceted look needs). Replaces positions, normals, colours (when present) and indices; a
 // degenerate triangle gets +Z.

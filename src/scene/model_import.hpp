@@ -33,8 +33,13 @@
 
 namespace lambert {
 
+// How OBJ faces without normals get them (docs/models.md#obj-normals): by the file's `s` groups
+// (smooth within a group, flat with `s off` or `s 0`, and flat when the file has no `s` at all,
+// as Blender and f3d draw them), flat everywhere, or smoothed across edges where the faces'
+// normals differ by at most obj_smooth_angle degrees, whatever the groups say.
 struct ImportOptions {
-    bool obj_flat_normals = false;  // OBJ without normals: smooth (default) or flat
+    bool obj_flat_normals = false;        // every face without normals flat
+    std::optional<double> obj_smooth_angle;  // degrees, 0 .. 180 (not with obj_flat_normals)
     std::size_t max_draws = std::size_t{1} << 16;  // refused while importing, before the work
 };
 

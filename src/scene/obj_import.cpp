@@ -181,15 +181,19 @@ struct Bucket {
     int material = -1;
     std::unordered_map<uint64_t, uint32_t> vertex_of;  // dedup key -> vertex in mesh
     std::vector<int64_t> smooth_key;                   // per vertex: welded smooth vertex, or -1
+    std::vector<std::pair<uint32_t, std::size_t>> creased;  // (vertex, corner of the welded triangles)
 };
 
 class ObjBuilder {
 public:
-    ObjBuilder(const std::string& file, const tinyobj::attrib_t& attrib, const TextFacts& facts, bool flat)
-        : file_(file), a_(attrib), facts_(facts), flat_(flat) {}
+    ObjBuilder(const std::string& file, const tinyobj::attrib_t& attrib, const TextFacts& facts, const ImportOptions& o)
+        : file_(file), a_(attrib), facts_(facts), flat_(o.obj_flat_normals), crease_(o.obj_smooth_angle) {}
 
     void add_shape(const tinyobj::shape_t& shape, std::vector<Bucket>& out);
-    std::vector<glm::vec3> welded_normals() const { return smooth_normals(weld_pos_, weld_tris_); }
+    // Per welded vertex (smooth groups), or per corner of the welded triangles (a crease angle).
+    std::vector<glm::vec3> welded_normals() const {
+        return crease_ ? crease_normals(weld_pos_, weld_tris_, *crease_) : smooth_normals(weld_pos_, weld_tris_);
+    }
 
 private:
     [[noreturn]] void fail(const std::string& what) const { throw InputError(file_ + ": " + what); }
@@ -203,6 +207,7 @@ private:
     const tinyobj::attrib_t& a_;
     const TextFacts& facts_;
     bool flat_;
+    std::optional<double> crease_;  // auto-smooth: one welded vertex per position, normals per corner
     std::unordered_map<uint64_t, uint32_t> weld_of_;  // (vertex, smoothing group) -> welded vertex
     std::vector<glm::vec3> weld_pos_;
     std::vector<uint32_t> weld_tris_;  // triangles of the smooth faces, in welded vertices
@@ -255,9 +260,10 @@ void ObjBuilder::add_shape(const tinyobj::shape_t& shape, std::vector<Bucket>& o
             out.push_back(std::move(b));
         }
         Bucket& b = out[slot->second];
-        // Computed normals: smooth within the face's smoothing group; `s off`/`s 0` faces are flat
-        // when the file uses smoothing groups at all; flat everywhere with the flat option.
-        const unsigned group = facts_.smoothing_groups ? m.smoothing_group_ids[f] : 1u;
+        // Computed normals: smooth within the face's smoothing group, flat for `s off`/`s 0` faces
+        // and for every face of a file without `s`; flat everywhere with the flat option; with a
+        // crease angle, one group for the whole file, normals per corner.
+        const unsigned group = crease_ ? 1u : facts_.smoothing_groups ? m.smoothing_group_ids[f] : 0u;
         const bool flat = !has_normals && (flat_ || group == 0);
         const std::vector<uint32_t> tris = triangulate_polygon(polygon);
         for (std::size_t t = 0; t < tris.size(); t += 3) {
@@ -283,7 +289,12 @@ void ObjBuilder::add_shape(const tinyobj::shape_t& shape, std::vector<Bucket>& o
                     auto [w, fresh] = weld_of_.try_emplace(wkey, static_cast<uint32_t>(weld_pos_.size()));
                     if (fresh) weld_pos_.push_back(position(idx.vertex_index));
                     welded[k] = w->second;
-                    b.mesh.indices.push_back(emit(b, idx, (uint64_t{1} << 63) | w->second, w->second, glm::vec3(0, 0, 1)));
+                    if (crease_) {  // a vertex of its own, its normal that of its corner
+                        b.creased.emplace_back(emit(b, idx, 0, -1, glm::vec3(0, 0, 1)), weld_tris_.size() + std::size_t(k));
+                        b.mesh.indices.push_back(b.creased.back().first);
+                    } else {
+                        b.mesh.indices.push_back(emit(b, idx, (uint64_t{1} << 63) | w->second, w->second, glm::vec3(0, 0, 1)));
+                    }
                 }
             }
             if (!has_normals && !flat) weld_tris_.insert(weld_tris_.end(), welded, welded + 3);
@@ -370,7 +381,7 @@ void import_obj(InputFiles& files, const InputFile& obj, Scene& out, const glm::
             throw InputError(file + ": normal " + std::to_string(i / 3 + 1) + " is not finite (NaN or infinity)");
 
     std::vector<Bucket> buckets;
-    ObjBuilder builder(file, attrib, facts, options.obj_flat_normals);
+    ObjBuilder builder(file, attrib, facts, options);
     for (const tinyobj::shape_t& shape : shapes) builder.add_shape(shape, buckets);
     if (buckets.size() > options.max_draws)
         throw InputError(file + ": " + std::to_string(buckets.size()) + " (object, material) pairs; at most " +
@@ -383,6 +394,7 @@ void import_obj(InputFiles& files, const InputFile& obj, Scene& out, const glm::
     for (Bucket& b : buckets) {
         for (std::size_t v = 0; v < b.mesh.positions.size(); ++v)
             if (b.smooth_key[v] >= 0) b.mesh.normals[v] = smooth[static_cast<std::size_t>(b.smooth_key[v])];
+        for (const auto& [v, corner] : b.creased) b.mesh.normals[v] = smooth[corner];
         validate_mesh(b.mesh, file + ": object '" + quote_input(b.mesh.name) + "'");
         drop_degenerate(b.mesh.indices, b.mesh.positions);
         if (b.mesh.indices.empty()) continue;

@@ -62,6 +62,9 @@ struct Scene {
     // eye): options that turn the view then fit it again (scene/camera_request.hpp).
     std::optional<glm::dvec3> fit_direction;
     std::vector<FileCamera> cameras;  // those of the model files, in the order their nodes are visited
+    // lighting.lights holds exactly lambert's default light (scene/default_light.hpp), none of the
+    // file's: the camera options turn it with the view.
+    bool default_light = false;
     glm::dvec3 background{0.0, 0.0, 0.0};
 };
 

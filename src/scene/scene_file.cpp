@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <tuple>
 #include <set>
 #include <string>
 
@@ -13,6 +14,7 @@
 
 #include "math/model_stack.hpp"
 #include "scene/bounds.hpp"
+#include "scene/default_light.hpp"
 #include "scene/input_files.hpp"
 #include "scene/json_reader.hpp"
 #include "scene/limits.hpp"
@@ -174,7 +176,9 @@ private:
     ModelStack stack_;
     std::map<std::string, Material> materials_;
     std::map<std::string, uint32_t> procedural_cache_;
-    std::map<std::pair<std::pair<uint64_t, uint64_t>, bool>, CachedModel> file_cache_;  // (file id, flat normals)
+    // (file id, flat normals, smooth angle or -1): one import per distinct file and normal rule
+    using CacheKey = std::tuple<std::pair<uint64_t, uint64_t>, bool, double>;
+    std::map<CacheKey, CachedModel> file_cache_;
     std::set<std::string> active_groups_;
     std::size_t depth_ = 0;
     std::size_t nodes_visited_ = 0;
@@ -235,6 +239,12 @@ Scene Loader::load() {
         // The near plane as far out as the scene's bounds allow, seen from the eye; no far plane.
         scene_.camera.z_far = std::numeric_limits<double>::infinity();
         scene_.camera.z_near = near_plane_for(*bounds, scene_.camera.eye, scene_.camera.target - scene_.camera.eye);
+    }
+    // No "lights" key and no light from a model file: the default light of a bare model, placed
+    // for this camera ("lights": [] asks for none).
+    if (!root.has("lights") && scene_.lighting.lights.empty()) {
+        scene_.lighting.lights.push_back(default_light_for(scene_.camera));
+        scene_.default_light = true;
     }
     return std::move(scene_);
 }
@@ -441,23 +451,30 @@ uint32_t Loader::procedural(const JsonReader& mesh, const std::string& type) {
 }
 
 void Loader::instance_file(const JsonReader& mesh, const std::optional<Material>& material) {
-    mesh.allow_keys({"file", "flat_normals"});
+    mesh.allow_keys({"file", "flat_normals", "smooth_angle"});
     const JsonReader name = mesh.at("file");
     const std::string rel = name.string();
     if (rel.empty()) name.fail("must not be empty");
     ImportOptions import = options_.import;
     import.max_draws = options_.limits.max_draws;
     if (mesh.has("flat_normals")) import.obj_flat_normals = mesh.at("flat_normals").boolean();
+    if (import.obj_flat_normals) import.obj_smooth_angle.reset();  // the file's key decides
+    if (mesh.has("smooth_angle")) {
+        import.obj_smooth_angle = mesh.at("smooth_angle").number_in(0.0, 180.0);
+        if (import.obj_flat_normals) mesh.at("smooth_angle").fail("cannot be combined with \"flat_normals\": true");
+        import.obj_flat_normals = false;
+    }
     // Beneath the scene file's folder (input_files.hpp); opened and read once per distinct file.
     const InputFile& model_file = files_.open_reference(*scene_file_, rel, name.path(), max_model_bytes(rel));
 
-    auto it = file_cache_.find({model_file.id, import.obj_flat_normals});
+    const CacheKey key{model_file.id, import.obj_flat_normals, import.obj_smooth_angle.value_or(-1.0)};
+    auto it = file_cache_.find(key);
     if (it == file_cache_.end()) {
         CachedModel cached;
         ModelStack identity;
         cached.fragment.lighting.lights.clear();
         import_model(files_, model_file, rel, identity, cached.fragment, std::nullopt, import);
-        it = file_cache_.emplace(std::make_pair(model_file.id, import.obj_flat_normals), std::move(cached)).first;
+        it = file_cache_.emplace(key, std::move(cached)).first;
     }
     CachedModel& model = it->second;
     if (scene_.draws.size() + model.fragment.draws.size() > options_.limits.max_draws)

@@ -4,6 +4,7 @@
 
 #include "math/model_stack.hpp"
 #include "scene/bounds.hpp"
+#include "scene/default_light.hpp"
 #include "scene/default_scene.hpp"
 #include "scene/input_error.hpp"
 #include "scene/limits.hpp"
@@ -12,9 +13,8 @@ namespace lambert {
 namespace {
 
 // The fitted camera of a model shown alone looks at its front as glTF defines it (+Z towards the
-// viewer) from a little to the right and above: the front view turned 16.7 degrees to the right
-// (atan 0.3) and raised 18.5 degrees.
-constexpr glm::dvec3 kModelViewDirection{0.3, 0.35, 1.0};
+// viewer) from a little to the right and above (kModelViewDirection, scene/default_light.hpp):
+// the front view turned 16.7 degrees to the right (atan 0.3) and raised 18.5 degrees.
 
 Scene model_scene(const std::filesystem::path& path, const SceneFileOptions& options) {
     Scene scene;
@@ -27,8 +27,10 @@ Scene model_scene(const std::filesystem::path& path, const SceneFileOptions& opt
     const InputFile& file = files.open(path, max_model_bytes(path));
     import_model(files, file, path, stack, scene, std::nullopt, import);
     scene.lighting.ambient = glm::dvec3(0.15);
-    if (scene.lighting.lights.empty())
-        scene.lighting.lights.push_back(Light::directional(glm::dvec3(-0.4, 0.7, 0.6), glm::dvec3(0.85)));
+    if (scene.lighting.lights.empty()) {  // for the default view, exactly kDefaultLightDirection
+        scene.lighting.lights.push_back(Light::directional(kDefaultLightDirection, glm::dvec3(kDefaultLightIntensity)));
+        scene.default_light = true;
+    }
     scene.background = {0.05, 0.05, 0.08};
     const auto bounds = world_bounds(scene);
     if (!bounds) throw InputError(path.string() + ": nothing to draw");

@@ -122,6 +122,7 @@ Viewer::Viewer(const ViewerOptions& o)
     so.aspect = o.size.aspect();
     so.limits = o.limits;
     so.camera = o.camera;
+    so.import = o.import;
     scene_ = load_scene(o.scene, so);
     renderer_.set_scene(scene_, o.variant);
     orbit_ = OrbitCamera(scene_.camera);
@@ -172,6 +173,7 @@ void Viewer::reload() {
             so.aspect = presenter_.extent().width / double(std::max(1u, presenter_.extent().height));
             so.limits = options_.limits;
             so.camera = options_.camera;
+            so.import = options_.import;
             Scene fresh = load_scene(options_.scene, so);
             renderer_.set_scene(fresh, options_.variant);
             scene_ = std::move(fresh);

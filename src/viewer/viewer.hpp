@@ -12,6 +12,7 @@
 #include "render/variant.hpp"
 #include "scene/camera_request.hpp"
 #include "scene/limits.hpp"
+#include "scene/model_import.hpp"
 
 namespace lambert {
 
@@ -23,6 +24,7 @@ struct ViewerOptions {
     std::optional<Variant> variant;
     uint32_t msaa = 1;  // samples per pixel (1, 2, 4, 8); UnsupportedSamples if the device lacks it
     CameraRequest camera;  // the camera options, applied to the scene and to every reload
+    ImportOptions import;  // how OBJ normals are made (--flat-normals, --smooth-angle)
     std::filesystem::path shader_dir;  // GLSL sources for reload (R)
     // Scripted runs (tests, screenshots): stop after this many presented frames (0: run until
     // closed), saving the last frame to `screenshot` when set.
