@@ -122,6 +122,7 @@ Png read_png_raw(const fs::path& path) {
 struct Exr {
     uint32_t width = 0, height = 0;
     std::vector<float> rgba;
+    std::vector<float> z;  // the Z channel, when there is one
     Imf::PixelType type = Imf::HALF;
     bool has_alpha = false;
     const float* at(uint32_t x, uint32_t y) const { return rgba.data() + 4 * (std::size_t(y) * width + x); }
@@ -141,6 +142,10 @@ Exr read_exr(const fs::path& path) {
     for (int c = 0; c < 4; ++c)
         fb.insert(names[c], Imf::Slice::Make(Imf::FLOAT, out.rgba.data() + c, dw, 4 * sizeof(float),
                                              4 * sizeof(float) * out.width, 1, 1, 1.0));
+    if (file.header().channels().findChannel("Z")) {
+        out.z.assign(std::size_t(out.width) * out.height, -1.0f);
+        fb.insert("Z", Imf::Slice::Make(Imf::FLOAT, out.z.data(), dw, sizeof(float), sizeof(float) * out.width));
+    }
     file.setFrameBuffer(fb);
     file.readPixels(dw.min.y, dw.max.y);
     return out;
@@ -375,6 +380,71 @@ TEST_F(OutputFormats, MultisampledAlphaIsTheCoveredShareOfTheSamples) {
         }
     EXPECT_GT(partial, 50) << "edge pixels with partial coverage";
     std::printf("[output] 4x MSAA alpha: %d pixels compared, %d partly covered\n", compared, partial);
+}
+
+// --depth-channel: each pixel's Z is the distance along the view axis of the surface a ray cast
+// through the pixel centre (1x) or Vulkan's sample 0 (4x: the resolve keeps sample 0) meets,
+// +infinity where it meets nothing (the scene has no far plane); float precision. Samples within
+// 0.01 px of a silhouette or of a crease between two faces are left out (which face the
+// rasterizer and the ray cast give there is a matter of rounding).
+TEST_F(OutputFormats, DepthChannelIsTheViewAxisDistanceOfTheRayCast) {
+    std::ofstream(dir_ / "cube.json") << R"({
+      "lambert": 1,
+      "camera": { "eye": [0.5, 0.3, 6], "target": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40 },
+      "nodes": [ { "mesh": "cube", "color": [0.9, 0.7, 0.1],
+                   "transform": [ { "rotate": { "angle": 33, "axis": [1, 2, 0.5] } } ] } ]
+    })";
+    const Extent size{96, 72};
+    Camera cam;
+    cam.eye = {0.5, 0.3, 6};
+    cam.fov_y_degrees = 40;
+    const glm::dvec3 forward = glm::normalize(cam.target - cam.eye);
+    const glm::dmat4 model = glm::rotate(glm::dmat4(1.0), glm::radians(33.0), glm::normalize(glm::dvec3(1, 2, 0.5)));
+    const auto distance = [&](double x, double y) -> std::optional<double> {
+        const Ray ray = reference_ray(cam, size, x, y);
+        const auto hit = intersect_box(ray, model);
+        if (!hit) return std::nullopt;
+        return hit->t * glm::dot(ray.direction, forward);
+    };
+    const auto face = [&](double x, double y) {
+        const auto hit = intersect_box(reference_ray(cam, size, x, y), model);
+        return hit ? hit->face : -1;
+    };
+    for (const std::string msaa : {"1", "4"}) {
+        const std::string name = "cube-z" + msaa + ".exr";
+        const auto r = run_lambert("render '" + (dir_ / "cube.json").string() + "' --size 96x72 --bit-depth 32 --msaa " +
+                                   msaa + " --depth-channel --validation -o '" + out(name) + "'");
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        const Exr exr = read_exr(out(name));
+        ASSERT_EQ(exr.z.size(), std::size_t(size.width) * size.height) << "no Z channel";
+        const glm::dvec2 at = msaa == "1" ? glm::dvec2(0.5, 0.5) : glm::dvec2(0.375, 0.125);
+        int surface = 0, empty = 0;
+        double worst = 0.0;
+        for (uint32_t y = 0; y < size.height; ++y)
+            for (uint32_t x = 0; x < size.width; ++x) {
+                const auto d = distance(x + at.x, y + at.y);
+                bool clear = true;  // no silhouette or crease between faces within 0.01 px
+                const int f = face(x + at.x, y + at.y);
+                for (const glm::dvec2 o : {glm::dvec2(0.01, 0.01), glm::dvec2(-0.01, -0.01), glm::dvec2(0.01, -0.01),
+                                           glm::dvec2(-0.01, 0.01)})
+                    clear = clear && face(x + at.x + o.x, y + at.y + o.y) == f;
+                if (!clear) continue;
+                const float z = exr.z[std::size_t(y) * size.width + x];
+                if (!d) {
+                    ++empty;
+                    ASSERT_TRUE(std::isinf(z) && z > 0) << x << "," << y << ": " << z;
+                    continue;
+                }
+                ++surface;
+                const double e = std::abs(double(z) - *d) / *d;
+                worst = std::max(worst, e);
+            }
+        EXPECT_GT(surface, 500) << msaa;
+        EXPECT_GT(empty, 2000) << msaa;
+        EXPECT_LE(worst, 1e-6) << msaa << "x: relative error of Z";
+        std::printf("[output] Z at %sx: %d surface pixels, worst relative error %.3g\n", msaa.c_str(), surface, worst);
+    }
+    EXPECT_EQ(render(out("z.png"), "--depth-channel").exit_code, 2) << "PNG has no depth channel";
 }
 
 }  // namespace

@@ -16,6 +16,8 @@ void add_output_options(CLI::App& cmd, OutputOptions& o) {
     cmd.add_option("--background", o.background, "Background colour R,G,B (each in [0, 1]), overriding the scene's");
     cmd.add_flag("--transparent", o.transparent,
                  "Transparent background: alpha 0 where nothing is drawn, the covered share with --msaa (RGBA PNG, EXR with A)");
+    cmd.add_flag("--depth-channel", o.depth_channel,
+                 "OpenEXR only: add a float Z channel, each pixel's distance along the view axis (inf where nothing is drawn)");
 }
 
 std::optional<glm::dvec3> parse_colour(const std::string& text) {
@@ -43,7 +45,7 @@ OutputPlan resolve_output(const OutputOptions& o, const std::string& output, uin
     if (plan.to_stdout && frames > 1)
         throw OutputFormatError("-o - writes one image to standard output; --frames " + std::to_string(frames) +
                                 " needs a file name template (e.g. -o 'turn-{frame:04}.png')");
-    plan.spec = output_spec_for(output, o.format, o.bit_depth, o.transparent, false);
+    plan.spec = output_spec_for(output, o.format, o.bit_depth, o.transparent, o.depth_channel);
     if (!o.background.empty()) {
         plan.background = parse_colour(o.background);
         if (!plan.background)

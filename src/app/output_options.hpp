@@ -3,6 +3,7 @@
 //   --bit-depth N      PNG 8 (default) or 16; OpenEXR 16 (half, default) or 32 (float)
 //   --background R,G,B the clear colour, overriding the scene's (each in [0, 1])
 //   --transparent      alpha 0 where nothing is drawn (RGBA PNG, EXR with A)
+//   --depth-channel    OpenEXR only: a Z channel, the distance along the view axis
 // Parsed here, resolved into an OutputPlan before any file is read, so that a bad combination is
 // a usage error (exit 2) that leaves nothing behind.
 #pragma once
@@ -25,6 +26,7 @@ struct OutputOptions {
     unsigned bit_depth = 0;  // 0: the format's default
     std::string background;  // "R,G,B", empty: the scene's
     bool transparent = false;
+    bool depth_channel = false;
 };
 
 void add_output_options(CLI::App& cmd, OutputOptions& options);

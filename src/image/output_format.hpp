@@ -5,8 +5,9 @@
 //   .png + bit depth 16  16-bit RGB or RGBA, from the float target (values clamped to [0, 1],
 //                      then round(65535 v))
 //   .exr               OpenEXR: half (bit depth 16, the default) or float (32) R, G, B and, with
-//                      alpha, A (premultiplied, as OpenEXR defines it); optionally Z (float
-//                      distance along the view axis); linear, unclamped values of the float target
+//                      alpha, A (premultiplied, as OpenEXR defines it); with depth, Z (float
+//                      distance along the view axis, --depth-channel); linear, unclamped values
+//                      of the float target
 //   "-"                standard output: PNG unless the format is named
 //   no extension       (/dev/stdout, a FIFO, "out") PNG unless the format is named, as before
 // Extensions are matched without regard to case; any other extension is refused.

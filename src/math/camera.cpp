@@ -1,6 +1,7 @@
 #include "math/camera.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -34,6 +35,12 @@ glm::dmat4 projection(const Camera& cam, double aspect, DepthMapping mapping) {
     }
     p[1][1] = -p[1][1];  // Vulkan's framebuffer y points down
     return p;
+}
+
+double view_distance(const Camera& cam, double depth) {
+    const double r = std::isinf(cam.z_far) ? 0.0 : cam.z_near / cam.z_far;
+    const double q = depth * (1.0 - r) + r;
+    return q > 0.0 ? cam.z_near / q : std::numeric_limits<double>::infinity();
 }
 
 glm::dmat4 camera_relative(const Camera& cam, const glm::dmat4& model) {

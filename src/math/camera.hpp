@@ -42,6 +42,11 @@ struct Extent {
 glm::dmat4 view_rotation(const Camera& cam);
 // Perspective projection into Vulkan clip space (y flipped, depth 0..1 as `mapping` says). Its
 // x, y and w rows do not depend on the mapping or the planes: only which fragment wins does.
+// The distance along the view axis (eye space -z) of a point whose reverse-Z depth is `depth`
+// (DepthMapping::Reverse): z = n / (depth (1 - n/f) + n/f), so 1 gives the near plane, 0 the far
+// plane, +infinity with an infinite far plane.
+double view_distance(const Camera& cam, double depth);
+
 glm::dmat4 projection(const Camera& cam, double aspect, DepthMapping mapping = DepthMapping::Reverse);
 // T(-eye) * model: the model matrix the GPU receives.
 glm::dmat4 camera_relative(const Camera& cam, const glm::dmat4& model);

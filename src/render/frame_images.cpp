@@ -60,8 +60,9 @@ void check_samples(const vk::Context& ctx, VkSampleCountFlagBits samples) {
     }
 }
 
-FrameImages::FrameImages(const vk::Context& ctx, Extent extent, VkSampleCountFlagBits samples, ColorPrecision color)
-    : ctx_(ctx), extent_(extent), samples_(samples), precision_(color) {
+FrameImages::FrameImages(const vk::Context& ctx, Extent extent, VkSampleCountFlagBits samples, ColorPrecision color,
+                         bool read_depth)
+    : ctx_(ctx), extent_(extent), samples_(samples), precision_(color), read_depth_(read_depth) {
     check_extent(ctx, extent);
     check_samples(ctx, samples);
     const TargetFormat f = format();
@@ -78,8 +79,17 @@ FrameImages::FrameImages(const vk::Context& ctx, Extent extent, VkSampleCountFla
     const VkExtent2D e{extent.width, extent.height};
     color_ = vk::Image(ctx, {f.color, e, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                              VK_IMAGE_ASPECT_COLOR_BIT, VK_SAMPLE_COUNT_1_BIT});
-    depth_ = vk::Image(ctx, {f.depth, e, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT,
-                             samples});
+    const bool copy_depth = read_depth && samples == VK_SAMPLE_COUNT_1_BIT;
+    if (read_depth)
+        check_format(ctx, f.depth, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT,
+                     "readable depth");
+    const VkImageUsageFlags depth_usage =
+        VkImageUsageFlags(VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT) |
+        (copy_depth ? VkImageUsageFlags(VK_IMAGE_USAGE_TRANSFER_SRC_BIT) : VkImageUsageFlags(0));
+    depth_ = vk::Image(ctx, {f.depth, e, depth_usage, VK_IMAGE_ASPECT_DEPTH_BIT, samples});
+    if (read_depth && !copy_depth)
+        depth_resolve_ = vk::Image(ctx, {f.depth, e, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                         VK_IMAGE_ASPECT_DEPTH_BIT, VK_SAMPLE_COUNT_1_BIT});
     if (samples != VK_SAMPLE_COUNT_1_BIT)
         msaa_color_ = vk::Image(ctx, {f.color, e, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_ASPECT_COLOR_BIT,
                                       samples});
@@ -93,14 +103,22 @@ void FrameImages::record_render(VkCommandBuffer cmd, Renderer& renderer, uint32_
     vk::image_barrier(cmd, color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT,
                   0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                   VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-    vk::image_barrier(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, 0,
+    const VkPipelineStageFlags2 depth_src =
+        VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT | (read_depth_ ? VK_PIPELINE_STAGE_2_COPY_BIT : VkPipelineStageFlags2(0));
+    vk::image_barrier(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, depth_src, 0,
                   VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
                   VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+    if (depth_resolve_.handle())  // written by the resolve (late fragment tests), read by the previous copy
+        vk::image_barrier(cmd, depth_resolve_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, depth_src, 0,
+                      VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                      VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+    depth_camera_ = camera;
 
     const VkExtent2D e{extent_.width, extent_.height};
     if (samples_ == VK_SAMPLE_COUNT_1_BIT) {
-        renderer.record(cmd, slot, camera, {color_.view(), depth_.view(), e});
+        renderer.record(cmd, slot, camera, {color_.view(), depth_.view(), e, VK_NULL_HANDLE, samples_, read_depth_});
     } else {
         // The multisampled colour image: written by the previous frame's rendering and read by
         // its resolve, both in the colour-attachment stage.
@@ -108,13 +126,19 @@ void FrameImages::record_render(VkCommandBuffer cmd, Renderer& renderer, uint32_
                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                       VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                       VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-        renderer.record(cmd, slot, camera, {msaa_color_.view(), depth_.view(), e, color_.view(), samples_});
+        renderer.record(cmd, slot, camera,
+                        {msaa_color_.view(), depth_.view(), e, color_.view(), samples_, read_depth_, depth_resolve_.view()});
     }
 
     vk::image_barrier(cmd, color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT,
                   VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                   VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    if (read_depth_)
+        vk::image_barrier(cmd, depth_image(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                      VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
 }
 
 void FrameImages::record_readback(VkCommandBuffer cmd) {
@@ -126,20 +150,44 @@ void FrameImages::record_readback(VkCommandBuffer cmd) {
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {extent_.width, extent_.height, 1};
     vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.handle(), 1, &region);
+    if (read_depth_) {
+        if (!depth_readback_.handle())
+            depth_readback_ = vk::Buffer(ctx_, VkDeviceSize(4) * extent_.width * extent_.height,
+                                         VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::HostAccess::Read);
+        region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};  // D32_SFLOAT: 4 bytes a texel
+        vkCmdCopyImageToBuffer(cmd, depth_image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, depth_readback_.handle(), 1,
+                               &region);
+    }
 
-    VkBufferMemoryBarrier2 host{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
-    host.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-    host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-    host.srcQueueFamilyIndex = host.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    host.buffer = readback_.handle();
-    host.size = VK_WHOLE_SIZE;
+    VkBufferMemoryBarrier2 host[2]{};
+    for (VkBufferMemoryBarrier2& b : host) {
+        b.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2;
+        b.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+        b.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        b.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+        b.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+        b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        b.size = VK_WHOLE_SIZE;
+    }
+    host[0].buffer = readback_.handle();
+    host[1].buffer = depth_readback_.handle();
     VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.bufferMemoryBarrierCount = 1;
-    dep.pBufferMemoryBarriers = &host;
+    dep.bufferMemoryBarrierCount = read_depth_ ? 2 : 1;
+    dep.pBufferMemoryBarriers = host;
     vkCmdPipelineBarrier2(cmd, &dep);
 }
+
+const float* FrameImages::depth_distances() const {
+    if (!read_depth_) throw std::logic_error("FrameImages::depth_distances of a frame made without read_depth");
+    if (!depth_readback_.handle()) throw std::logic_error("FrameImages::depth_distances before any readback");
+    depth_readback_.invalidate();
+    const auto* depth = static_cast<const float*>(depth_readback_.mapped());
+    distances_.resize(std::size_t(extent_.width) * extent_.height);
+    for (std::size_t i = 0; i < distances_.size(); ++i) distances_[i] = float(view_distance(depth_camera_, depth[i]));
+    return distances_.data();
+}
+
+VkImage FrameImages::depth_image() const { return depth_resolve_.handle() ? depth_resolve_.handle() : depth_.handle(); }
 
 ImageView8 FrameImages::pixels() const {
     if (!readback_.handle()) throw std::logic_error("FrameImages::pixels before any readback");

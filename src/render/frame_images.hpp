@@ -6,6 +6,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include <vector>
+
 #include "image/image.hpp"
 #include "math/camera.hpp"
 #include "render/renderer.hpp"
@@ -42,8 +44,10 @@ public:
     // colour image that readback and blits use; the renderer must be made with format().
     // `color` picks the colour format (ColorPrecision); a device without the float format as a
     // colour attachment (with `samples`) is a vk::NoDeviceError.
+    // `read_depth`: the depth buffer is kept and read back too (depth_distances; with MSAA,
+    // sample 0 of each pixel, resolved into a single-sample image); otherwise it is never stored.
     FrameImages(const vk::Context& ctx, Extent extent, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT,
-                ColorPrecision color = ColorPrecision::Unorm8);
+                ColorPrecision color = ColorPrecision::Unorm8, bool read_depth = false);
 
     // Records the frame: attachments to their layouts (old contents discarded), the renderer's
     // draws, then the colour image to TRANSFER_SRC_OPTIMAL for record_readback / blits.
@@ -57,6 +61,13 @@ public:
     ImageView8 pixels() const;
     ImageViewF pixels_float() const;
     ColorPrecision precision() const { return precision_; }
+    // With read_depth, after the same fence: per pixel (row-major, width a row) the distance along
+    // the view axis of the nearest surface, from the reverse-Z depth and the camera of the frame
+    // (math/camera.hpp view_distance): +infinity where nothing is drawn under an infinite far
+    // plane, the far plane's distance under a finite one. Valid until the next call or readback.
+    // A std::logic_error without read_depth.
+    const float* depth_distances() const;
+    bool reads_depth() const { return read_depth_; }
 
     VkImage color_image() const { return color_.handle(); }
     Extent extent() const { return extent_; }
@@ -65,6 +76,7 @@ public:
 
 private:
     uint32_t bytes_per_pixel() const { return precision_ == ColorPrecision::Float32 ? 16u : 4u; }
+    VkImage depth_image() const;  // the single-sample depth that is read back
 
     const vk::Context& ctx_;
     Extent extent_;
@@ -73,7 +85,12 @@ private:
     vk::Image color_;          // single-sample: rendered into (1x) or resolved into (MSAA)
     vk::Image msaa_color_;     // only with samples_ > 1
     vk::Image depth_;          // samples_ samples
+    vk::Image depth_resolve_;  // read_depth_ with samples_ > 1: sample 0 of depth_
     vk::Buffer readback_;  // created on the first record_readback
+    bool read_depth_ = false;
+    vk::Buffer depth_readback_;         // read_depth_: the depth values, 4 bytes a pixel
+    Camera depth_camera_;               // the camera of the frame last recorded (its planes)
+    mutable std::vector<float> distances_;
 };
 
 // Throws std::invalid_argument, naming the device's limit, for a zero size or one that the

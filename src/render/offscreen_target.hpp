@@ -28,9 +28,11 @@ public:
     // Throws std::invalid_argument for a zero size or one above the device's limits, zero slots,
     // or a sample count the device cannot render (FrameImages). The Renderer drawing into it
     // must be made with format() and at least `slots` frame slots. `color`: 8-bit or float
-    // colour (render/frame_images.hpp); read a float target with pixels_float().
+    // colour (render/frame_images.hpp); read a float target with pixels_float(). `read_depth`:
+    // the depth is read back too (depth_distances).
     OffscreenTarget(const vk::Context& ctx, Extent extent, uint32_t slots = 1,
-                    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, ColorPrecision color = ColorPrecision::Unorm8);
+                    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, ColorPrecision color = ColorPrecision::Unorm8,
+                    bool read_depth = false);
 
     // Readback on (the default): each frame ends with the copy of its colour image to the host.
     // Off: the frame ends with rendering (as a peer that draws into an off-screen framebuffer
@@ -43,6 +45,9 @@ public:
     ImageView8 pixels(uint32_t slot) const { return images_.at(slot).pixels(); }
     ImageViewF pixels_float(uint32_t slot) const { return images_.at(slot).pixels_float(); }
     ColorPrecision precision() const { return images_.front().precision(); }
+    // With read_depth: FrameImages::depth_distances of the slot.
+    const float* depth_distances(uint32_t slot) const { return images_.at(slot).depth_distances(); }
+    bool reads_depth() const { return images_.front().reads_depth(); }
     Extent extent() const { return images_.front().extent(); }
     TargetFormat format() const { return images_.front().format(); }
 

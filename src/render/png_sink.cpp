@@ -9,7 +9,8 @@ namespace lambert {
 
 PngSink::PngSink(const vk::Context& ctx, Extent extent, uint32_t slots, PathOf path_of, std::function<bool()> cancel,
                  VkSampleCountFlagBits samples, const OutputSpec& spec)
-    : frames_(ctx, extent, slots, samples, spec.needs_float() ? ColorPrecision::Float32 : ColorPrecision::Unorm8),
+    : frames_(ctx, extent, slots, samples, spec.needs_float() ? ColorPrecision::Float32 : ColorPrecision::Unorm8,
+              spec.depth),
       path_of_(std::move(path_of)),
       cancel_(std::move(cancel)),
       spec_(spec) {
@@ -37,6 +38,7 @@ FramePixels PngSink::pixels(uint32_t slot) const {
         p.rgbaf = frames_.pixels_float(slot);
     else
         p.rgba8 = frames_.pixels(slot);
+    if (frames_.reads_depth()) p.depth = frames_.depth_distances(slot);
     return p;
 }
 

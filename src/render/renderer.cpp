@@ -270,7 +270,14 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
     depth.imageView = target.depth;
     depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
     depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.storeOp = target.keep_depth && target.samples == VK_SAMPLE_COUNT_1_BIT ? VK_ATTACHMENT_STORE_OP_STORE
+                                                                                 : VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    if (target.keep_depth && target.samples != VK_SAMPLE_COUNT_1_BIT) {
+        if (!target.depth_resolve) throw std::logic_error("Renderer::record: kept multisampled depth needs depth_resolve");
+        depth.resolveMode = VK_RESOLVE_MODE_SAMPLE_ZERO_BIT;  // the mode every device has
+        depth.resolveImageView = target.depth_resolve;
+        depth.resolveImageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    }
     // Reverse-Z: depth 1 at the near plane, 0 at the far one (or infinity); cleared to the far end.
     const bool reverse = depth_mapping_ == DepthMapping::Reverse;
     depth.clearValue.depthStencil = {reverse ? 0.0f : 1.0f, 0};

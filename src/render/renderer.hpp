@@ -42,6 +42,11 @@ struct Attachments {
     VkExtent2D extent{};
     VkImageView resolve = VK_NULL_HANDLE;  // required when samples > 1, unused otherwise
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    // Depth kept after rendering (for a depth readback; otherwise its contents are not stored):
+    // 1 sample: `depth` itself; more: `depth_resolve` (single-sample, DEPTH_ATTACHMENT_OPTIMAL)
+    // receives sample 0 of each pixel.
+    bool keep_depth = false;
+    VkImageView depth_resolve = VK_NULL_HANDLE;
 };
 
 class Renderer {

@@ -469,4 +469,15 @@ MUTATIONS = [
          replace="if (c == kExitDiffers) return c;",
          what="a --ref difference stops the rest of the batch",
          tests=["test_batch:Batch.References*"]),
+    # ---- the depth channel ----
+    dict(id="depth-distance-formula", file="src/math/camera.cpp",
+         find="return q > 0.0 ? cam.z_near / q : std::numeric_limits<double>::infinity();",
+         replace="return q > 0.0 ? cam.z_near / q * (1.0 + 1e-5) : std::numeric_limits<double>::infinity();",
+         what="Z off by 1e-5 relative",
+         tests=["test_output_formats:*DepthChannel*"]),
+    dict(id="depth-resolve-sample", file="src/render/renderer.cpp",
+         find="depth.resolveMode = VK_RESOLVE_MODE_SAMPLE_ZERO_BIT;  // the mode every device has",
+         replace="depth.resolveMode = VK_RESOLVE_MODE_MAX_BIT;",
+         what="MSAA depth resolved to the nearest sample, not sample 0",
+         tests=["test_output_formats:*DepthChannel*"]),
 ]
