@@ -240,6 +240,7 @@ lambert_set_warnings(lambert_bench)
 add_executable(lambert
   src/app/main.cpp
   src/app/top_level.cpp
+  src/app/option_suggest.cpp
   src/app/data_dirs.cpp
   src/app/cmd_render.cpp
   src/app/cmd_check_shaders.cpp

@@ -72,6 +72,30 @@ TEST_F(Cli, UnknownOrMissingSubcommandNamesTheValidOnes) {
     EXPECT_NE(help.output.find("unknown subcommand 'x'"), std::string::npos) << help.output;
 }
 
+TEST_F(Cli, MistypedOptionsAndSubcommandsGetASuggestion) {
+    const std::string out = " -o " + (dir_ / "x.png").string();
+    struct Case {
+        std::string args, hint;
+    };
+    for (const Case& c : {Case{"render --sise 64x64", "unknown option '--sise'; did you mean --size?"},
+                          Case{"render --frmaes 3", "unknown option '--frmaes'; did you mean --frames?"},
+                          Case{"render --backgrund=1,0,0", "unknown option '--backgrund'; did you mean --background?"},
+                          Case{"check-shaders --shader-dri=x", "unknown option '--shader-dri'; did you mean --shader-dir?"},
+                          Case{"rendr", "unknown subcommand 'rendr' (did you mean render?)"},
+                          Case{"help check-shader", "unknown subcommand 'check-shader' (did you mean check-shaders?)"}}) {
+        const auto r = run_lambert(c.args + out);
+        EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.output;
+        EXPECT_NE(r.output.find(c.hint), std::string::npos) << c.args << ": " << r.output;
+        EXPECT_FALSE(std::filesystem::exists(dir_ / "x.png")) << c.args;
+    }
+    // Nothing near: no guess.
+    for (const std::string args : {"render --qqqqqqqq", "render --zz", "render --"}) {
+        const auto r = run_lambert(args + out);
+        EXPECT_EQ(r.exit_code, 2) << args << ": " << r.output;
+        EXPECT_EQ(r.output.find("did you mean"), std::string::npos) << args << ": " << r.output;
+    }
+}
+
 TEST_F(Cli, BadSizesAreUsageErrorsWithNoOutput) {
     for (const char* size : {"0x10", "10x0", "-5x10", "10", "axb", "10x10x10", "99999999999x10", ""}) {
         const auto out = dir_ / "x.png";

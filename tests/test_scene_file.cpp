@@ -124,7 +124,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"near-beyond-far.json", "must be greater than near"},
                       BadCase{"zero-fov.json", "camera.fov_y: must be in"},
                       BadCase{"colour-out-of-range.json", "nodes[0].color[0]: must be in [0.0, 1.0]"},
-                      BadCase{"future-version.json", "lambert: must be an integer in [1, 1], got 7"},
+                      BadCase{"future-version.json", "lambert: format version 7 is newer than this lambert reads (version 1)"},
                       BadCase{"overflow.json", "non-finite"}, BadCase{"zero-bytes.json", "not valid JSON"},
                       BadCase{"too-deep.json", "nested deeper than 256"},
                       BadCase{"too-many-lights.json", "lights: the scene has 257 lights; at most 256 are supported"},

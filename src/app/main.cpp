@@ -1,10 +1,13 @@
 // lambert's command line: subcommands; errors become messages and exit codes in
 // run_reporting_errors (app/error_exit.hpp).
+#include <cstdio>
+
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
 #include "app/error_exit.hpp"
 #include "app/exit_codes.hpp"
+#include "app/option_suggest.hpp"
 #include "app/top_level.hpp"
 
 int main(int argc, char** argv) {
@@ -31,6 +34,7 @@ int main(int argc, char** argv) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
         app.exit(e);
+        if (dynamic_cast<const CLI::ExtrasError*>(&e)) std::fputs(unknown_option_hints(app).c_str(), stderr);
         return kExitUsage;
     }
 

@@ -7,6 +7,7 @@
 
 #include "app/build_info.hpp"
 #include "app/exit_codes.hpp"
+#include "app/option_suggest.hpp"
 
 namespace lambert {
 namespace {
@@ -50,13 +51,13 @@ std::optional<int> handle_top_level(const CLI::App& app, int argc, const char* c
     const std::string_view first = argv[1];
     if (first.starts_with('-')) return std::nullopt;
     if (find_subcommand(app, first)) return std::nullopt;
-    if (first != "help") return usage_error(app, "unknown subcommand '" + std::string(first) + "'");
+    if (first != "help") return usage_error(app, "unknown subcommand '" + std::string(first) + "'" + subcommand_hint(app, first));
     if (argc == 2) {
         std::fputs(app.help().c_str(), stdout);
         return kExitOk;
     }
     const CLI::App* sub = find_subcommand(app, argv[2]);
-    if (!sub || argc > 3) return usage_error(app, "help: unknown subcommand '" + std::string(argv[2]) + "'");
+    if (!sub || argc > 3) return usage_error(app, "help: unknown subcommand '" + std::string(argv[2]) + "'" + subcommand_hint(app, argv[2]));
     std::fputs(sub->help(app.get_name()).c_str(), stdout);
     return kExitOk;
 }

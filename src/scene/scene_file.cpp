@@ -197,7 +197,13 @@ Scene Loader::load() {
     const JsonReader root(doc, file_);
     root.allow_keys({"lambert", "name", "camera", "ambient", "background", "lights", "materials", "groups", "nodes",
                      "specular_model", "viewer"});
-    if (root.has("lambert") && root.at("lambert").integer_in(1, 1) != 1) root.at("lambert").fail("unsupported version");
+    if (root.has("lambert")) {  // the format version; files without it are version 1
+        const JsonReader version = root.at("lambert");
+        const uint32_t v = version.integer_in(1, std::numeric_limits<uint32_t>::max());
+        if (v != 1)
+            version.fail("format version " + std::to_string(v) + " is newer than this lambert reads (version 1); "
+                         "it was written for a later lambert");
+    }
     scene_.name = root.has("name") ? root.at("name").string() : path_.stem().string();
     scene_.lighting.ambient = root.has("ambient") ? root.at("ambient").vec3_in(0.0, 1e6) : glm::dvec3(0.1);
     scene_.background = root.has("background") ? root.at("background").vec3_in(0.0, 1.0) : glm::dvec3(0.0);

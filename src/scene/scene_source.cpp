@@ -50,6 +50,9 @@ Scene load_source(const std::string& spec, const SceneFileOptions& options) {
     const std::string ext = model_extension(path);
     if (ext == ".json") return load_scene_file(path, options);
     if (ext == ".gltf" || ext == ".glb" || ext == ".obj") return model_scene(path, options);
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw InputError(quote_input(spec) + ": is a folder; give a scene file (.json) or a model (.gltf, .glb, .obj) in it");
     throw InputError(quote_input(spec) + ": not a built-in scene (default, clear), a scene file (.json) or a model (.gltf, .glb, .obj)");
 }
 
