@@ -120,6 +120,7 @@ add_library(lambert_core STATIC
   src/vk/check.cpp
   src/vk/commands.cpp
   src/vk/context.cpp
+  src/vk/driver_choice.cpp
   src/vk/memory.cpp
   src/vk/pipeline.cpp
   src/io/atomic_file.cpp

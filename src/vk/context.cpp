@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "vk/check.hpp"
+#include "vk/driver_choice.hpp"
 
 namespace lambert::vk {
 namespace {
@@ -20,8 +21,8 @@ VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT
     (error ? counter->errors : counter->warnings).fetch_add(1);
     counter->record_id(data && data->pMessageIdName ? data->pMessageIdName : "");
     if (counter->print)
-        std::fprintf(stderr, "lambert: validation %s: %s\n", error ? "error" : "warning",
-                     data && data->pMessage ? data->pMessage : "(no message)");
+        counter->emit(std::string("lambert: validation ") + (error ? "error" : "warning") + ": " +
+                      (data && data->pMessage ? data->pMessage : "(no message)"));
     return VK_FALSE;
 }
 
@@ -46,6 +47,13 @@ std::string version_string(uint32_t v) {
            std::to_string(VK_API_VERSION_PATCH(v));
 }
 
+// The device asked for: the option, else LAMBERT_DEVICE, else "" (any).
+std::string wanted_device(const ContextOptions& options) {
+    if (!options.device_name.empty()) return options.device_name;
+    const char* env = std::getenv("LAMBERT_DEVICE");
+    return env ? env : "";
+}
+
 int type_rank(VkPhysicalDeviceType t) {
     switch (t) {
         case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 0;
@@ -68,13 +76,65 @@ std::vector<std::string> MessageCounter::ids() const {
     return ids_;
 }
 
+void MessageCounter::emit(const std::string& line) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (holding_) held_.push_back(line);
+    else std::fprintf(stderr, "%s\n", line.c_str());
+}
+
+void MessageCounter::hold() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    holding_ = true;
+}
+
+void MessageCounter::release_held(bool keep) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (!holding_) return;
+    holding_ = false;
+    if (keep)
+        for (const std::string& line : held_) std::fprintf(stderr, "%s\n", line.c_str());
+    else {
+        warnings = 0;
+        errors = 0;
+        ids_.clear();
+    }
+    held_.clear();
+}
+
 Context::Context(const ContextOptions& options) : counter_(std::make_shared<MessageCounter>()) {
     counter_->print = options.print_messages;
     try {
-        create_instance(options);
-        pick_device(options);
+        // Only the drivers the run can use (vk/driver_choice.hpp); when they offer no suitable
+        // device after all, every driver the loader finds, as without the choice.
+        const DriverChoice drivers = options.drivers            ? *options.drivers
+                                     : options.only_needed_drivers ? choose_drivers(probe_driver_environment(wanted_device(options)))
+                                                                   : DriverChoice{"", "every driver: asked for"};
+        // The messages of an attempt that is given up (e.g. the loader's about a manifest it
+        // could not open) are dropped with it.
+        bool chosen = !drivers.files.empty();
+        if (chosen) counter_->hold();
+        try {
+            {
+                const ScopedDriverFiles scope(drivers.files);
+                create_instance(options);
+            }
+            pick_device(options);
+            if (chosen) counter_->release_held(true);
+        } catch (const NoDeviceError&) {
+            if (!chosen) throw;
+            release();
+            counter_->release_held(false);
+            physical_ = VK_NULL_HANDLE;
+            chosen = false;
+            create_instance(options);
+            pick_device(options);
+        }
+        driver_files_ = chosen ? drivers.files : std::string();
+        driver_reason_ = chosen ? drivers.reason : drivers.files.empty() ? drivers.reason
+                                                                          : "every driver: lavapipe alone offered no suitable device";
         create_device(options);
     } catch (...) {
+        counter_->release_held(true);  // an error of the chosen drivers' attempt: its messages are shown
         release();  // the destructor does not run for a constructor that throws
         throw;
     }
@@ -158,9 +218,7 @@ void Context::pick_device(const ContextOptions& options) {
     std::vector<VkPhysicalDevice> devices(n);
     VK_CHECK(vkEnumeratePhysicalDevices(instance_, &n, devices.data()));
 
-    std::string wanted = options.device_name;
-    if (wanted.empty())
-        if (const char* env = std::getenv("LAMBERT_DEVICE")) wanted = env;
+    const std::string wanted = wanted_device(options);
 
     std::string rejected;
     int best_rank = 1 << 30;

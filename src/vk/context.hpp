@@ -8,10 +8,13 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <vulkan/vulkan.h>
+
+#include "vk/driver_choice.hpp"
 
 namespace lambert::vk {
 
@@ -24,6 +27,11 @@ struct ContextOptions {
     // virtual, CPU; otherwise a case-sensitive substring of the device name. The environment
     // variable LAMBERT_DEVICE, when set, overrides an empty value.
     std::string device_name;
+    // Let the loader open only the drivers that can offer the device the run will use
+    // (vk/driver_choice.hpp: lavapipe's alone when that is known); false: every driver it finds.
+    bool only_needed_drivers = true;
+    // Instead of the choice, these manifests (then every driver when no device suits): for tests.
+    std::optional<DriverChoice> drivers;
 };
 
 // Counts what the validation layer reported (warnings and errors); shared with the callback,
@@ -41,10 +49,18 @@ struct MessageCounter {
     void record_id(const char* id);
     // The ids of the first kMaxIds messages, in the order they came.
     std::vector<std::string> ids() const;
+    // Prints a message line to stderr, or keeps it while held.
+    void emit(const std::string& line);
+    // Keeps the lines emitted from now on; release_held(true) prints them, release_held(false)
+    // drops them and every count and id so far (an attempt given up: vk::Context's drivers).
+    void hold();
+    void release_held(bool keep);
 
 private:
     mutable std::mutex mutex_;
     std::vector<std::string> ids_;
+    bool holding_ = false;
+    std::vector<std::string> held_;
 };
 
 class Context {
@@ -71,6 +87,9 @@ public:
     // (leaked objects) can still be read after the Context is gone.
     std::shared_ptr<const MessageCounter> message_counter() const { return counter_; }
     std::string validation_layer_version() const { return layer_version_; }
+    // The driver manifests the loader was told to open (':'-separated; empty: all it found), and why.
+    const std::string& driver_files() const { return driver_files_; }
+    const std::string& driver_reason() const { return driver_reason_; }
 
 private:
     void create_instance(const ContextOptions& options);
@@ -88,6 +107,7 @@ private:
     VkPhysicalDeviceProperties properties_{};
     VkPhysicalDeviceMemoryProperties memory_{};
     std::string layer_version_;
+    std::string driver_files_, driver_reason_;
 };
 
 }  // namespace lambert::vk
