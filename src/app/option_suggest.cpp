@@ -61,7 +61,9 @@ std::vector<std::string> nearest_words(std::string_view word, const std::vector<
     std::vector<std::string> nearest;
     for (const std::string& c : candidates) {
         const std::size_t d = edit_distance(word, c);
-        if (d > allowed_distance(std::max(word.size(), c.size())) || d > best) continue;
+        // Too many edits for the length, or nothing kept of the shorter word ("x" for "o").
+        if (d > allowed_distance(std::max(word.size(), c.size())) || d >= std::min(word.size(), c.size())) continue;
+        if (d > best) continue;
         if (d < best) nearest.clear();
         best = d;
         if (std::find(nearest.begin(), nearest.end(), c) == nearest.end()) nearest.push_back(c);
@@ -74,12 +76,18 @@ std::string unknown_option_hints(const CLI::App& app) {
     const CLI::App* where = &app;
     for (const CLI::App* sub : all_subcommands(app))
         if (sub->parsed()) where = sub;
-    const std::vector<std::string> known = option_spellings(*where);
+    // Compared without their dashes, so that "-" and "--" are not letters in common.
+    std::vector<std::string> known = option_spellings(*where), bare;
+    for (const std::string& k : known) bare.push_back(k.substr(k.find_first_not_of('-')));
     std::string hints;
     for (const std::string& arg : where->remaining()) {
         if (arg.size() < 2 || arg[0] != '-') continue;
         const std::string name = arg.substr(0, arg.find('='));
-        const auto nearest = nearest_words(name, known);
+        const std::size_t letters = name.find_first_not_of('-');
+        if (letters == std::string::npos) continue;
+        std::vector<std::string> nearest;
+        for (const std::string& w : nearest_words(name.substr(letters), bare))
+            nearest.push_back(known[std::size_t(std::find(bare.begin(), bare.end(), w) - bare.begin())]);
         if (nearest.empty()) continue;
         hints += "lambert: unknown option '" + name + "'; did you mean " + join_or(nearest) + "?\n";
     }

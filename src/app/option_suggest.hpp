@@ -17,8 +17,8 @@ namespace lambert {
 std::size_t edit_distance(std::string_view a, std::string_view b);
 
 // The candidates nearest to `word` (at most three, in the candidates' order), when they are near
-// enough to be a typo: distance ≤ 1 for words of up to 4 characters, ≤ 2 up to 8, ≤ 3 beyond.
-// Empty when none is.
+// enough to be a typo: distance ≤ 1 for words of up to 4 characters, ≤ 2 up to 8, ≤ 3 beyond,
+// and less than the shorter word's length (some of it kept). Empty when none is.
 std::vector<std::string> nearest_words(std::string_view word, const std::vector<std::string>& candidates);
 
 // For each argument that `app`'s parsed subcommand (or `app` itself) did not expect and that looks

@@ -506,4 +506,15 @@ MUTATIONS = [
          replace="counter_->release_held(true);",
          what="the loader's messages of a given-up attempt fail the run",
          tests=["test_driver_choice:DriverChoiceGpu.*"]),
+    # ---- usage messages ----
+    dict(id="suggest-swap", file="src/app/option_suggest.cpp",
+         find="row[j] = std::min(row[j], prev2[j - 2] + 1);",
+         replace="row[j] = std::min(row[j], prev2[j - 2] + 2);",
+         what="a swap of two letters counts as two edits",
+         tests=["test_option_suggest"]),
+    dict(id="suggest-too-eager", file="src/app/option_suggest.cpp",
+         find="    if (length <= 4) return 1;",
+         replace="    if (length <= 4) return 4;",
+         what="short unknown options get a far-fetched guess",
+         tests=["test_option_suggest"]),
 ]
