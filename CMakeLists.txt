@@ -25,6 +25,7 @@ endif()
 find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
 find_package(glm CONFIG REQUIRED)
 find_package(PNG REQUIRED)                   # reading PNGs (tests, the viewer's screenshot check)
+find_package(JPEG REQUIRED)                  # libjpeg62-turbo-dev: JPEG textures (libjpeg-turbo)
 find_package(ZLIB REQUIRED)                  # crc32 for the PNG chunks we write
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)  # libisal-dev: igzip, the PNG writer's deflate
@@ -45,8 +46,8 @@ include(cmake/BuildInfo.cmake)
 # The one table of shader modules. A module is lit.vert or lit.frag compiled with the defines
 # that change its interface (shaders/interface.glsl): the normal source and where the model is
 # evaluated (the presets below), whether the fragment stage receives the position (WORLD_POS),
-# whether materials come from the Materials buffer (MATERIALS) and whether a vertex-colour
-# stream tints them (VERTEX_COLOR). Everything else a scene may
+# whether materials come from the Materials buffer (MATERIALS), whether a vertex-colour
+# stream tints them (VERTEX_COLOR) and whether a base colour texture does (TEXTURE). Everything else a scene may
 # or may not use (each lighting term, each light kind) is a specialization constant of these
 # modules. The renderer, check-shaders and the tests find modules in this table by their
 # defines (src/render/shader_modules.cpp), never by a list of their own.
@@ -66,44 +67,57 @@ foreach(stage vert frag)
     foreach(pos 0 1)
       foreach(mat 0 1)
         foreach(col 0 1)
-          set(name "${pname}_${stage}")
-          set(defs "${pdefines}")
-          if(pos)
-            string(APPEND name "_pos")
-            string(APPEND defs ",WORLD_POS=1")
-          endif()
-          if(mat)
-            string(APPEND name "_mat")
-            string(APPEND defs ",MATERIALS=1")
-          endif()
-          if(col)
-            string(APPEND name "_col")
-            string(APPEND defs ",VERTEX_COLOR=1")
-          endif()
-          list(APPEND shader_modules ${name} ${stage} shaders/lit.${stage} ${defs})
+          foreach(tex 0 1)
+            set(name "${pname}_${stage}")
+            set(defs "${pdefines}")
+            if(pos)
+              string(APPEND name "_pos")
+              string(APPEND defs ",WORLD_POS=1")
+            endif()
+            if(mat)
+              string(APPEND name "_mat")
+              string(APPEND defs ",MATERIALS=1")
+            endif()
+            if(col)
+              string(APPEND name "_col")
+              string(APPEND defs ",VERTEX_COLOR=1")
+            endif()
+            if(tex)
+              string(APPEND name "_tex")
+              string(APPEND defs ",TEXTURE=1")
+            endif()
+            list(APPEND shader_modules ${name} ${stage} shaders/lit.${stage} ${defs})
+          endforeach()
         endforeach()
       endforeach()
     endforeach()
   endforeach()
 endforeach()
 # Per-vertex (Gouraud): the vertex stage shades, so there is no position to pass on, and it
-# applies the vertex colour itself.
+# applies the vertex colour itself; a texture is read by the fragment stage.
 foreach(mat 0 1)
   foreach(col 0 1)
-    set(suffix "")
-    set(defs "LIGHTING=2,SHADING=1")
-    if(mat)
-      string(APPEND suffix "_mat")
-      string(APPEND defs ",MATERIALS=1")
-    endif()
-    if(col)
-      string(APPEND suffix "_col")
-      string(APPEND defs ",VERTEX_COLOR=1")
-    endif()
-    list(APPEND shader_modules gouraud_vert${suffix} vert shaders/lit.vert ${defs})
+    foreach(tex 0 1)
+      set(suffix "")
+      set(defs "LIGHTING=2,SHADING=1")
+      if(mat)
+        string(APPEND suffix "_mat")
+        string(APPEND defs ",MATERIALS=1")
+      endif()
+      if(col)
+        string(APPEND suffix "_col")
+        string(APPEND defs ",VERTEX_COLOR=1")
+      endif()
+      if(tex)
+        string(APPEND suffix "_tex")
+        string(APPEND defs ",TEXTURE=1")
+      endif()
+      list(APPEND shader_modules gouraud_vert${suffix} vert shaders/lit.vert ${defs})
+    endforeach()
   endforeach()
 endforeach()
 list(APPEND shader_modules gouraud_frag frag shaders/lit.frag LIGHTING=2,SHADING=1)
+list(APPEND shader_modules gouraud_frag_tex frag shaders/lit.frag LIGHTING=2,SHADING=1,TEXTURE=1)
 lambert_add_shader_library(lambert_shaders
   INCLUDES shaders/lighting.glsl shaders/interface.glsl
   VARIANTS ${shader_modules})
@@ -137,6 +151,7 @@ add_library(lambert_core STATIC
   src/scene/gltf_import.cpp
   src/scene/gltf_classic.cpp
   src/scene/gltf_fs.cpp
+  src/scene/gltf_textures.cpp
   src/scene/gltf_prescan.cpp
   src/scene/obj_import.cpp
   src/scene/model_import.cpp
@@ -149,6 +164,7 @@ add_library(lambert_core STATIC
   src/render/variant.cpp
   src/render/shader_features.cpp
   src/render/gpu_mesh.cpp
+  src/render/gpu_textures.cpp
   src/render/draw_constants.cpp
   src/render/renderer.cpp
   src/render/frame_images.cpp
@@ -168,6 +184,7 @@ add_library(lambert_core STATIC
   src/image/exr_io.cpp
   src/image/image_compare.cpp
   src/image/image_read.cpp
+  src/image/texture_decode.cpp
   src/image/image_write.cpp
   src/image/output_format.cpp
   src/image/png_encode.cpp
@@ -182,7 +199,7 @@ target_include_directories(lambert_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(lambert_core
   PUBLIC Vulkan::Vulkan $<BUILD_INTERFACE:glm::glm> lambert_shaders Threads::Threads
-  PRIVATE PNG::PNG ZLIB::ZLIB PkgConfig::ISAL $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> TinyGLTF::TinyGLTF
+  PRIVATE PNG::PNG JPEG::JPEG ZLIB::ZLIB PkgConfig::ISAL $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> TinyGLTF::TinyGLTF
           tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer OpenEXR::OpenEXR)
 target_compile_definitions(lambert_core PUBLIC
   $<BUILD_INTERFACE:GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL>)

@@ -12,7 +12,7 @@ packages=(
   # build
   cmake ninja-build g++ pkg-config
   libvulkan-dev glslang-tools glslang-dev spirv-tools
-  libglm-dev libpng-dev libcli11-dev nlohmann-json3-dev libtinygltf-dev libtinyobjloader-dev libmeshoptimizer-dev
+  libglm-dev libpng-dev libjpeg62-turbo-dev libcli11-dev nlohmann-json3-dev libtinygltf-dev libtinyobjloader-dev libmeshoptimizer-dev
   zlib1g-dev libisal-dev libopenexr-dev
   libgtest-dev libglfw3-dev
   # the OpenGL fixed-function reference of the GL comparison tests (Mesa's OSMesa)

@@ -36,6 +36,9 @@ add_library(lambert_loaders STATIC
   ${PROJECT_SOURCE_DIR}/src/scene/gltf_import.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/gltf_classic.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/gltf_fs.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/gltf_textures.cpp
+  ${PROJECT_SOURCE_DIR}/src/image/image.cpp
+  ${PROJECT_SOURCE_DIR}/src/image/texture_decode.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/gltf_prescan.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/obj_import.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/model_import.cpp
@@ -48,7 +51,9 @@ add_library(lambert_loaders STATIC
   ${PROJECT_SOURCE_DIR}/src/scene/default_scene.cpp
 )
 target_include_directories(lambert_loaders PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(lambert_loaders PUBLIC glm::glm nlohmann_json::nlohmann_json lambert_parsers)
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
+target_link_libraries(lambert_loaders PUBLIC glm::glm nlohmann_json::nlohmann_json lambert_parsers PNG::PNG JPEG::JPEG)
 target_compile_definitions(lambert_loaders PUBLIC
   GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
 lambert_set_warnings(lambert_loaders)
@@ -66,18 +71,18 @@ target_compile_definitions(lambert_fuzz_harness PRIVATE LAMBERT_SOURCE_DIR="${PR
 target_link_libraries(lambert_fuzz_harness PUBLIC lambert_loaders)
 lambert_set_warnings(lambert_fuzz_harness)
 
-# The image readers of `lambert diff` (PNG, OpenEXR); libpng and OpenEXR are Debian's, not
-# instrumented, lambert's code around them is.
-find_package(PNG REQUIRED)
+# The image readers of `lambert diff` (PNG, OpenEXR) and the texture decoder (PNG, JPEG); libpng,
+# libjpeg-turbo and OpenEXR are Debian's, not instrumented, lambert's code around them is.
 find_package(OpenEXR CONFIG REQUIRED)
 add_library(lambert_image_readers STATIC
   ${PROJECT_SOURCE_DIR}/src/image/image.cpp
   ${PROJECT_SOURCE_DIR}/src/image/image_read.cpp
+  ${PROJECT_SOURCE_DIR}/src/image/texture_decode.cpp
   ${PROJECT_SOURCE_DIR}/src/image/exr_check.cpp
   ${PROJECT_SOURCE_DIR}/src/image/exr_io.cpp
 )
 target_include_directories(lambert_image_readers PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(lambert_image_readers PUBLIC PNG::PNG OpenEXR::OpenEXR)
+target_link_libraries(lambert_image_readers PUBLIC PNG::PNG JPEG::JPEG OpenEXR::OpenEXR)
 lambert_set_warnings(lambert_image_readers)
 add_executable(fuzz_image fuzz_image.cpp)
 target_link_libraries(fuzz_image PRIVATE lambert_image_readers)

@@ -9,6 +9,10 @@
 #define LAMBERT_LIGHTS_BINDING 1     // readonly buffer Lights { vec4 light[]; } (std430), per frame
 #define LAMBERT_MATERIALS_BINDING 2  // readonly buffer Materials { vec4 material[]; } (std430)
 #define LAMBERT_MAX_LIGHTS 256
+// Descriptor set 1 (TEXTURE == 1 only): the draw's base colour texture, an _SRGB image with its
+// sampler, bound per draw (a draw without a texture binds a white one).
+#define LAMBERT_TEXTURE_SET 1
+#define LAMBERT_BASE_TEXTURE_BINDING 0
 
 // Per-draw push constants (std430 offsets in bytes). The normal matrix comes last so that the
 // pipelines that do not need it push, and declare, only the bytes before it.
@@ -24,6 +28,7 @@
 #define LAMBERT_ATTR_POSITION 0
 #define LAMBERT_ATTR_NORMAL 1
 #define LAMBERT_ATTR_COLOR 2     // VERTEX_COLOR == 1: linear RGB per vertex
+#define LAMBERT_ATTR_UV 3        // TEXTURE == 1: texture coordinates per vertex
 
 // ---- module defines: what changes a shader's interface is compiled in (CMakeLists.txt) ----
 // LIGHTING: where the normal comes from.
@@ -41,6 +46,14 @@
 // VERTEX_COLOR 1: a colour stream multiplies the material's ambient and diffuse colours (per
 // fragment: passed on as a varying at LAMBERT_VARYING_COLOR; per vertex: applied where it shades).
 #define LAMBERT_VARYING_COLOR 2
+// TEXTURE 1: a base colour texture, read at the interpolated texture coordinates
+// (LAMBERT_VARYING_UV) in the fragment stage, multiplies the ambient and diffuse colours. Per
+// vertex (Gouraud), the vertex stage shades the ambient and diffuse part and the rest (specular,
+// emission) apart, each clamped as GL clamps colours, and the fragment stage adds texel * the
+// first to the second (GL's separate specular colour).
+#define LAMBERT_VARYING_UV 3
+#define LAMBERT_VARYING_REST_FRONT 4
+#define LAMBERT_VARYING_REST_BACK 5
 
 // ---- specialization constants: the terms and light kinds a scene uses ----
 // Set when the pipeline is built (render/shader_features.cpp); a term switched off is folded

@@ -16,6 +16,9 @@
 #ifndef VERTEX_COLOR
 #define VERTEX_COLOR 0
 #endif
+#ifndef TEXTURE
+#define TEXTURE 0
+#endif
 
 layout(set = 0, binding = LAMBERT_FRAME_BINDING, std140) uniform Frame {
     mat4 view_proj;    // projection * view rotation (camera-relative)
@@ -94,6 +97,14 @@ SurfaceMaterial tinted(SurfaceMaterial m, vec3 c) {
     m.ambient *= c;
     m.diffuse *= c;
     return m;
+}
+
+// The material's ambient and diffuse part alone, and the rest alone (Gouraud with a texture).
+SurfaceMaterial ambient_diffuse_part(SurfaceMaterial m) {
+    return SurfaceMaterial(m.ambient, m.diffuse, vec3(0.0), m.shininess, vec3(0.0));
+}
+SurfaceMaterial specular_emission_part(SurfaceMaterial m) {
+    return SurfaceMaterial(vec3(0.0), vec3(0.0), m.specular, m.shininess, m.emission);
 }
 
 #if MATERIALS == 1

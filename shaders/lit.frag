@@ -2,14 +2,22 @@
 #extension GL_GOOGLE_include_directive : require
 // Fragment stage: the classic model per fragment (lighting.glsl), or, with SHADING ==
 // LAMBERT_SHADING_VERTEX (Gouraud), only the colours the vertex stage made. LIGHTING ==
-// LAMBERT_LIGHTING_AMBIENT has no normal input; WORLD_POS, MATERIALS and VERTEX_COLOR as in
-// lit.vert.
+// LAMBERT_LIGHTING_AMBIENT has no normal input; WORLD_POS, MATERIALS, VERTEX_COLOR and TEXTURE
+// as in lit.vert: with TEXTURE the base colour texture is read here, in both shadings.
 #include "interface.glsl"
 #include "lighting.glsl"
 
+#if TEXTURE == 1
+layout(set = LAMBERT_TEXTURE_SET, binding = LAMBERT_BASE_TEXTURE_BINDING) uniform sampler2D base_texture;
+layout(location = LAMBERT_VARYING_UV) in vec2 in_uv;
+#endif
 #if SHADING == LAMBERT_SHADING_VERTEX
 layout(location = 0) in vec3 in_front_color;
 layout(location = 1) in vec3 in_back_color;
+#if TEXTURE == 1
+layout(location = LAMBERT_VARYING_REST_FRONT) in vec3 in_front_rest;
+layout(location = LAMBERT_VARYING_REST_BACK) in vec3 in_back_rest;
+#endif
 #else
 layout(push_constant, std430) uniform Draw {
 #if MATERIALS == 1
@@ -33,6 +41,9 @@ layout(location = 0) out vec4 out_color;
 void main() {
 #if SHADING == LAMBERT_SHADING_VERTEX
     vec3 c = gl_FrontFacing ? in_front_color : in_back_color;
+#if TEXTURE == 1
+    c = c * texture(base_texture, in_uv).rgb + (gl_FrontFacing ? in_front_rest : in_back_rest);
+#endif
 #else
 #if MATERIALS == 1
     SurfaceMaterial m = buffer_material(draw.material);
@@ -41,6 +52,9 @@ void main() {
 #endif
 #if VERTEX_COLOR == 1
     m = tinted(m, in_color);
+#endif
+#if TEXTURE == 1
+    m = tinted(m, texture(base_texture, in_uv).rgb);
 #endif
 #if LIGHTING != LAMBERT_LIGHTING_AMBIENT
     // Renormalize after interpolation; a back face (seen only on double-sided surfaces, the

@@ -3,8 +3,9 @@
 // Vertex stage of every lambert pipeline. The module defines (interface.glsl) pick its interface:
 // LIGHTING the normal source (none at all for LAMBERT_LIGHTING_AMBIENT), SHADING == VERTEX
 // evaluates the model here (Gouraud), WORLD_POS passes the camera-relative position on,
-// MATERIALS says where the Gouraud stage finds the material, and VERTEX_COLOR reads the colour
-// stream (applied here when Gouraud, passed on otherwise).
+// MATERIALS says where the Gouraud stage finds the material, VERTEX_COLOR reads the colour
+// stream (applied here when Gouraud, passed on otherwise) and TEXTURE the texture coordinates
+// (passed on; Gouraud then shades the textured and the untextured part apart).
 #include "interface.glsl"
 #include "lighting.glsl"
 
@@ -30,6 +31,10 @@ layout(location = LAMBERT_ATTR_NORMAL) in vec3 in_normal;
 #if VERTEX_COLOR == 1
 layout(location = LAMBERT_ATTR_COLOR) in vec3 in_color;
 #endif
+#if TEXTURE == 1
+layout(location = LAMBERT_ATTR_UV) in vec2 in_uv;
+layout(location = LAMBERT_VARYING_UV) out vec2 out_uv;
+#endif
 #if SHADING == LAMBERT_SHADING_VERTEX
 // Gouraud: the model for both sides, each clamped to [0, 1] as GL clamps vertex colours (an
 // 8-bit target; a float target keeps the values unclamped); the fragment stage picks by
@@ -38,6 +43,10 @@ layout(constant_id = LAMBERT_SC_CLAMP_VERTEX_COLOR) const bool CLAMP_VERTEX_COLO
 vec3 vertex_color(vec3 c) { return CLAMP_VERTEX_COLOR ? clamp(c, 0.0, 1.0) : c; }
 layout(location = 0) out vec3 out_front_color;
 layout(location = 1) out vec3 out_back_color;
+#if TEXTURE == 1
+layout(location = LAMBERT_VARYING_REST_FRONT) out vec3 out_front_rest;
+layout(location = LAMBERT_VARYING_REST_BACK) out vec3 out_back_rest;
+#endif
 #else
 #if LIGHTING != LAMBERT_LIGHTING_AMBIENT
 layout(location = 0) out vec3 out_normal;  // world space, not normalized
@@ -72,8 +81,16 @@ void main() {
     m = tinted(m, in_color);
 #endif
     vec3 un = safe_normalize(n);
+#if TEXTURE == 1
+    SurfaceMaterial textured = ambient_diffuse_part(m), rest = specular_emission_part(m);
+    out_front_color = vertex_color(lambert_shade(textured, p.xyz, un));
+    out_back_color = vertex_color(lambert_shade(textured, p.xyz, -un));
+    out_front_rest = vertex_color(lambert_shade(rest, p.xyz, un));
+    out_back_rest = vertex_color(lambert_shade(rest, p.xyz, -un));
+#else
     out_front_color = vertex_color(lambert_shade(m, p.xyz, un));
     out_back_color = vertex_color(lambert_shade(m, p.xyz, -un));
+#endif
 #else
 #if LIGHTING != LAMBERT_LIGHTING_AMBIENT
     out_normal = n;
@@ -84,5 +101,8 @@ void main() {
 #if VERTEX_COLOR == 1
     out_color = in_color;
 #endif
+#endif
+#if TEXTURE == 1
+    out_uv = in_uv;
 #endif
 }

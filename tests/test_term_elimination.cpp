@@ -202,5 +202,67 @@ TEST(TermElimination, VertexColoursOnlyWhenAMeshHasThem) {
     EXPECT_EQ(frag, (std::vector<uint32_t>{0, LAMBERT_VARYING_COLOR}));
 }
 
+// Counts of what a texture costs in a module: sampled-image variables (UniformConstant storage,
+// the combined image sampler of set LAMBERT_TEXTURE_SET), descriptors decorated with that set,
+// and image sample instructions.
+struct TextureUse {
+    int sampler_variables = 0, texture_set_decorations = 0, samples = 0;
+};
+TextureUse texture_use(std::span<const uint32_t> m) {
+    constexpr uint32_t kStorageUniformConstant = 0, kDecorationDescriptorSet = 34;
+    constexpr uint32_t kOpImageSampleImplicitLod = 87, kOpImageSampleExplicitLod = 88;
+    TextureUse u;
+    for (std::size_t i = 5; i < m.size();) {
+        const uint32_t count = m[i] >> 16, op = m[i] & 0xffff;
+        if (count == 0) break;
+        if (op == kOpVariable && count >= 4 && m[i + 3] == kStorageUniformConstant) ++u.sampler_variables;
+        if (op == kOpDecorate && count >= 4 && m[i + 2] == kDecorationDescriptorSet && m[i + 3] == LAMBERT_TEXTURE_SET)
+            ++u.texture_set_decorations;
+        if (op == kOpImageSampleImplicitLod || op == kOpImageSampleExplicitLod) ++u.samples;
+        i += count;
+    }
+    return u;
+}
+
+Scene textured(Scene s) {
+    s.meshes[0].uvs.assign(s.meshes[0].positions.size(), glm::vec2(0.25f, 0.75f));
+    s.images.push_back({"white", std::make_shared<const RgbaImage>(RgbaImage{1, 1, {255, 255, 255, 255}})});
+    s.textures.push_back(Texture{});
+    s.draws[0].base_texture = 0;
+    return s;
+}
+
+TEST(TermElimination, TexturesOnlyWhenADrawHasOneWithTextureCoordinates) {
+    // Without a texture: no UV stream, no UV varying, no sampler, no descriptor of the texture
+    // set and no sample instruction, per fragment and per vertex.
+    const Scene plain = sphere_scene(Material::colored({0.6, 0.5, 0.4}), directional());
+    for (const std::optional<Variant> v : {std::optional<Variant>(), std::optional<Variant>(Variant::Gouraud)}) {
+        SCOPED_TRACE(v ? "gouraud" : "per fragment");
+        const Specialized p = build(plain, v);
+        EXPECT_FALSE(p.features.texture);
+        const std::vector<uint32_t> vert = input_locations(p.vertex), frag = input_locations(p.fragment);
+        EXPECT_EQ(std::count(vert.begin(), vert.end(), uint32_t(LAMBERT_ATTR_UV)), 0);
+        EXPECT_EQ(std::count(frag.begin(), frag.end(), uint32_t(LAMBERT_VARYING_UV)), 0);
+        const TextureUse u = texture_use(p.fragment);
+        EXPECT_EQ(u.sampler_variables, 0);
+        EXPECT_EQ(u.texture_set_decorations, 0);
+        EXPECT_EQ(u.samples, 0);
+        // Control: the same sphere with a texture and texture coordinates reads both.
+        const Specialized t = build(textured(plain), v);
+        EXPECT_TRUE(t.features.texture);
+        const std::vector<uint32_t> tvert = input_locations(t.vertex), tfrag = input_locations(t.fragment);
+        EXPECT_EQ(std::count(tvert.begin(), tvert.end(), uint32_t(LAMBERT_ATTR_UV)), 1);
+        EXPECT_EQ(std::count(tfrag.begin(), tfrag.end(), uint32_t(LAMBERT_VARYING_UV)), 1);
+        const TextureUse tu = texture_use(t.fragment);
+        EXPECT_EQ(tu.sampler_variables, 1);
+        EXPECT_EQ(tu.texture_set_decorations, 1);
+        EXPECT_GE(tu.samples, 1);
+    }
+    // A texture on a mesh without texture coordinates is not read either.
+    Scene no_uvs = textured(plain);
+    no_uvs.meshes[0].uvs.clear();
+    EXPECT_FALSE(build(no_uvs).features.texture);
+}
+
 }  // namespace
 }  // namespace lambert

@@ -270,6 +270,7 @@ int run_render(const RenderArgs& args) {
         Device dev;
         for (std::size_t i = 0; i < inputs.size(); ++i) {
             Scene scene = load_scene(inputs[i], scene_options);
+            warn_scene(scene);
             plan.apply(scene);
             g_stages.mark("parse + load");
             throw_if_interrupted();

@@ -39,4 +39,8 @@ void warn_empty(const Scene& scene, const Camera& camera, Extent extent, const s
                  describe(empty_frame_causes(scene, camera, extent)).c_str());
 }
 
+void warn_scene(const Scene& scene) {
+    for (const std::string& w : scene.warnings) std::fprintf(stderr, "lambert: warning: %s\n", w.c_str());
+}
+
 }  // namespace lambert

@@ -20,4 +20,8 @@ std::function<void(uint32_t done, uint32_t total)> capture_progress(bool termina
 // found by empty_frame_causes (render/empty_frame.hpp) for `scene` seen by `camera`.
 void warn_empty(const Scene& scene, const Camera& camera, Extent extent, const std::string& what);
 
+// "lambert: warning: <w>" for each of scene.warnings (what the importers could not use but did
+// not refuse, e.g. a texture image that is not there: drawn untextured).
+void warn_scene(const Scene& scene);
+
 }  // namespace lambert

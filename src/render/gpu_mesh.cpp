@@ -19,6 +19,8 @@ void check_mesh(const Mesh& mesh, bool with_normals) {
         throw std::invalid_argument("mesh '" + mesh.name + "' has no normals for every vertex");
     if (!mesh.colors.empty() && mesh.colors.size() != mesh.positions.size())
         throw std::invalid_argument("mesh '" + mesh.name + "' has vertex colours, but not one per vertex");
+    if (!mesh.uvs.empty() && mesh.uvs.size() != mesh.positions.size())
+        throw std::invalid_argument("mesh '" + mesh.name + "' has texture coordinates, but not one per vertex");
     if (mesh.indices.size() % 3 != 0)
         throw std::invalid_argument("mesh '" + mesh.name + "' has an index count that is not a multiple of 3");
     for (const uint32_t i : mesh.indices)
@@ -28,7 +30,8 @@ void check_mesh(const Mesh& mesh, bool with_normals) {
 
 }  // namespace
 
-GpuMeshes::GpuMeshes(const vk::Context& ctx, std::span<const Mesh> meshes, bool with_normals, bool with_colors) {
+GpuMeshes::GpuMeshes(const vk::Context& ctx, std::span<const Mesh> meshes, bool with_normals, bool with_colors,
+                     bool with_uvs) {
     uint64_t vertices = 0, indices = 0;
     for (const Mesh& m : meshes) {
         check_mesh(m, with_normals);
@@ -43,11 +46,13 @@ GpuMeshes::GpuMeshes(const vk::Context& ctx, std::span<const Mesh> meshes, bool 
     positions_ = vk::Buffer(ctx, sizeof(glm::vec3) * vertices, vb, vk::HostAccess::Write);
     if (with_normals) normals_ = vk::Buffer(ctx, sizeof(glm::vec3) * vertices, vb, vk::HostAccess::Write);
     if (with_colors) colors_ = vk::Buffer(ctx, sizeof(glm::vec3) * vertices, vb, vk::HostAccess::Write);
+    if (with_uvs) uvs_ = vk::Buffer(ctx, sizeof(glm::vec2) * vertices, vb, vk::HostAccess::Write);
     indices_ = vk::Buffer(ctx, sizeof(uint32_t) * indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, vk::HostAccess::Write);
 
     auto* pos = static_cast<glm::vec3*>(positions_.mapped());
     auto* nrm = with_normals ? static_cast<glm::vec3*>(normals_.mapped()) : nullptr;
     auto* col = with_colors ? static_cast<glm::vec3*>(colors_.mapped()) : nullptr;
+    auto* uv = with_uvs ? static_cast<glm::vec2*>(uvs_.mapped()) : nullptr;
     auto* idx = static_cast<uint32_t*>(indices_.mapped());
     uint32_t vertex_at = 0, index_at = 0;
     ranges_.reserve(meshes.size());
@@ -59,6 +64,8 @@ GpuMeshes::GpuMeshes(const vk::Context& ctx, std::span<const Mesh> meshes, bool 
         if (nrm) apply_vertex_order<glm::vec3>(order, m.normals, nrm + vertex_at);
         if (col && !m.colors.empty()) apply_vertex_order<glm::vec3>(order, m.colors, col + vertex_at);
         if (col && m.colors.empty()) std::fill_n(col + vertex_at, order.vertex_count, glm::vec3(1.0f));
+        if (uv && !m.uvs.empty()) apply_vertex_order<glm::vec2>(order, m.uvs, uv + vertex_at);
+        if (uv && m.uvs.empty()) std::fill_n(uv + vertex_at, order.vertex_count, glm::vec2(0.0f));
         std::memcpy(idx + index_at, order.indices.data(), sizeof(uint32_t) * order.indices.size());
         ranges_.push_back({index_at, static_cast<uint32_t>(order.indices.size()), static_cast<int32_t>(vertex_at)});
         vertex_at += static_cast<uint32_t>(order.vertex_count);
@@ -67,6 +74,7 @@ GpuMeshes::GpuMeshes(const vk::Context& ctx, std::span<const Mesh> meshes, bool 
     positions_.flush();
     if (nrm) normals_.flush();
     if (col) colors_.flush();
+    if (uv) uvs_.flush();
     indices_.flush();
 }
 

@@ -58,6 +58,13 @@ Renderer::Renderer(const vk::Context& ctx, TargetFormat format, uint32_t frame_s
     VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
     VK_CHECK(vkCreateDescriptorSetLayout(dev, &li, nullptr, &set_layout));
     set_layout_ = vk::UniqueDescriptorSetLayout(dev, set_layout);
+    const VkDescriptorSetLayoutBinding texture{LAMBERT_BASE_TEXTURE_BINDING, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                                               VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    li.bindingCount = 1;
+    li.pBindings = &texture;
+    VkDescriptorSetLayout texture_layout = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorSetLayout(dev, &li, nullptr, &texture_layout));
+    texture_layout_ = vk::UniqueDescriptorSetLayout(dev, texture_layout);
 
     const VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frame_slots},
                                            {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * frame_slots}};
@@ -159,7 +166,11 @@ void Renderer::set_scene(const Scene& scene, std::optional<Variant> force) {
     }
     const VariantInfo& vi = info(choice.features.variant);
 
-    auto meshes = std::make_unique<GpuMeshes>(ctx_, scene.meshes, vi.normals, choice.features.vertex_color);
+    auto meshes = std::make_unique<GpuMeshes>(ctx_, scene.meshes, vi.normals, choice.features.vertex_color,
+                                              choice.features.texture);
+    // Textures only when the pipeline reads them: an untextured scene uploads no image.
+    auto textures = choice.features.texture ? std::make_unique<GpuTextures>(ctx_, scene, texture_layout_.get()) : nullptr;
+    if (textures) choice.explain.insert(choice.explain.end(), textures->explain().begin(), textures->explain().end());
     std::vector<MeshBox> boxes;
     for (const Mesh& m : scene.meshes) boxes.push_back(mesh_box(m.positions));
     std::vector<bool> two_sided(scene.meshes.size(), false), closed(scene.meshes.size(), false);
@@ -177,6 +188,7 @@ void Renderer::set_scene(const Scene& scene, std::optional<Variant> force) {
         write_buffer(ctx_.device(), set, LAMBERT_MATERIALS_BINDING, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, materials);
     materials_ = std::move(materials);
     meshes_ = std::move(meshes);
+    textures_ = std::move(textures);
     boxes_ = std::move(boxes);
     closed_ = std::move(closed);
     draws_ = std::move(draws);
@@ -204,10 +216,11 @@ Renderer::BuiltPipeline Renderer::build_pipeline(const ShaderFeatures& f) {
     const VariantInfo& v = info(f.variant);
     const VkDevice dev = ctx_.device();
     VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, push_constant_bytes(f)};
-    VkDescriptorSetLayout set_layout = set_layout_.get();
+    const VkDescriptorSetLayout set_layouts[2] = {set_layout_.get(), texture_layout_.get()};
+    static_assert(LAMBERT_TEXTURE_SET == 1, "the texture set follows set 0");
     VkPipelineLayoutCreateInfo li{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    li.setLayoutCount = 1;
-    li.pSetLayouts = &set_layout;
+    li.setLayoutCount = f.texture ? 2 : 1;  // no texture set where no texture is read
+    li.pSetLayouts = set_layouts;
     li.pushConstantRangeCount = 1;
     li.pPushConstantRanges = &range;
     VkPipelineLayout raw_layout = VK_NULL_HANDLE;
@@ -221,6 +234,7 @@ Renderer::BuiltPipeline Renderer::build_pipeline(const ShaderFeatures& f) {
     desc.streams.push_back({LAMBERT_ATTR_POSITION, VK_FORMAT_R32G32B32_SFLOAT, sizeof(glm::vec3)});
     if (v.normals) desc.streams.push_back({LAMBERT_ATTR_NORMAL, VK_FORMAT_R32G32B32_SFLOAT, sizeof(glm::vec3)});
     if (f.vertex_color) desc.streams.push_back({LAMBERT_ATTR_COLOR, VK_FORMAT_R32G32B32_SFLOAT, sizeof(glm::vec3)});
+    if (f.texture) desc.streams.push_back({LAMBERT_ATTR_UV, VK_FORMAT_R32G32_SFLOAT, sizeof(glm::vec2)});
     desc.layout = layout.get();
     desc.color_format = format_.color;
     desc.depth_format = format_.depth;
@@ -305,14 +319,17 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
 
     if (!draws_.draws.empty()) {  // every mesh lives in the same buffers: bound once, binding == location
         const VkDeviceSize offset = 0;
-        const VkBuffer positions = meshes_->positions(), normals = meshes_->normals(), colors = meshes_->colors();
+        const VkBuffer positions = meshes_->positions(), normals = meshes_->normals(), colors = meshes_->colors(),
+                       uvs = meshes_->uvs();
         vkCmdBindVertexBuffers(cmd, LAMBERT_ATTR_POSITION, 1, &positions, &offset);
         if (info(choice_.features.variant).normals) vkCmdBindVertexBuffers(cmd, LAMBERT_ATTR_NORMAL, 1, &normals, &offset);
         if (choice_.features.vertex_color) vkCmdBindVertexBuffers(cmd, LAMBERT_ATTR_COLOR, 1, &colors, &offset);
+        if (choice_.features.texture) vkCmdBindVertexBuffers(cmd, LAMBERT_ATTR_UV, 1, &uvs, &offset);
         vkCmdBindIndexBuffer(cmd, meshes_->indices(), 0, VK_INDEX_TYPE_UINT32);
     }
     culled_ = 0;
     back_culled_ = 0;
+    VkDescriptorSet bound_texture = VK_NULL_HANDLE;
     for (std::size_t i = 0; i < draws_.draws.size(); ++i) {
         const PreparedDraw& d = draws_.draws[i];
         const glm::dmat4 clip_from_model = clip_from_world * camera_relative(camera, d.draw.model);
@@ -331,6 +348,12 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
         // Meshes wind front faces counter-clockwise; the y-flipped projection and Vulkan's
         // y-down framebuffer cancel out, so CCW stays front. A mirrored transform reverses it.
         vkCmdSetFrontFace(cmd, d.normal.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
+        if (choice_.features.texture) {  // set 1: the draw's texture (white without one), bound when it changes
+            const VkDescriptorSet t = textures_->set(textures_on_ ? d.draw.base_texture : -1);
+            if (t != bound_texture)
+                vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, LAMBERT_TEXTURE_SET, 1, &t, 0, nullptr);
+            bound_texture = t;
+        }
         to_shader(cmd, layout_, choice_.features, make_draw_constants(d, camera, choice_.features, draw_material_[i]));
         vkCmdDrawIndexed(cmd, mesh.index_count, 1, mesh.first_index, mesh.vertex_offset, 0);
     }

@@ -15,6 +15,7 @@
 
 #include "render/frustum.hpp"
 #include "render/gpu_mesh.hpp"
+#include "render/gpu_textures.hpp"
 #include "render/shader_features.hpp"
 #include "render/variant.hpp"
 #include "scene/draw_list.hpp"
@@ -67,6 +68,13 @@ public:
     const TargetFormat& format() const { return format_; }
     // The terms and inputs kept and left out, and why (render/shader_features.hpp).
     const FeatureChoice& features() const { return choice_; }
+
+    // Textures drawn (on by default) or every draw given the white texture, as if it had none (the
+    // viewer's toggle): the pipeline and the uploaded images stay.
+    void set_textures_shown(bool on) { textures_on_ = on; }
+    bool textures_shown() const { return textures_on_; }
+    // Bytes of the current scene's texture images on the GPU, mip chains included (0 without).
+    uint64_t texture_bytes() const { return textures_ ? textures_->image_bytes() : 0; }
 
     // Every term on for the next set_scene, used or not (widen_to_all_terms): for tests and
     // benches that compare the widest pipeline with the chosen one.
@@ -148,6 +156,7 @@ private:
     const vk::Context& ctx_;
     TargetFormat format_;
     vk::UniqueDescriptorSetLayout set_layout_;
+    vk::UniqueDescriptorSetLayout texture_layout_;  // set LAMBERT_TEXTURE_SET: one combined image sampler
     vk::UniqueDescriptorPool pool_;
     std::vector<vk::Buffer> uniforms_;
     std::vector<vk::Buffer> light_buffers_;  // one per frame slot, written by record()
@@ -170,6 +179,8 @@ private:
     bool all_terms_ = false;
     std::map<std::string, std::vector<uint32_t>> overrides_;
     std::unique_ptr<GpuMeshes> meshes_;
+    std::unique_ptr<GpuTextures> textures_;  // only when the pipeline reads a texture
+    bool textures_on_ = true;
     std::vector<MeshBox> boxes_;  // model-space bounds of each mesh, computed at set_scene
     std::vector<bool> closed_;    // analyse_shape(mesh).outward, for meshes of double-sided draws
     bool culling_ = true;

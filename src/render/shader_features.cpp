@@ -185,6 +185,11 @@ FeatureChoice choose_features(const DrawList& list, const MaterialSummary& mater
                        f.vertex_color                ? "a mesh has them (COLOR_0): they tint ambient and diffuse"
                        : list.features.vertex_colors ? "no ambient or diffuse term reads them"
                                                      : "no mesh has them"));
+    f.texture = list.features.textures && (ambient || f.diffuse);
+    e.push_back(on_off(f.texture, "base colour texture",
+                       f.texture                ? "a draw has one and texture coordinates: it tints ambient and diffuse"
+                       : list.features.textures ? "no ambient or diffuse term reads it"
+                                                : "no draw has a texture with texture coordinates"));
     return out;
 }
 
@@ -200,6 +205,7 @@ void keep_material_layout(ShaderFeatures& f, const ShaderFeatures& up) {
     f.world_position = !info(f.variant).per_vertex && (f.point + f.spot > 0 || f.local_viewer);
     f.material_buffer = up.material_buffer;
     f.vertex_color = up.vertex_color;  // the uploaded streams
+    f.texture = up.texture;
     f.shared_ambient = up.shared_ambient;
     f.mat_stride = up.mat_stride;
     f.mat_ambient = up.mat_ambient;
@@ -215,6 +221,7 @@ void widen_to_all_terms(ShaderFeatures& f) {
     f.world_position = !vi.per_vertex;
     f.material_buffer = true;
     f.vertex_color = true;  // meshes without colours get white ones
+    f.texture = true;       // draws without a texture read a white one
     f.shared_ambient = false;
     set_material_layout(f);
 }
@@ -264,6 +271,7 @@ ModulePair shader_modules(const ShaderFeatures& f) {
     std::map<std::string, int> common{{"MATERIALS", f.material_buffer ? 1 : 0},
                                       {"WORLD_POS", f.world_position ? 1 : 0},
                                       {"VERTEX_COLOR", f.vertex_color ? 1 : 0},
+                                      {"TEXTURE", f.texture ? 1 : 0},
                                       {"SHADING", vi.per_vertex ? LAMBERT_SHADING_VERTEX : LAMBERT_SHADING_FRAGMENT}};
     std::map<std::string, int> vert = common, frag = common;
     vert["LIGHTING"] = vi.vertex_lighting;
@@ -277,19 +285,22 @@ std::vector<PipelineShape> all_pipeline_shapes() {
     for (Variant v : kAllVariants)
         for (bool pos : {false, true})
             for (bool mat : {false, true})
-                for (bool col : {false, true}) {
-                    if (pos && info(v).per_vertex) continue;  // shaded per vertex: nothing to pass on
-                    ShaderFeatures f;
-                    f.variant = v;
-                    f.world_position = pos;
-                    f.material_buffer = mat;
-                    f.vertex_color = col;
-                    std::string label = info(v).name;
-                    if (pos) label += "+position";
-                    if (mat) label += "+materials";
-                    if (col) label += "+colours";
-                    out.push_back({f, shader_modules(f), push_constant_bytes(f), label});
-                }
+                for (bool col : {false, true})
+                    for (bool tex : {false, true}) {
+                        if (pos && info(v).per_vertex) continue;  // shaded per vertex: nothing to pass on
+                        ShaderFeatures f;
+                        f.variant = v;
+                        f.world_position = pos;
+                        f.material_buffer = mat;
+                        f.vertex_color = col;
+                        f.texture = tex;
+                        std::string label = info(v).name;
+                        if (pos) label += "+position";
+                        if (mat) label += "+materials";
+                        if (col) label += "+colours";
+                        if (tex) label += "+texture";
+                        out.push_back({f, shader_modules(f), push_constant_bytes(f), label});
+                    }
     return out;
 }
 

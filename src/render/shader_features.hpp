@@ -25,6 +25,7 @@ struct ShaderFeatures {
     bool world_position = false;   // WORLD_POS: the fragment stage gets the position
     bool material_buffer = false;  // MATERIALS: materials come from the Materials buffer
     bool vertex_color = false;     // VERTEX_COLOR: a colour stream tints ambient and diffuse
+    bool texture = false;          // TEXTURE: a base colour texture (UV stream, set 1) tints them too
     uint32_t directional = 0, point = 0, spot = 0;
     bool ambient = false, light_ambient = false, diffuse = false, specular = false, emission = false;
     bool attenuation = false, range = false, smooth_cone = false, phong = false, local_viewer = false;
@@ -82,7 +83,7 @@ struct ModulePair {
 ModulePair shader_modules(const ShaderFeatures& f);
 
 // Every pipeline shape lambert can build: each variant with and without the position varying,
-// the materials buffer and the vertex colours. check-shaders and the tests go through this list.
+// the materials buffer, the vertex colours and the texture. check-shaders and the tests go through this list.
 struct PipelineShape {
     ShaderFeatures features;  // variant, world_position, material_buffer, vertex_color set; terms as for a lit scene
     ModulePair modules;

@@ -20,6 +20,9 @@ DrawList prepare_draws(const Scene& scene) {
     list.draws.reserve(scene.draws.size());
     for (const Draw& d : scene.draws) {
         PreparedDraw p{d, normal_matrix(glm::dmat3(d.model))};
+        const bool uvs = d.mesh < scene.meshes.size() && !scene.meshes[d.mesh].uvs.empty();
+        if (d.base_texture < 0 || std::size_t(d.base_texture) >= scene.textures.size() || !uvs) p.draw.base_texture = -1;
+        if (p.draw.base_texture >= 0) list.features.textures = true;
         if (p.normal.cls == TransformClass::General || p.normal.cls == TransformClass::Singular)
             list.features.general_transform = true;
         if (p.normal.mirrored) list.features.mirrored = true;

@@ -11,7 +11,7 @@
 namespace lambert {
 
 struct PreparedDraw {
-    Draw draw;
+    Draw draw;  // base_texture is -1 unless it names a texture of the scene and the mesh has uvs
     NormalMatrix normal;  // of draw.model's upper-left 3x3
 };
 
@@ -21,6 +21,7 @@ struct Features {
     bool general_transform = false;  // some draw is General or Singular: needs the normal matrix
     bool mirrored = false;        // some draw has det < 0 (front face flipped for it)
     bool vertex_colors = false;   // some draw's mesh has vertex colours (Mesh::colors)
+    bool textures = false;        // some draw has a base colour texture and its mesh has uvs
 };
 
 struct DrawList {

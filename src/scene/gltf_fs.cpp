@@ -9,10 +9,6 @@ namespace lambert {
 
 const std::string kGltfBaseMark = "\x01model-folder";
 
-bool gltf_ignore_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
-    return true;
-}
-
 namespace {
 
 // The uri tinygltf asked for, or nullopt for a lookup outside the model's folder.

@@ -1,7 +1,7 @@
 // tinygltf's file access, routed through InputFiles (scene/input_files.hpp): an external buffer
 // is opened beneath the model's folder, counted against the input's byte budget, and nothing is
-// looked up in the working directory; writing is refused. Images are not decoded by tinygltf
-// (lambert's importer leaves them aside).
+// looked up in the working directory; writing is refused. tinygltf reads no image file: those
+// are opened and decoded by scene/gltf_textures.hpp, when a material uses them.
 #pragma once
 
 #include <cstdint>
@@ -30,8 +30,5 @@ struct GltfFsContext {
 
 // The callbacks for `ctx` (which must outlive the loader's use of them).
 tinygltf::FsCallbacks gltf_fs_callbacks(GltfFsContext& ctx);
-
-// An image loader that accepts every image without decoding it (tinygltf then keeps no pixels).
-bool gltf_ignore_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*);
 
 }  // namespace lambert

@@ -3,8 +3,8 @@
 // before any byte is read, so a malformed file ends in an InputError, never in a bad read.
 //
 // Debian ships tinygltf as a compiled library (libtinygltf, built with stb_image), so this file
-// only includes the declarations, with the same configuration macros as that build; textures
-// are ignored by installing an image loader that accepts every image without decoding it.
+// only includes the declarations, with the same configuration macros as that build; tinygltf
+// decodes no image: base colour textures are lambert's (scene/gltf_textures.hpp).
 #include "scene/gltf_import.hpp"
 
 #include <algorithm>
@@ -29,6 +29,7 @@
 #include "scene/gltf_classic.hpp"
 #include "scene/gltf_fs.hpp"
 #include "scene/gltf_prescan.hpp"
+#include "scene/gltf_textures.hpp"
 #include "scene/input_error.hpp"
 #include "scene/limits.hpp"
 #include "scene/mesh_tools.hpp"
@@ -53,8 +54,9 @@ constexpr std::size_t kMaxComponentsPerFile = std::size_t{1} << 25;
 class GltfReader {
 public:
     GltfReader(const std::string& file, const tinygltf::Model& model, ModelStack& stack, Scene& out,
-               std::optional<Material> material, std::size_t max_draws)
-        : file_(file), m_(model), stack_(stack), out_(out), material_(std::move(material)), max_draws_(max_draws) {}
+               std::optional<Material> material, std::size_t max_draws, GltfTextures& textures)
+        : file_(file), m_(model), stack_(stack), out_(out), material_(std::move(material)), max_draws_(max_draws),
+          textures_(textures) {}
 
     void run();
 
@@ -67,7 +69,8 @@ private:
                                     std::size_t& stride, const std::string& ctx) const;
     // Index into out_.meshes of the converted primitive (built once per distinct geometry and
     // shared by every draw of it); nullopt when the primitive has no non-degenerate triangle.
-    std::optional<uint32_t> primitive_mesh(int mesh, std::size_t prim);
+    // `texcoord` >= 0: the TEXCOORD_n set to read as Mesh::uvs (warned about when absent).
+    std::optional<uint32_t> primitive_mesh(int mesh, std::size_t prim, int texcoord);
     std::vector<glm::vec3> vertex_colors(int accessor, std::size_t vertices, const std::string& ctx);
     Draw primitive_draw(const tinygltf::Primitive& prim) const;
     void check_graph(std::vector<int>& roots);
@@ -82,9 +85,10 @@ private:
     Scene& out_;
     std::optional<Material> material_;  // replaces every primitive's material when set
     std::size_t max_draws_;
-    // (POSITION, NORMAL, COLOR_0, indices accessors, mode) -> out_.meshes index, or -1 (no
-    // triangles). Primitives that differ only in material, in one glTF mesh or several, share one Mesh.
-    std::map<std::array<int, 5>, int64_t> geometry_;
+    GltfTextures& textures_;
+    // (POSITION, NORMAL, COLOR_0, TEXCOORD_n, indices accessors, mode) -> out_.meshes index, or -1
+    // (no triangles). Primitives that differ only in material, in one glTF mesh or several, share one Mesh.
+    std::map<std::array<int, 6>, int64_t> geometry_;
     std::size_t components_read_ = 0;  // against kMaxComponentsPerFile
     std::size_t unbacked_read_ = 0;    // against kMaxUnbackedElementsPerFile
     std::map<int, std::vector<double>> decoded_;  // accessor index -> values
@@ -271,7 +275,7 @@ std::vector<glm::vec3> GltfReader::vertex_colors(int accessor, std::size_t verti
     return out;
 }
 
-std::optional<uint32_t> GltfReader::primitive_mesh(int mesh_index, std::size_t p) {
+std::optional<uint32_t> GltfReader::primitive_mesh(int mesh_index, std::size_t p, int texcoord) {
     const tinygltf::Mesh& gm = m_.meshes[static_cast<std::size_t>(mesh_index)];
     const tinygltf::Primitive& prim = gm.primitives[p];
     const std::string ctx = "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(p);
@@ -281,8 +285,12 @@ std::optional<uint32_t> GltfReader::primitive_mesh(int mesh_index, std::size_t p
     if (pos == prim.attributes.end()) fail(ctx + ": has no POSITION attribute");
     const auto nrm = prim.attributes.find("NORMAL");
     const auto col = prim.attributes.find("COLOR_0");
-    const std::array<int, 5> key = {pos->second, nrm == prim.attributes.end() ? -1 : nrm->second,
-                                    col == prim.attributes.end() ? -1 : col->second, prim.indices, prim.mode};
+    const std::string uv_name = "TEXCOORD_" + std::to_string(texcoord);
+    const auto uv = texcoord < 0 ? prim.attributes.end() : prim.attributes.find(uv_name);
+    if (texcoord >= 0 && uv == prim.attributes.end()) textures_.warn(ctx + ": has no " + uv_name + " for its texture; drawn untextured");
+    const std::array<int, 6> key = {pos->second, nrm == prim.attributes.end() ? -1 : nrm->second,
+                                    col == prim.attributes.end() ? -1 : col->second,
+                                    uv == prim.attributes.end() ? -1 : uv->second, prim.indices, prim.mode};
     if (const auto hit = geometry_.find(key); hit != geometry_.end())
         return hit->second < 0 ? std::nullopt : std::optional<uint32_t>(static_cast<uint32_t>(hit->second));
 
@@ -315,6 +323,12 @@ std::optional<uint32_t> GltfReader::primitive_mesh(int mesh_index, std::size_t p
         for (std::size_t i = 0; i + 2 < n.size(); i += 3) mesh.normals.emplace_back(n[i], n[i + 1], n[i + 2]);
     }
     if (col != prim.attributes.end()) mesh.colors = vertex_colors(col->second, mesh.positions.size(), ctx);
+    if (uv != prim.attributes.end()) {  // any component type read_accessor allows (KHR_mesh_quantization's too)
+        const std::vector<double>& t = read_accessor(uv->second, uv_name + " of " + ctx, TINYGLTF_TYPE_VEC2);
+        if (t.size() != 2 * mesh.positions.size())
+            fail(ctx + ": " + uv_name + " has " + std::to_string(t.size() / 2) + " elements, POSITION " + std::to_string(mesh.positions.size()));
+        for (std::size_t i = 0; i + 1 < t.size(); i += 2) mesh.uvs.emplace_back(t[i], t[i + 1]);
+    }
     validate_mesh(mesh, file_ + ": " + ctx);  // index range, normals non-zero (before any indexing)
     drop_degenerate(mesh.indices, mesh.positions);
     if (mesh.normals.empty()) make_flat(mesh);  // the spec's rule for missing normals
@@ -332,7 +346,7 @@ std::optional<uint32_t> GltfReader::primitive_mesh(int mesh_index, std::size_t p
 // and diffuse, as before; emissiveFactor times KHR_materials_emissive_strength's emissiveStrength
 // is the emission; there is no specular term (metallic-roughness has no Phong equivalent). With
 // KHR_materials_unlit the surface shows its base colour whatever the lights: emission = base
-// colour, ambient = diffuse = specular = 0. Textures are ignored.
+// colour, ambient = diffuse = specular = 0. The base colour texture is set by visit_node.
 Draw GltfReader::primitive_draw(const tinygltf::Primitive& prim) const {
     Draw d;
     if (prim.material >= 0) {
@@ -464,7 +478,8 @@ void GltfReader::visit_node(int index) {
         const tinygltf::Mesh& mesh = m_.meshes[static_cast<std::size_t>(node.mesh)];
         if (mesh.primitives.empty()) fail("mesh " + std::to_string(node.mesh) + " has no primitives (or they are not an array)");
         for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
-            const std::optional<uint32_t> id = primitive_mesh(node.mesh, p);
+            const std::optional<GltfTextureRef> tex = material_ ? std::nullopt : textures_.base_color(mesh.primitives[p].material);
+            const std::optional<uint32_t> id = primitive_mesh(node.mesh, p, tex ? tex->texcoord : -1);
             if (!id) continue;  // no triangles to draw
             if (out_.draws.size() >= max_draws_)  // before the draws are made: 3,000 nodes x 3,000 primitives is small
                 fail("the file makes more than " + std::to_string(max_draws_) +
@@ -472,6 +487,7 @@ void GltfReader::visit_node(int index) {
             Draw d = primitive_draw(mesh.primitives[p]);
             d.mesh = *id;
             d.model = stack_.top();
+            if (tex && !out_.meshes[*id].uvs.empty()) d.base_texture = tex->texture;
             out_.draws.push_back(d);
         }
     }
@@ -548,8 +564,10 @@ void import_gltf(InputFiles& files, const InputFile& file, ModelStack& stack, Sc
     check_json_depth(json, json_size, name);
 
     GltfFsContext fs{files, file, image_only_uris(json, json_size), {}, 0};
+    GltfEmbeddedImages embedded;
+    embedded.budget = files.limits().max_bytes;
     tinygltf::TinyGLTF loader;
-    loader.SetImageLoader(&gltf_ignore_image, nullptr);
+    loader.SetImageLoader(&capture_gltf_image, &embedded);
     loader.SetFsCallbacks(gltf_fs_callbacks(fs));
     tinygltf::Model model;
     std::string err, warn;  // warnings (e.g. a texture image not read) do not stop the import
@@ -558,8 +576,12 @@ void import_gltf(InputFiles& files, const InputFile& file, ModelStack& stack, Sc
     const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, size, kGltfBaseMark)
                            : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), size, kGltfBaseMark);
     if (!fs.refusal.empty()) throw InputError(fs.refusal);  // confinement or budget: its own words
+    if (embedded.over_budget)
+        throw InputError(name + ": the images of data: URIs hold more than " + std::to_string(embedded.budget) +
+                         " bytes (--max-input-bytes)");
     if (!ok) throw InputError(name + ": " + one_line(err, "tinygltf reported an unspecified error"));
-    GltfReader(name, model, stack, out, std::move(material), max_draws).run();
+    GltfTextures textures(files, file, model, embedded, out);
+    GltfReader(name, model, stack, out, std::move(material), max_draws, textures).run();
 }
 
 }  // namespace lambert

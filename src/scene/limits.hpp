@@ -15,6 +15,10 @@ namespace lambert {
 
 // The lights one pipeline holds (the shaders' LAMBERT_MAX_LIGHTS; render/ asserts they agree).
 inline constexpr std::size_t kMaxLights = 256;
+// Texture images: decoded pixels summed over a scene's images (each image within TextureLimits,
+// image/texture_decode.hpp, checked on its header), and the largest image file.
+inline constexpr uint64_t kMaxScenePixels = uint64_t(1) << 26;  // 256 MiB of RGBA8 before mipmaps
+inline constexpr uint64_t kMaxTextureFileBytes = uint64_t(1) << 28;
 // Vertices stored by one scene, all meshes together (the renderer addresses them with int32).
 inline constexpr uint64_t kMaxSceneVertices = (uint64_t{1} << 31) - 1;
 

@@ -211,6 +211,9 @@ void make_flat(Mesh& mesh) {
     normals.reserve(mesh.indices.size());
     const bool with_colors = !mesh.colors.empty();
     if (with_colors) colors.reserve(mesh.indices.size());
+    std::vector<glm::vec2> uvs;
+    const bool with_uvs = !mesh.uvs.empty();
+    if (with_uvs) uvs.reserve(mesh.indices.size());
     std::vector<uint32_t> indices;
     indices.reserve(mesh.indices.size());
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
@@ -224,11 +227,13 @@ void make_flat(Mesh& mesh) {
             positions.push_back(mesh.positions[mesh.indices[t + k]]);
             normals.push_back(unit);
             if (with_colors) colors.push_back(mesh.colors[mesh.indices[t + k]]);
+            if (with_uvs) uvs.push_back(mesh.uvs[mesh.indices[t + k]]);
         }
     }
     mesh.positions = std::move(positions);
     mesh.normals = std::move(normals);
     mesh.colors = std::move(colors);
+    mesh.uvs = std::move(uvs);
     mesh.indices = std::move(indices);
 }
 
@@ -248,6 +253,9 @@ void validate_mesh(Mesh& mesh, const std::string& context) {
                              std::to_string(mesh.positions.size()) + " vertices)");
     if (!mesh.colors.empty() && mesh.colors.size() != mesh.positions.size())
         throw InputError(context + ": " + std::to_string(mesh.colors.size()) + " vertex colours for " +
+                         std::to_string(mesh.positions.size()) + " positions");
+    if (!mesh.uvs.empty() && mesh.uvs.size() != mesh.positions.size())
+        throw InputError(context + ": " + std::to_string(mesh.uvs.size()) + " texture coordinates for " +
                          std::to_string(mesh.positions.size()) + " positions");
     if (mesh.normals.empty()) return;
     if (mesh.normals.size() != mesh.positions.size())

@@ -7,6 +7,7 @@
 
 #include "scene/gltf_import.hpp"
 #include "scene/input_error.hpp"
+#include "scene/limits.hpp"
 #include "scene/obj_import.hpp"
 
 namespace lambert {
@@ -63,7 +64,22 @@ void import_model(InputFiles& files, const InputFile& file, const std::filesyste
     scene.lighting.lights.reserve(scene.lighting.lights.size() + part.lighting.lights.size());
     const std::size_t cameras = std::min(part.cameras.size(), kMaxFileCameras - std::min(kMaxFileCameras, scene.cameras.size()));
     scene.cameras.reserve(scene.cameras.size() + cameras);
-    for (Draw& d : part.draws) d.mesh += static_cast<uint32_t>(base);
+    uint64_t pixels = 0;
+    for (const std::vector<TextureImage>* images : {&scene.images, &part.images})
+        for (const TextureImage& i : *images) pixels += uint64_t(i.pixels->width) * i.pixels->height;
+    if (pixels > kMaxScenePixels)
+        throw InputError(file.name + ": the scene's texture images hold more than " + std::to_string(kMaxScenePixels) +
+                         " pixels in all");
+    const auto image_base = static_cast<uint32_t>(scene.images.size());
+    const auto texture_base = static_cast<int32_t>(scene.textures.size());
+    scene.images.reserve(scene.images.size() + part.images.size());
+    scene.textures.reserve(scene.textures.size() + part.textures.size());
+    scene.warnings.reserve(scene.warnings.size() + part.warnings.size());
+    for (Texture& t : part.textures) t.image += image_base;
+    for (Draw& d : part.draws) {
+        d.mesh += static_cast<uint32_t>(base);
+        if (d.base_texture >= 0) d.base_texture += texture_base;
+    }
     // Only nothrow moves from here on (after the reserves), so the strong guarantee holds.
     std::move(part.meshes.begin(), part.meshes.end(), std::back_inserter(scene.meshes));
     scene.draws.insert(scene.draws.end(), part.draws.begin(), part.draws.end());
@@ -71,6 +87,9 @@ void import_model(InputFiles& files, const InputFile& file, const std::filesyste
                                  part.lighting.lights.end());
     std::move(part.cameras.begin(), part.cameras.begin() + static_cast<std::ptrdiff_t>(cameras),
               std::back_inserter(scene.cameras));
+    std::move(part.images.begin(), part.images.end(), std::back_inserter(scene.images));
+    scene.textures.insert(scene.textures.end(), part.textures.begin(), part.textures.end());
+    std::move(part.warnings.begin(), part.warnings.end(), std::back_inserter(scene.warnings));
 }
 
 }  // namespace lambert

@@ -10,21 +10,26 @@
 #include <vector>
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "math/camera.hpp"
 #include "math/lighting_model.hpp"
+#include "scene/texture.hpp"
 
 namespace lambert {
 
 // Triangle mesh in model space. normals is empty or has one unit normal per position; colors
 // is empty or has one linear RGB colour in [0, 1] per position (glTF COLOR_0, alpha dropped),
-// which multiplies the ambient and diffuse colours of the draw's material.
+// which multiplies the ambient and diffuse colours of the draw's material; uvs is empty or has
+// one texture coordinate per position (glTF's (0, 0) is the image's top-left corner, u to the
+// right, v down), where the draw's base colour texture is read.
 struct Mesh {
     std::string name;
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;
     std::vector<glm::vec3> colors;
+    std::vector<glm::vec2> uvs;
     std::vector<uint32_t> indices;  // triangle list, counter-clockwise front faces
 };
 
@@ -33,6 +38,7 @@ struct Draw {
     glm::dmat4 model{1.0};             // model -> world
     Material material;                 // linear RGB; Material::colored(c) is the lecture's `color`
     bool double_sided = false;         // false: back faces are culled
+    int32_t base_texture = -1;         // index into Scene::textures, or -1; read at the mesh's uvs
 };
 
 // A camera that a model file defines (a glTF camera, placed by the node that uses it), in world
@@ -66,6 +72,11 @@ struct Scene {
     // file's: the camera options turn it with the view.
     bool default_light = false;
     glm::dvec3 background{0.0, 0.0, 0.0};
+    std::vector<TextureImage> images;  // each decoded once, however many textures use it
+    std::vector<Texture> textures;
+    // What the importers could not use but did not refuse (a texture image that is not there, a
+    // missing TEXCOORD_n): printed on stderr as "lambert: warning: ..." by the commands.
+    std::vector<std::string> warnings;
 };
 
 }  // namespace lambert

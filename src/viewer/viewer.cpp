@@ -124,6 +124,7 @@ Viewer::Viewer(const ViewerOptions& o)
     so.camera = o.camera;
     so.import = o.import;
     scene_ = load_scene(o.scene, so);
+    for (const std::string& w : scene_.warnings) std::fprintf(stderr, "lambert: warning: %s\n", w.c_str());
     renderer_.set_scene(scene_, o.variant);
     orbit_ = OrbitCamera(scene_.camera);
 }
@@ -175,6 +176,7 @@ void Viewer::reload() {
             so.camera = options_.camera;
             so.import = options_.import;
             Scene fresh = load_scene(options_.scene, so);
+            for (const std::string& w : fresh.warnings) std::fprintf(stderr, "lambert: warning: %s\n", w.c_str());
             renderer_.set_scene(fresh, options_.variant);
             scene_ = std::move(fresh);
             std::printf("lambert: reloaded %s\n", options_.scene.c_str());

@@ -293,6 +293,10 @@ void Context::create_device(const ContextOptions& options) {
     f13.synchronization2 = VK_TRUE;
     VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
     f2.pNext = &f13;
+    VkPhysicalDeviceFeatures offered{};
+    vkGetPhysicalDeviceFeatures(physical_, &offered);
+    sampler_anisotropy_ = offered.samplerAnisotropy == VK_TRUE;  // textures use it where the device has it
+    f2.features.samplerAnisotropy = offered.samplerAnisotropy;
 
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
     info.pNext = &f2;

@@ -79,6 +79,8 @@ public:
     uint32_t queue_family() const { return queue_family_; }
     const VkPhysicalDeviceProperties& properties() const { return properties_; }
     const VkPhysicalDeviceMemoryProperties& memory_properties() const { return memory_; }
+    // Whether the device offers samplerAnisotropy (then enabled): anisotropic texture filtering.
+    bool sampler_anisotropy() const { return sampler_anisotropy_; }
 
     bool validation_enabled() const { return messenger_ != VK_NULL_HANDLE; }
     // Validation messages so far (0 when validation is off).
@@ -106,6 +108,7 @@ private:
     uint32_t queue_family_ = 0;
     VkPhysicalDeviceProperties properties_{};
     VkPhysicalDeviceMemoryProperties memory_{};
+    bool sampler_anisotropy_ = false;
     std::string layer_version_;
     std::string driver_files_, driver_reason_;
 };

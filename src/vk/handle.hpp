@@ -45,5 +45,6 @@ using UniqueDescriptorPool = Unique<VkDescriptorPool, vkDestroyDescriptorPool>;
 using UniqueCommandPool = Unique<VkCommandPool, vkDestroyCommandPool>;
 using UniqueFence = Unique<VkFence, vkDestroyFence>;
 using UniqueSemaphore = Unique<VkSemaphore, vkDestroySemaphore>;
+using UniqueSampler = Unique<VkSampler, vkDestroySampler>;
 
 }  // namespace lambert::vk

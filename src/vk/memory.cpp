@@ -95,7 +95,7 @@ Image::Image(const Context& ctx, const ImageDesc& desc) : device_(ctx.device()),
     info.imageType = VK_IMAGE_TYPE_2D;
     info.format = desc.format;
     info.extent = {desc.extent.width, desc.extent.height, 1};
-    info.mipLevels = 1;
+    info.mipLevels = desc.mip_levels;
     info.arrayLayers = 1;
     info.samples = desc.samples;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
@@ -113,7 +113,7 @@ Image::Image(const Context& ctx, const ImageDesc& desc) : device_(ctx.device()),
         vi.image = image_;
         vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
         vi.format = desc.format;
-        vi.subresourceRange = {desc.aspect, 0, 1, 0, 1};
+        vi.subresourceRange = {desc.aspect, 0, desc.mip_levels, 0, 1};
         VK_CHECK(vkCreateImageView(device_, &vi, nullptr, &view_));
     } catch (...) {
         reset();

@@ -53,6 +53,7 @@ struct ImageDesc {
     VkImageUsageFlags usage = 0;
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    uint32_t mip_levels = 1;  // the view covers them all
 };
 
 // A 2D device-local image with one mip level, one layer, and a view of it.

@@ -16,7 +16,10 @@ inline const std::map<std::string, std::size_t>& usable_bad_files() {
         // A buffer given by data URI instead of the BIN chunk is allowed.
         {"glb/sdk_CubeNoBuffer.glb", 12},
         {"glb/tinygltf_zero-sized-bin-chunk-issue-440.glb", 1},
-        // Their faults lie in texture fields, which are ignored.
+        // Their faults lie in texture fields, drawn untextured with a warning (models.md#textures):
+        // a textured primitive without TEXCOORD_0; an image file that is not there
+        // (CesiumLogoFlat.png), a KHR_texture_transform that is not an object, a normalTexture
+        // scale that is not a number, a baseColorTexture index of -1.
         {"gltf/assimp_texcoord_crash.gltf", 10},
         {"gltf/wrongTypes/badExtension.gltf", 12},
         {"gltf/wrongTypes/badNumber.gltf", 12},

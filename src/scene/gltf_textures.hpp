@@ -1,0 +1,72 @@
+// glTF base colour textures (pbrMetallicRoughness.baseColorTexture) for the importer: the
+// texture's image decoded once per file however many materials use it, its sampler (glTF's
+// defaults where the file gives none), and the TEXCOORD_n set the textureInfo names.
+//
+// Images come from a bufferView (GLB), a data: URI (tinygltf decodes the base64 and hands the
+// bytes to capture_gltf_image) or a file beneath the model's folder (InputFiles). Policy:
+//  - a uri that resolves outside the model's folder, an image over a budget (its header's
+//    dimensions are checked before any pixel is allocated), an image that is corrupt or
+//    truncated, a bad sampler value: InputError (exit 3), naming the file, image and reason;
+//  - an image file that is not there, an image in a format lambert does not decode (neither PNG
+//    nor JPEG: KTX2, WebP), a texture index that names no texture or image: a warning in
+//    Scene::warnings, and the material is drawn with its factors alone, untextured.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scene/input_files.hpp"
+#include "scene/limits.hpp"
+#include "scene/scene.hpp"
+#include "scene/tinygltf.hpp"
+
+namespace lambert {
+
+// Bytes of the images tinygltf decoded from data: URIs, by image index (bufferView images are
+// read later, bounds-checked, from the buffers). `budget` bounds their sum.
+struct GltfEmbeddedImages {
+    std::map<int, std::vector<unsigned char>> bytes;
+    uint64_t budget = 0;
+    uint64_t held = 0;
+    bool over_budget = false;
+};
+
+// tinygltf's image loader: keeps the bytes of a data: URI image (user: GltfEmbeddedImages),
+// decodes nothing.
+bool capture_gltf_image(tinygltf::Image* image, const int index, std::string* err, std::string* warn, int, int,
+                        const unsigned char* bytes, int size, void* user);
+
+struct GltfTextureRef {
+    int32_t texture = -1;  // index into Scene::textures
+    int texcoord = 0;      // the TEXCOORD_n set it is read at
+};
+
+class GltfTextures {
+public:
+    GltfTextures(InputFiles& files, const InputFile& gltf, const tinygltf::Model& model, const GltfEmbeddedImages& embedded,
+                 Scene& out)
+        : files_(files), gltf_(gltf), m_(model), embedded_(embedded), out_(out) {}
+
+    // The base colour texture of material `material` (an index of the file, checked), or nullopt
+    // when it has none or it is unusable (then with a warning).
+    std::optional<GltfTextureRef> base_color(int material);
+    void warn(const std::string& what) { out_.warnings.push_back(gltf_.name + ": " + what); }
+
+private:
+    std::optional<uint32_t> image(int index);  // into Scene::images; nullopt: unusable (warned)
+    TextureSampler sampler(int index) const;
+    std::vector<unsigned char> view_bytes(int view, const std::string& ctx) const;
+
+    InputFiles& files_;
+    const InputFile& gltf_;
+    const tinygltf::Model& m_;
+    const GltfEmbeddedImages& embedded_;
+    Scene& out_;
+    std::map<int, std::optional<uint32_t>> images_;            // glTF image -> Scene::images
+    std::map<int, std::optional<GltfTextureRef>> materials_;   // glTF material -> its reference
+};
+
+}  // namespace lambert

@@ -1,0 +1,310 @@
+// Base colour textures in the glTF importer (scene/gltf_textures.hpp) and the texture decoder
+// (image/texture_decode.hpp): BoxTextured's sampler and image; an image decoded once however many
+// materials and samplers use it; images from a data: URI, a GLB bufferView and a file; PNG and
+// JPEG decoded to their texel values; the budgets checked on the header (a 100-byte PNG that
+// claims 65535x65535 pixels is refused before anything is allocated); truncated and corrupt
+// images refused; a missing image or TEXCOORD_n drawn untextured with a warning; an image uri
+// outside the model's folder refused.
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <jpeglib.h>
+#include <zlib.h>
+
+#include "image/png_encode.hpp"
+#include "image/texture_decode.hpp"
+#include "scene/input_error.hpp"
+#include "support/import_util.hpp"
+
+namespace lambert {
+namespace {
+
+std::string png_bytes(const RgbaImage& img) {
+    std::FILE* f = std::tmpfile();
+    encode_png(f, img.view());
+    std::string out(static_cast<std::size_t>(std::ftell(f)), '\0');
+    std::rewind(f);
+    EXPECT_EQ(std::fread(out.data(), 1, out.size(), f), out.size());
+    std::fclose(f);
+    return out;
+}
+
+// A baseline JPEG of `img` (alpha dropped) at quality 100, by libjpeg's encoder.
+std::string jpeg_bytes(const RgbaImage& img) {
+    jpeg_compress_struct c;
+    jpeg_error_mgr err;
+    c.err = jpeg_std_error(&err);
+    jpeg_create_compress(&c);
+    unsigned char* buf = nullptr;
+    unsigned long size = 0;
+    jpeg_mem_dest(&c, &buf, &size);
+    c.image_width = img.width;
+    c.image_height = img.height;
+    c.input_components = 3;
+    c.in_color_space = JCS_RGB;
+    jpeg_set_defaults(&c);
+    jpeg_set_quality(&c, 100, TRUE);
+    c.comp_info[0].h_samp_factor = c.comp_info[0].v_samp_factor = 1;  // no chroma subsampling
+    jpeg_start_compress(&c, TRUE);
+    std::vector<unsigned char> row(3 * img.width);
+    while (c.next_scanline < c.image_height) {
+        for (uint32_t x = 0; x < img.width; ++x) std::memcpy(&row[3 * x], img.pixel(x, c.next_scanline), 3);
+        JSAMPROW r = row.data();
+        jpeg_write_scanlines(&c, &r, 1);
+    }
+    jpeg_finish_compress(&c);
+    jpeg_destroy_compress(&c);
+    std::string out(reinterpret_cast<char*>(buf), size);
+    std::free(buf);
+    return out;
+}
+
+RgbaImage checker(uint32_t w, uint32_t h) {
+    RgbaImage img{w, h, {}};
+    for (uint32_t y = 0; y < h; ++y)
+        for (uint32_t x = 0; x < w; ++x) {
+            const bool on = ((x / 4) + (y / 4)) % 2 == 0;
+            img.pixels.insert(img.pixels.end(), {uint8_t(on ? 230 : 20), uint8_t(on ? 120 : 200), uint8_t(x * 8), 255});
+        }
+    return img;
+}
+
+std::string b64(const std::string& bytes) {
+    static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    for (std::size_t i = 0; i < bytes.size(); i += 3) {
+        uint32_t v = uint32_t(uint8_t(bytes[i])) << 16;
+        if (i + 1 < bytes.size()) v |= uint32_t(uint8_t(bytes[i + 1])) << 8;
+        if (i + 2 < bytes.size()) v |= uint32_t(uint8_t(bytes[i + 2]));
+        out += k[(v >> 18) & 63];
+        out += k[(v >> 12) & 63];
+        out += i + 1 < bytes.size() ? k[(v >> 6) & 63] : '=';
+        out += i + 2 < bytes.size() ? k[v & 63] : '=';
+    }
+    return out;
+}
+
+// A textured triangle: positions and TEXCOORD_0 in a data: URI buffer; `materials` and
+// `textures`, `images`, `samplers` as given (JSON text), every primitive using material
+// `material` (one primitive per entry).
+std::string textured_triangle(const std::string& images, const std::string& textures, const std::string& samplers,
+                              const std::string& materials, const std::vector<int>& primitive_materials,
+                              const char* uv_attribute = "TEXCOORD_0") {
+    const float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0}, uv[6] = {0, 0, 1, 0, 0, 1};
+    const std::string data = std::string(reinterpret_cast<const char*>(pos), 36) + std::string(reinterpret_cast<const char*>(uv), 24);
+    std::string prims;
+    for (const int m : primitive_materials)
+        prims += std::string(prims.empty() ? "" : ",") + R"({"attributes":{"POSITION":0,")" + uv_attribute + R"(":1},"material":)" +
+                 std::to_string(m) + "}";
+    return std::string(R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)") +
+           R"("meshes":[{"primitives":[)" + prims + "]}]," +
+           R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"},)" +
+           R"({"bufferView":1,"componentType":5126,"count":3,"type":"VEC2"}],)" +
+           R"("bufferViews":[{"buffer":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":24}],)" +
+           R"("buffers":[{"byteLength":60,"uri":"data:application/octet-stream;base64,)" + b64(data) + "\"}]," +
+           R"("images":)" + images + R"(,"textures":)" + textures + R"(,"samplers":)" + samplers + R"(,"materials":)" + materials + "}";
+}
+
+const std::string kOneMaterial = R"([{"pbrMetallicRoughness":{"baseColorTexture":{"index":0}}}])";
+
+TEST(TextureImport, BoxTexturedHasItsImageSamplerAndCoordinates) {
+    const Scene s = test::load(test::model_path("box-textured/BoxTextured.gltf"));
+    ASSERT_EQ(s.images.size(), 1u);
+    EXPECT_EQ(s.images[0].pixels->width, 211u);
+    EXPECT_EQ(s.images[0].pixels->height, 211u);
+    ASSERT_EQ(s.textures.size(), 1u);
+    const TextureSampler& smp = s.textures[0].sampler;  // magFilter 9729, minFilter 9986, wrapS 33648, wrapT 33071
+    EXPECT_EQ(smp.mag, TextureFilter::Linear);
+    EXPECT_EQ(smp.min, TextureFilter::Nearest);
+    EXPECT_TRUE(smp.mipmaps);
+    EXPECT_EQ(smp.mip, TextureFilter::Linear);
+    EXPECT_EQ(smp.wrap_u, TextureWrap::MirroredRepeat);
+    EXPECT_EQ(smp.wrap_v, TextureWrap::ClampToEdge);
+    ASSERT_EQ(s.draws.size(), 1u);
+    EXPECT_EQ(s.draws[0].base_texture, 0);
+    EXPECT_EQ(s.meshes[0].uvs.size(), s.meshes[0].positions.size());
+    EXPECT_TRUE(s.warnings.empty());
+    // The corner texel is the logo's grey background, the centre texel lies in the hill's green.
+    const uint8_t* corner = s.images[0].pixels->pixel(0, 0);
+    EXPECT_NEAR(corner[0], corner[1], 8);
+    EXPECT_NEAR(corner[1], corner[2], 8);
+    const uint8_t* hill = s.images[0].pixels->pixel(105, 160);
+    EXPECT_GT(hill[1], hill[0] + 30);
+    EXPECT_GT(hill[1], hill[2] + 30);
+}
+
+TEST(TextureImport, AnImageIsDecodedOnceHoweverManyMaterialsUseIt) {
+    test::TempDir dir;
+    const std::string uri = "data:image/png;base64," + b64(png_bytes(checker(16, 8)));
+    const std::string gltf = textured_triangle(R"([{"uri":")" + uri + "\"}]", R"([{"source":0},{"source":0,"sampler":0}])",
+                                               R"([{"magFilter":9728,"wrapS":33071}])",
+                                               R"([{"pbrMetallicRoughness":{"baseColorTexture":{"index":0}}},)"
+                                               R"({"pbrMetallicRoughness":{"baseColorTexture":{"index":0}},"emissiveFactor":[0.1,0,0]},)"
+                                               R"({"pbrMetallicRoughness":{"baseColorTexture":{"index":1}}}])",
+                                               {0, 1, 2, 0});
+    const Scene s = test::load(dir.write("shared.gltf", gltf));
+    ASSERT_EQ(s.images.size(), 1u);    // one image
+    ASSERT_EQ(s.textures.size(), 2u);  // two samplers of it
+    EXPECT_EQ(s.textures[0].image, 0u);
+    EXPECT_EQ(s.textures[1].image, 0u);
+    EXPECT_EQ(s.textures[1].sampler.mag, TextureFilter::Nearest);
+    EXPECT_EQ(s.textures[1].sampler.wrap_u, TextureWrap::ClampToEdge);
+    EXPECT_EQ(s.textures[1].sampler.wrap_v, TextureWrap::Repeat);  // glTF's default
+    ASSERT_EQ(s.draws.size(), 4u);
+    EXPECT_EQ(s.draws[0].base_texture, 0);
+    EXPECT_EQ(s.draws[1].base_texture, 0);
+    EXPECT_EQ(s.draws[2].base_texture, 1);
+    const RgbaImage want = checker(16, 8);
+    EXPECT_EQ(s.images[0].pixels->pixels, want.pixels);
+}
+
+TEST(TextureImport, ImagesFromAFileAndAGlbBufferView) {
+    test::TempDir dir;
+    const RgbaImage img = checker(8, 8);
+    dir.write("tex.png", png_bytes(img));
+    const Scene file = test::load(dir.write("file.gltf", textured_triangle(R"([{"uri":"tex.png"}])", R"([{"source":0}])", "[]",
+                                                                           kOneMaterial, {0})));
+    ASSERT_EQ(file.images.size(), 1u);
+    EXPECT_EQ(file.images[0].pixels->pixels, img.pixels);
+
+    // GLB: the JSON chunk, then a BIN chunk with the positions, the coordinates and the PNG.
+    const float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0}, uv[6] = {0, 0, 1, 0, 0, 1};
+    std::string bin = std::string(reinterpret_cast<const char*>(pos), 36) + std::string(reinterpret_cast<const char*>(uv), 24);
+    const std::string png = png_bytes(img);
+    bin += png;
+    while (bin.size() % 4) bin += '\0';
+    std::string json = std::string(R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)") +
+                       R"("meshes":[{"primitives":[{"attributes":{"POSITION":0,"TEXCOORD_0":1},"material":0}]}],)" +
+                       R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"},)" +
+                       R"({"bufferView":1,"componentType":5126,"count":3,"type":"VEC2"}],)" +
+                       R"("bufferViews":[{"buffer":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":24},)" +
+                       R"({"buffer":0,"byteOffset":60,"byteLength":)" + std::to_string(png.size()) + "}]," +
+                       R"("buffers":[{"byteLength":)" + std::to_string(bin.size()) + "}]," +
+                       R"("images":[{"bufferView":2,"mimeType":"image/png"}],"textures":[{"source":0}],"materials":)" + kOneMaterial + "}";
+    while (json.size() % 4) json += ' ';
+    auto u32 = [](uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+    const std::string glb = "glTF" + u32(2) + u32(uint32_t(12 + 8 + json.size() + 8 + bin.size())) + u32(uint32_t(json.size())) +
+                            "JSON" + json + u32(uint32_t(bin.size())) + std::string("BIN\0", 4) + bin;
+    const Scene s = test::load(dir.write("view.glb", glb));
+    ASSERT_EQ(s.images.size(), 1u);
+    EXPECT_EQ(s.images[0].pixels->pixels, img.pixels);
+    EXPECT_EQ(s.draws[0].base_texture, 0);
+}
+
+TEST(TextureDecode, PngAndJpegGiveTheirTexels) {
+    const RgbaImage img = checker(16, 16);
+    const std::string png = png_bytes(img);
+    const RgbaImage p = decode_texture({reinterpret_cast<const uint8_t*>(png.data()), png.size()}, "p.png");
+    EXPECT_EQ(p.pixels, img.pixels);
+    const std::string jpg = jpeg_bytes(img);
+    const RgbaImage j = decode_texture({reinterpret_cast<const uint8_t*>(jpg.data()), jpg.size()}, "j.jpg");
+    ASSERT_EQ(j.width, 16u);
+    ASSERT_EQ(j.height, 16u);
+    int worst = 0;
+    for (std::size_t i = 0; i < img.pixels.size(); ++i) worst = std::max(worst, std::abs(int(j.pixels[i]) - int(img.pixels[i])));
+    EXPECT_LE(worst, 12);  // quality 100 without subsampling: a few codes at the checker's edges
+}
+
+// A PNG of signature and IHDR claiming w x h (8-bit RGBA), then one tiny IDAT and IEND.
+std::string png_claiming(uint32_t w, uint32_t h) {
+    auto be = [](uint32_t v) { return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)}; };
+    auto chunk = [&](const std::string& type, const std::string& data) {
+        const std::string td = type + data;
+        return be(uint32_t(data.size())) + td + be(uint32_t(crc32(0, reinterpret_cast<const Bytef*>(td.data()), uInt(td.size()))));
+    };
+    const std::string ihdr = be(w) + be(h) + std::string{8, 6, 0, 0, 0};
+    return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("IDAT", std::string("\x78\x9c\x63\x00\x00\x00\x01\x00\x01", 9)) +
+           chunk("IEND", "");
+}
+
+TEST(TextureDecode, BudgetsAreCheckedOnTheHeaderBeforeDecoding) {
+    const std::string bomb = png_claiming(65535, 65535);
+    EXPECT_LT(bomb.size(), 100u);
+    try {
+        decode_texture({reinterpret_cast<const uint8_t*>(bomb.data()), bomb.size()}, "bomb.png");
+        ADD_FAILURE() << "a PNG claiming 65535x65535 was decoded";
+    } catch (const ImageReadError& e) {
+        EXPECT_NE(std::string(e.what()).find("bomb.png"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("texture limit"), std::string::npos) << e.what();
+    }
+    // 8192 on a side passes the side limit but not the pixel one (8192 x 4096 = 2^25 > 2^24).
+    const std::string wide = png_claiming(8192, 4096);
+    EXPECT_THROW(decode_texture({reinterpret_cast<const uint8_t*>(wide.data()), wide.size()}, "wide.png"), ImageReadError);
+    // A JPEG whose SOF claims 60000 x 60000 (libjpeg's own limit is 65500): a real one patched.
+    std::string jpg = jpeg_bytes(checker(8, 8));
+    const std::size_t sof = jpg.find("\xff\xc0");
+    ASSERT_NE(sof, std::string::npos);
+    jpg[sof + 5] = jpg[sof + 7] = char(0xea);
+    jpg[sof + 6] = jpg[sof + 8] = char(0x60);
+    try {
+        decode_texture({reinterpret_cast<const uint8_t*>(jpg.data()), jpg.size()}, "bomb.jpg");
+        ADD_FAILURE() << "a JPEG claiming 60000x60000 was decoded";
+    } catch (const ImageReadError& e) {
+        EXPECT_NE(std::string(e.what()).find("claims 60000x60000 pixels"), std::string::npos) << e.what();
+    }
+}
+
+TEST(TextureDecode, TruncatedAndCorruptImagesAreRefused) {
+    const std::string png = png_bytes(checker(32, 32)), jpg = jpeg_bytes(checker(32, 32));
+    for (const std::string& cut : {png.substr(0, png.size() / 2), jpg.substr(0, jpg.size() / 2), png.substr(0, 20)}) {
+        SCOPED_TRACE(cut.size());
+        EXPECT_THROW(decode_texture({reinterpret_cast<const uint8_t*>(cut.data()), cut.size()}, "cut"), ImageReadError);
+    }
+    const std::string text = "not an image at all";
+    EXPECT_THROW(decode_texture({reinterpret_cast<const uint8_t*>(text.data()), text.size()}, "t"), ImageReadError);
+}
+
+TEST(TextureImport, BadImagesAreInputErrorsNamingThem) {
+    test::TempDir dir;
+    dir.write("bomb.png", png_claiming(65535, 65535));
+    const std::string png = png_bytes(checker(32, 32));
+    dir.write("cut.png", png.substr(0, png.size() / 2));
+    struct Case {
+        const char* uri;
+        const char* says;
+    };
+    for (const Case& c : {Case{"bomb.png", "claims 65535x65535 pixels"}, Case{"cut.png", "truncated"},
+                          Case{"../outside.png", "outside the folder"}}) {
+        const std::filesystem::path p =
+            dir.write("bad.gltf", textured_triangle(std::string(R"([{"uri":")") + c.uri + "\"}]", R"([{"source":0}])", "[]", kOneMaterial, {0}));
+        try {
+            test::load(p);
+            ADD_FAILURE() << "accepted: " << c.uri;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(c.says), std::string::npos) << e.what();
+        }
+    }
+    const std::filesystem::path bad_sampler =
+        dir.write("sampler.gltf", textured_triangle(R"([{"uri":"x.png"}])", R"([{"source":0,"sampler":0}])", R"([{"wrapS":1234}])",
+                                                    kOneMaterial, {0}));
+    EXPECT_THROW(test::load(bad_sampler), InputError);
+}
+
+TEST(TextureImport, AMissingImageOrTexcoordIsDrawnUntexturedWithAWarning) {
+    test::TempDir dir;
+    const Scene missing = test::load(dir.write("m.gltf", textured_triangle(R"([{"uri":"nothere.png"}])", R"([{"source":0}])", "[]",
+                                                                           kOneMaterial, {0})));
+    EXPECT_TRUE(missing.images.empty());
+    EXPECT_EQ(missing.draws.at(0).base_texture, -1);
+    ASSERT_EQ(missing.warnings.size(), 1u);
+    EXPECT_NE(missing.warnings[0].find("nothere.png"), std::string::npos) << missing.warnings[0];
+    EXPECT_NE(missing.warnings[0].find("untextured"), std::string::npos) << missing.warnings[0];
+
+    dir.write("tex.png", png_bytes(checker(4, 4)));
+    const Scene no_uv = test::load(dir.write("u.gltf", textured_triangle(R"([{"uri":"tex.png"}])", R"([{"source":0}])", "[]",
+                                                                         kOneMaterial, {0}, "TEXCOORD_1")));
+    EXPECT_EQ(no_uv.draws.at(0).base_texture, -1);
+    ASSERT_EQ(no_uv.warnings.size(), 1u);
+    EXPECT_NE(no_uv.warnings[0].find("TEXCOORD_0"), std::string::npos) << no_uv.warnings[0];
+
+    const Scene webp = test::load(dir.write("w.gltf", textured_triangle(R"([{"uri":"data:image/webp;base64,UklGRgAAAABXRUJQ"}])",
+                                                                        R"([{"source":0}])", "[]", kOneMaterial, {0})));
+    EXPECT_EQ(webp.draws.at(0).base_texture, -1);
+    EXPECT_EQ(webp.warnings.size(), 1u);
+}
+
+}  // namespace
+}  // namespace lambert
