@@ -6,8 +6,9 @@
 //    skipped, and a file with no faces at all is an InputError ("no faces").
 //  - A file that yields nothing to draw is an InputError.
 //  - glTF cameras are kept in Scene::cameras, placed by their nodes (the first kMaxFileCameras).
-//  - Textures, UVs, vertex colours, skins (bind pose is drawn), morph targets are ignored
-//    without error. A glTF extensionsRequired entry that would change the geometry
+//  - glTF base colour textures and their TEXCOORD_n (scene/gltf_textures.hpp: what is refused,
+//    what is drawn untextured with a warning in Scene::warnings) and COLOR_0 are read; other
+//    textures, skins (bind pose is drawn), morph targets are ignored without error. A glTF extensionsRequired entry that would change the geometry
 //    (Draco, meshopt, ...) is an InputError.
 //  - Material: glTF baseColorFactor (rgb, clamped to [0, 1]) as ambient and diffuse,
 //    emissiveFactor (x KHR_materials_emissive_strength) as emission, KHR_materials_unlit as
