@@ -232,7 +232,12 @@ TEST(TextureDecode, BudgetsAreCheckedOnTheHeaderBeforeDecoding) {
     }
     // 8192 on a side passes the side limit but not the pixel one (8192 x 4096 = 2^25 > 2^24).
     const std::string wide = png_claiming(8192, 4096);
-    EXPECT_THROW(decode_texture({reinterpret_cast<const uint8_t*>(wide.data()), wide.size()}, "wide.png"), ImageReadError);
+    try {
+        decode_texture({reinterpret_cast<const uint8_t*>(wide.data()), wide.size()}, "wide.png");
+        ADD_FAILURE() << "a PNG claiming 8192x4096 was decoded";
+    } catch (const ImageReadError& e) {
+        EXPECT_NE(std::string(e.what()).find("claims 8192x4096 pixels, more than the texture limit"), std::string::npos) << e.what();
+    }
     // A JPEG whose SOF claims 60000 x 60000 (libjpeg's own limit is 65500): a real one patched.
     std::string jpg = jpeg_bytes(checker(8, 8));
     const std::size_t sof = jpg.find("\xff\xc0");
