@@ -53,7 +53,8 @@ add_library(lambert_loaders STATIC
 target_include_directories(lambert_loaders PUBLIC ${PROJECT_SOURCE_DIR}/src)
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
-target_link_libraries(lambert_loaders PUBLIC glm::glm nlohmann_json::nlohmann_json lambert_parsers PNG::PNG JPEG::JPEG)
+find_package(Threads REQUIRED)
+target_link_libraries(lambert_loaders PUBLIC glm::glm nlohmann_json::nlohmann_json lambert_parsers PNG::PNG JPEG::JPEG Threads::Threads)
 target_compile_definitions(lambert_loaders PUBLIC
   GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
 lambert_set_warnings(lambert_loaders)

@@ -5,6 +5,7 @@
 // claims 65535x65535 pixels is refused before anything is allocated); truncated and corrupt
 // images refused; a missing image or TEXCOORD_n drawn untextured with a warning; an image uri
 // outside the model's folder refused.
+#include <cmath>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
@@ -13,6 +14,8 @@
 
 #include <jpeglib.h>
 #include <zlib.h>
+
+#include <glm/mat3x3.hpp>
 
 #include "image/png_encode.hpp"
 #include "image/texture_decode.hpp"
@@ -286,6 +289,72 @@ TEST(TextureImport, BadImagesAreInputErrorsNamingThem) {
         dir.write("sampler.gltf", textured_triangle(R"([{"uri":"x.png"}])", R"([{"source":0,"sampler":0}])", R"([{"wrapS":1234}])",
                                                     kOneMaterial, {0}));
     EXPECT_THROW(test::load(bad_sampler), InputError);
+}
+
+TEST(TextureImport, ImagesDecodedInParallelKeepTheirPixelsAndTheirErrors) {
+    // Three images: decoded two at a time before the walk; each draw gets its own image's texels,
+    // and a broken image named by a material no primitive uses stays unreported, as when decoded
+    // one by one. Used, it is an input error.
+    test::TempDir dir;
+    const RgbaImage a = checker(8, 8), b = checker(16, 4), c = checker(4, 12);
+    dir.write("a.png", png_bytes(a));
+    dir.write("b.png", png_bytes(b));
+    dir.write("c.png", png_bytes(c));
+    const std::string cut = png_bytes(checker(32, 32));
+    dir.write("cut.png", cut.substr(0, cut.size() / 2));
+    const std::string images = R"([{"uri":"a.png"},{"uri":"b.png"},{"uri":"c.png"},{"uri":"cut.png"}])";
+    const std::string textures = R"([{"source":0},{"source":1},{"source":2},{"source":3}])";
+    std::string materials = "[";
+    for (int i = 0; i < 4; ++i)
+        materials += std::string(i ? "," : "") + R"({"pbrMetallicRoughness":{"baseColorTexture":{"index":)" + std::to_string(i) + "}}}";
+    materials += "]";
+    const Scene s = test::load(dir.write("p.gltf", textured_triangle(images, textures, "[]", materials, {2, 0, 1})));
+    ASSERT_EQ(s.draws.size(), 3u);
+    const RgbaImage* want[3] = {&c, &a, &b};
+    for (std::size_t d = 0; d < 3; ++d) {
+        ASSERT_GE(s.draws[d].base_texture, 0);
+        const Texture& t = s.textures[std::size_t(s.draws[d].base_texture)];
+        EXPECT_EQ(s.images[t.image].pixels->pixels, want[d]->pixels) << d;
+    }
+    EXPECT_THROW(test::load(dir.write("q.gltf", textured_triangle(images, textures, "[]", materials, {0, 3}))), InputError);
+}
+
+TEST(TextureImport, KhrTextureTransformMapsTheCoordinates) {
+    // The extension's GLSL, written out with glm: translation * rotation * scale applied to
+    // (u, v, 1), rotation = mat3(cos, sin, 0, -sin, cos, 0, 0, 0, 1) (column-major).
+    test::TempDir dir;
+    dir.write("tex.png", png_bytes(checker(4, 4)));
+    const double r = 0.7;
+    const glm::dmat3 translation(1, 0, 0, 0, 1, 0, 0.25, -0.5, 1);
+    const glm::dmat3 rotation(std::cos(r), std::sin(r), 0, -std::sin(r), std::cos(r), 0, 0, 0, 1);
+    const glm::dmat3 scale(2.0, 0, 0, 0, 3.0, 0, 0, 0, 1);
+    const glm::dmat3 m = translation * rotation * scale;
+    const std::string material =
+        R"([{"pbrMetallicRoughness":{"baseColorTexture":{"index":0,"extensions":{"KHR_texture_transform":)"
+        R"({"offset":[0.25,-0.5],"rotation":0.7,"scale":[2,3]}}}}},{"pbrMetallicRoughness":{"baseColorTexture":{"index":0}}}])";
+    const Scene s = test::load(dir.write("t.gltf", textured_triangle(R"([{"uri":"tex.png"}])", R"([{"source":0}])", "[]", material, {0, 1})));
+    ASSERT_EQ(s.draws.size(), 2u);
+    ASSERT_NE(s.draws[0].mesh, s.draws[1].mesh);  // the same accessors, two transforms: two meshes
+    const Mesh& moved = s.meshes[s.draws[0].mesh];
+    const Mesh& plain = s.meshes[s.draws[1].mesh];
+    ASSERT_EQ(moved.uvs.size(), plain.uvs.size());
+    for (std::size_t i = 0; i < moved.uvs.size(); ++i) {
+        const glm::dvec3 want = m * glm::dvec3(glm::dvec2(plain.uvs[i]), 1.0);
+        EXPECT_NEAR(moved.uvs[i].x, want.x, 1e-6) << i;
+        EXPECT_NEAR(moved.uvs[i].y, want.y, 1e-6) << i;
+    }
+    // texCoord in the extension overrides the textureInfo's; a malformed extension is left out.
+    const std::string override_set =
+        R"([{"pbrMetallicRoughness":{"baseColorTexture":{"index":0,"extensions":{"KHR_texture_transform":{"texCoord":1}}}}}])";
+    const Scene o = test::load(dir.write("o.gltf", textured_triangle(R"([{"uri":"tex.png"}])", R"([{"source":0}])", "[]", override_set, {0})));
+    EXPECT_EQ(o.draws[0].base_texture, -1);  // the triangle has TEXCOORD_0 only
+    ASSERT_EQ(o.warnings.size(), 1u);
+    EXPECT_NE(o.warnings[0].find("TEXCOORD_1"), std::string::npos) << o.warnings[0];
+    const std::string bad = R"([{"pbrMetallicRoughness":{"baseColorTexture":{"index":0,"extensions":{"KHR_texture_transform":{"offset":"no"}}}}}])";
+    const Scene b = test::load(dir.write("b.gltf", textured_triangle(R"([{"uri":"tex.png"}])", R"([{"source":0}])", "[]", bad, {0})));
+    EXPECT_EQ(b.draws[0].base_texture, 0);
+    ASSERT_EQ(b.warnings.size(), 1u);
+    EXPECT_NE(b.warnings[0].find("KHR_texture_transform"), std::string::npos) << b.warnings[0];
 }
 
 TEST(TextureImport, AMissingImageOrTexcoordIsDrawnUntexturedWithAWarning) {

@@ -225,6 +225,36 @@ TEST_F(OutputFormats, SixteenBitPngHoldsTheFormulaToOneStep) {
     std::printf("[output] 16-bit PNG: %d pixels, worst %d steps of 1/65535\n", compared, worst);
 }
 
+TEST_F(OutputFormats, SrgbPngHoldsTheEncodedFormulaToOneStep) {
+    // --srgb: each linear value of the formula, clamped to [0, 1], through sRGB's encoding
+    // function (IEC 61966-2-1), then rounded to 8 bits.
+    ASSERT_EQ(render(out("srgb.png"), "--srgb").exit_code, 0);
+    const Png png = read_png_raw(out("srgb.png"));
+    ASSERT_EQ(png.bit_depth, 8u);
+    ASSERT_EQ(png.width, kSize.width);
+    auto encode = [](double v) { return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055; };
+    int worst = 0, brighter = 0;
+    for (uint32_t y = 0; y < kSize.height; ++y)
+        for (uint32_t x = 0; x < kSize.width; ++x) {
+            const glm::dvec3 v = formula_at(x, y).value_or(kBackground);
+            for (uint32_t c = 0; c < 3; ++c) {
+                const double lin = std::clamp(v[int(c)], 0.0, 1.0);
+                const int expect = int(std::lround(encode(lin) * 255.0));
+                worst = std::max(worst, std::abs(int(png.at(x, y, c)) - expect));
+                brighter += expect > int(std::lround(lin * 255.0)) + 10 ? 1 : 0;
+            }
+        }
+    EXPECT_LE(worst, 1);
+    EXPECT_GT(brighter, 100);  // the encoding is visible: mid-tones differ from the linear file
+    std::printf("[output] sRGB PNG: worst %d steps\n", worst);
+    // Only 8-bit PNG holds sRGB-encoded values.
+    for (const auto& [name, extra] : {std::pair<const char*, const char*>{"x16.png", "--srgb --bit-depth 16"}, {"x.exr", "--srgb"}}) {
+        const auto r = render(out(name), extra);
+        EXPECT_EQ(r.exit_code, 2) << r.output;
+        EXPECT_NE(r.output.find("--srgb"), std::string::npos) << r.output;
+    }
+}
+
 TEST_F(OutputFormats, ExrFloatHoldsUnclampedValuesToFloatPrecision) {
     for (const bool full : {true, false}) {
         const std::string name = full ? "q32.exr" : "q16.exr";

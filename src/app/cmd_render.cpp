@@ -105,7 +105,8 @@ int open_device(const RenderArgs& args, const OutputPlan& plan, Extent extent, D
     }
     throw_if_interrupted();
     const TargetFormat format = FrameImages::format_of(
-        plan.spec.needs_float() ? ColorPrecision::Float32 : ColorPrecision::Unorm8, sample_bits(args.msaa));
+        plan.spec.needs_float() ? ColorPrecision::Float32 : plan.spec.srgb ? ColorPrecision::Srgb8 : ColorPrecision::Unorm8,
+        sample_bits(args.msaa));
     dev.renderer = std::make_unique<Renderer>(*dev.ctx, format, args.frames > 1 ? kCaptureSlots : 1);
     dev.renderer->set_transparent(plan.spec.alpha);
     dev.renderer->set_closed_back_culling(!args.draw_back_faces);

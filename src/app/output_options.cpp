@@ -18,6 +18,8 @@ void add_output_options(CLI::App& cmd, OutputOptions& o) {
                  "Transparent background: alpha 0 where nothing is drawn, the covered share with --msaa (RGBA PNG, EXR with A)");
     cmd.add_flag("--depth-channel", o.depth_channel,
                  "OpenEXR only: add a float Z channel, each pixel's distance along the view axis (inf where nothing is drawn)");
+    cmd.add_flag("--srgb", o.srgb,
+                 "8-bit PNG only: write sRGB-encoded values (the colour target is R8G8B8A8_SRGB) instead of linear ones");
 }
 
 std::optional<glm::dvec3> parse_colour(const std::string& text) {
@@ -46,6 +48,10 @@ OutputPlan resolve_output(const OutputOptions& o, const std::string& output, uin
         throw OutputFormatError("-o - writes one image to standard output; --frames " + std::to_string(frames) +
                                 " needs a file name template (e.g. -o 'turn-{frame:04}.png')");
     plan.spec = output_spec_for(output, o.format, o.bit_depth, o.transparent, o.depth_channel);
+    if (o.srgb && plan.spec.format != ImageFormat::png8)
+        throw OutputFormatError("--srgb: only 8-bit PNG output is sRGB-encoded; " + describe(plan.spec) +
+                                " holds linear values");
+    plan.spec.srgb = o.srgb;
     if (!o.background.empty()) {
         plan.background = parse_colour(o.background);
         if (!plan.background)

@@ -27,6 +27,7 @@ struct OutputOptions {
     std::string background;  // "R,G,B", empty: the scene's
     bool transparent = false;
     bool depth_channel = false;
+    bool srgb = false;
 };
 
 void add_output_options(CLI::App& cmd, OutputOptions& options);

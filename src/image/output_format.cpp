@@ -25,6 +25,7 @@ std::string describe(const OutputSpec& spec) {
     }
     s += spec.alpha ? " RGBA" : " RGB";
     if (spec.depth) s += " + Z";
+    if (spec.srgb) s += ", sRGB-encoded";
     return s;
 }
 

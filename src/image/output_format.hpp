@@ -33,6 +33,7 @@ struct OutputSpec {
     ImageFormat format = ImageFormat::png8;
     bool alpha = false;  // RGBA: alpha 0 where nothing is drawn, the covered share with MSAA
     bool depth = false;  // EXR only: a Z channel
+    bool srgb = false;   // 8-bit PNG only: values sRGB-encoded (rendered into an _SRGB target)
 
     // Whether the frame must be rendered into the float target (everything but 8-bit PNG).
     bool needs_float() const { return format != ImageFormat::png8; }

@@ -191,7 +191,7 @@ VkImage FrameImages::depth_image() const { return depth_resolve_.handle() ? dept
 
 ImageView8 FrameImages::pixels() const {
     if (!readback_.handle()) throw std::logic_error("FrameImages::pixels before any readback");
-    if (precision_ != ColorPrecision::Unorm8) throw std::logic_error("FrameImages::pixels of a float frame (pixels_float)");
+    if (precision_ == ColorPrecision::Float32) throw std::logic_error("FrameImages::pixels of a float frame (pixels_float)");
     readback_.invalidate();
     return {static_cast<const uint8_t*>(readback_.mapped()), extent_.width, extent_.height, 4 * std::size_t(extent_.width)};
 }

@@ -24,7 +24,9 @@ namespace vk { class Context; }
 //    quantized (values above 1 and below 0 survive; the Gouraud vertex colours are not clamped
 //    either, see shaders/lit.vert); with MSAA the resolve averages the float samples. For float
 //    outputs (OpenEXR, 16-bit PNG) and for accuracy below one 8-bit step.
-enum class ColorPrecision { Unorm8, Float32 };
+//  - Srgb8: R8G8B8A8_SRGB (`render --srgb`): each linear value clamped to [0, 1] and sRGB-encoded
+//    when written (MSAA samples averaged in linear before the encoding); read back like Unorm8.
+enum class ColorPrecision { Unorm8, Float32, Srgb8 };
 
 class FrameImages {
 public:
@@ -34,6 +36,7 @@ public:
     // The TargetFormat of a frame of this precision and sample count (what its Renderer needs).
     static constexpr TargetFormat format_of(ColorPrecision color, VkSampleCountFlagBits samples) {
         TargetFormat f = color == ColorPrecision::Float32 ? kFloatFormat : kFormat;
+        if (color == ColorPrecision::Srgb8) f.color = VK_FORMAT_R8G8B8A8_SRGB;
         f.samples = samples;
         return f;
     }

@@ -9,7 +9,9 @@ namespace lambert {
 
 PngSink::PngSink(const vk::Context& ctx, Extent extent, uint32_t slots, PathOf path_of, std::function<bool()> cancel,
                  VkSampleCountFlagBits samples, const OutputSpec& spec)
-    : frames_(ctx, extent, slots, samples, spec.needs_float() ? ColorPrecision::Float32 : ColorPrecision::Unorm8,
+    : frames_(ctx, extent, slots, samples, spec.needs_float() ? ColorPrecision::Float32
+                       : spec.srgb       ? ColorPrecision::Srgb8
+                                         : ColorPrecision::Unorm8,
               spec.depth),
       path_of_(std::move(path_of)),
       cancel_(std::move(cancel)),

@@ -69,8 +69,9 @@ private:
                                     std::size_t& stride, const std::string& ctx) const;
     // Index into out_.meshes of the converted primitive (built once per distinct geometry and
     // shared by every draw of it); nullopt when the primitive has no non-degenerate triangle.
-    // `texcoord` >= 0: the TEXCOORD_n set to read as Mesh::uvs (warned about when absent).
-    std::optional<uint32_t> primitive_mesh(int mesh, std::size_t prim, int texcoord);
+    // `tex`: the texture whose TEXCOORD_n set is read as Mesh::uvs, with its transform (warned
+    // about when absent).
+    std::optional<uint32_t> primitive_mesh(int mesh, std::size_t prim, const GltfTextureRef* tex);
     std::vector<glm::vec3> vertex_colors(int accessor, std::size_t vertices, const std::string& ctx);
     Draw primitive_draw(const tinygltf::Primitive& prim) const;
     void check_graph(std::vector<int>& roots);
@@ -86,9 +87,11 @@ private:
     std::optional<Material> material_;  // replaces every primitive's material when set
     std::size_t max_draws_;
     GltfTextures& textures_;
-    // (POSITION, NORMAL, COLOR_0, TEXCOORD_n, indices accessors, mode) -> out_.meshes index, or -1
-    // (no triangles). Primitives that differ only in material, in one glTF mesh or several, share one Mesh.
-    std::map<std::array<int, 6>, int64_t> geometry_;
+    // (POSITION, NORMAL, COLOR_0, TEXCOORD_n accessors, its transform, indices, mode) ->
+    // out_.meshes index, or -1 (no triangles). Primitives that differ only in material, in one
+    // glTF mesh or several, share one Mesh.
+    std::map<std::array<int, 7>, int64_t> geometry_;
+    std::vector<std::array<double, 6>> uv_transforms_;  // the distinct KHR_texture_transforms
     std::size_t components_read_ = 0;  // against kMaxComponentsPerFile
     std::size_t unbacked_read_ = 0;    // against kMaxUnbackedElementsPerFile
     std::map<int, std::vector<double>> decoded_;  // accessor index -> values
@@ -275,7 +278,7 @@ std::vector<glm::vec3> GltfReader::vertex_colors(int accessor, std::size_t verti
     return out;
 }
 
-std::optional<uint32_t> GltfReader::primitive_mesh(int mesh_index, std::size_t p, int texcoord) {
+std::optional<uint32_t> GltfReader::primitive_mesh(int mesh_index, std::size_t p, const GltfTextureRef* tex) {
     const tinygltf::Mesh& gm = m_.meshes[static_cast<std::size_t>(mesh_index)];
     const tinygltf::Primitive& prim = gm.primitives[p];
     const std::string ctx = "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(p);
@@ -285,12 +288,18 @@ std::optional<uint32_t> GltfReader::primitive_mesh(int mesh_index, std::size_t p
     if (pos == prim.attributes.end()) fail(ctx + ": has no POSITION attribute");
     const auto nrm = prim.attributes.find("NORMAL");
     const auto col = prim.attributes.find("COLOR_0");
-    const std::string uv_name = "TEXCOORD_" + std::to_string(texcoord);
-    const auto uv = texcoord < 0 ? prim.attributes.end() : prim.attributes.find(uv_name);
-    if (texcoord >= 0 && uv == prim.attributes.end()) textures_.warn(ctx + ": has no " + uv_name + " for its texture; drawn untextured");
-    const std::array<int, 6> key = {pos->second, nrm == prim.attributes.end() ? -1 : nrm->second,
+    const std::string uv_name = tex ? "TEXCOORD_" + std::to_string(tex->texcoord) : "";
+    const auto uv = tex ? prim.attributes.find(uv_name) : prim.attributes.end();
+    if (tex && uv == prim.attributes.end()) textures_.warn(ctx + ": has no " + uv_name + " for its texture; drawn untextured");
+    int transform = -1;
+    if (uv != prim.attributes.end()) {
+        const auto t = std::find(uv_transforms_.begin(), uv_transforms_.end(), tex->transform);
+        transform = static_cast<int>(t - uv_transforms_.begin());
+        if (t == uv_transforms_.end()) uv_transforms_.push_back(tex->transform);
+    }
+    const std::array<int, 7> key = {pos->second, nrm == prim.attributes.end() ? -1 : nrm->second,
                                     col == prim.attributes.end() ? -1 : col->second,
-                                    uv == prim.attributes.end() ? -1 : uv->second, prim.indices, prim.mode};
+                                    uv == prim.attributes.end() ? -1 : uv->second, transform, prim.indices, prim.mode};
     if (const auto hit = geometry_.find(key); hit != geometry_.end())
         return hit->second < 0 ? std::nullopt : std::optional<uint32_t>(static_cast<uint32_t>(hit->second));
 
@@ -327,7 +336,9 @@ std::optional<uint32_t> GltfReader::primitive_mesh(int mesh_index, std::size_t p
         const std::vector<double>& t = read_accessor(uv->second, uv_name + " of " + ctx, TINYGLTF_TYPE_VEC2);
         if (t.size() != 2 * mesh.positions.size())
             fail(ctx + ": " + uv_name + " has " + std::to_string(t.size() / 2) + " elements, POSITION " + std::to_string(mesh.positions.size()));
-        for (std::size_t i = 0; i + 1 < t.size(); i += 2) mesh.uvs.emplace_back(t[i], t[i + 1]);
+        const std::array<double, 6>& m = tex->transform;
+        for (std::size_t i = 0; i + 1 < t.size(); i += 2)
+            mesh.uvs.emplace_back(m[0] * t[i] + m[1] * t[i + 1] + m[2], m[3] * t[i] + m[4] * t[i + 1] + m[5]);
     }
     validate_mesh(mesh, file_ + ": " + ctx);  // index range, normals non-zero (before any indexing)
     drop_degenerate(mesh.indices, mesh.positions);
@@ -479,7 +490,7 @@ void GltfReader::visit_node(int index) {
         if (mesh.primitives.empty()) fail("mesh " + std::to_string(node.mesh) + " has no primitives (or they are not an array)");
         for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
             const std::optional<GltfTextureRef> tex = material_ ? std::nullopt : textures_.base_color(mesh.primitives[p].material);
-            const std::optional<uint32_t> id = primitive_mesh(node.mesh, p, tex ? tex->texcoord : -1);
+            const std::optional<uint32_t> id = primitive_mesh(node.mesh, p, tex ? &*tex : nullptr);
             if (!id) continue;  // no triangles to draw
             if (out_.draws.size() >= max_draws_)  // before the draws are made: 3,000 nodes x 3,000 primitives is small
                 fail("the file makes more than " + std::to_string(max_draws_) +
@@ -581,6 +592,7 @@ void import_gltf(InputFiles& files, const InputFile& file, ModelStack& stack, Sc
                          " bytes (--max-input-bytes)");
     if (!ok) throw InputError(name + ": " + one_line(err, "tinygltf reported an unspecified error"));
     GltfTextures textures(files, file, model, embedded, out);
+    textures.prefetch();
     GltfReader(name, model, stack, out, std::move(material), max_draws, textures).run();
 }
 

@@ -1,6 +1,11 @@
 #include "scene/gltf_textures.hpp"
 
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <new>
 #include <span>
+#include <thread>
 
 #include "image/texture_decode.hpp"
 #include "scene/gltf_prescan.hpp"
@@ -67,7 +72,7 @@ TextureSampler GltfTextures::sampler(int index) const {
 }
 
 // The bytes of buffer view `view`, all inside their buffer.
-std::vector<unsigned char> GltfTextures::view_bytes(int view, const std::string& ctx) const {
+std::span<const uint8_t> GltfTextures::view_bytes(int view, const std::string& ctx) const {
     if (view < 0 || static_cast<std::size_t>(view) >= m_.bufferViews.size())
         throw InputError(ctx + ": bufferView " + std::to_string(view) + " does not exist");
     const tinygltf::BufferView& bv = m_.bufferViews[static_cast<std::size_t>(view)];
@@ -77,8 +82,81 @@ std::vector<unsigned char> GltfTextures::view_bytes(int view, const std::string&
     if (bv.byteOffset > data.size() || bv.byteLength > data.size() - bv.byteOffset)
         throw InputError(ctx + ": bufferView " + std::to_string(view) + " exceeds the " + std::to_string(data.size()) +
                          " bytes of buffer " + std::to_string(bv.buffer));
-    const auto* p = data.data() + bv.byteOffset;
-    return {p, p + bv.byteLength};
+    return {data.data() + bv.byteOffset, bv.byteLength};
+}
+
+// The encoded bytes of image `index` (which exists) and the name messages give them; nullopt with
+// `why` set when there are none to decode (a file that is not there, no data).
+std::optional<std::span<const uint8_t>> GltfTextures::bytes_of(int index, std::string& name, std::string& why) const {
+    const tinygltf::Image& img = m_.images[static_cast<std::size_t>(index)];
+    const std::string ctx = gltf_.name + ": image " + std::to_string(index);
+    name = ctx;
+    if (const auto e = embedded_.bytes.find(index); e != embedded_.bytes.end()) return std::span<const uint8_t>(e->second);
+    if (img.bufferView >= 0) return view_bytes(img.bufferView, ctx);
+    if (!img.uri.empty() && img.uri.rfind("data:", 0) != 0) {
+        const InputFile* f = files_.open_reference_if_present(gltf_, uri_decode(img.uri), "image " + std::to_string(index) + " uri",
+                                                              kMaxTextureFileBytes);
+        if (!f) {
+            why = "uri '" + quote_input(img.uri) + "' names no file";
+            return std::nullopt;
+        }
+        name = f->name;
+        return std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(f->bytes->data()), f->bytes->size());
+    }
+    why = "has no data lambert can read";
+    return std::nullopt;
+}
+
+void GltfTextures::prefetch() {
+    // The images the materials' base colour textures name, once each, with their bytes. A read
+    // that fails is left to image(), which reports it when a primitive uses the image.
+    std::vector<int> wanted;
+    for (const tinygltf::Material& mat : m_.materials) {
+        const int t = mat.pbrMetallicRoughness.baseColorTexture.index;
+        if (t < 0 || static_cast<std::size_t>(t) >= m_.textures.size()) continue;
+        const int i = m_.textures[static_cast<std::size_t>(t)].source;
+        if (i >= 0 && static_cast<std::size_t>(i) < m_.images.size() && std::find(wanted.begin(), wanted.end(), i) == wanted.end())
+            wanted.push_back(i);
+    }
+    struct Job {
+        int index;
+        std::span<const uint8_t> bytes;
+        std::string name;
+    };
+    std::vector<Job> jobs;
+    for (const int i : wanted) {
+        std::string name, why;
+        try {
+            const auto bytes = bytes_of(i, name, why);
+            if (bytes && texture_codec(*bytes) != TextureCodec::Unknown) jobs.push_back({i, *bytes, name});
+        } catch (const InputError&) {
+        }
+    }
+    if (jobs.size() < 2) return;  // one image: decoded where it is used
+    // Two threads (lambert's CPU budget is two cores) take the jobs in order; none starts one once
+    // the images decoded hold more than the scene's texel budget (image() refuses the scene then),
+    // so a file of many large images holds at most the budget and two images at once.
+    std::vector<Decoded> results(jobs.size());
+    std::atomic<std::size_t> next{0};
+    std::atomic<uint64_t> texels{0};
+    auto work = [&] {
+        for (std::size_t k = next++; k < jobs.size() && texels.load() <= kMaxScenePixels; k = next++) {
+            try {
+                results[k].pixels = std::make_shared<const RgbaImage>(decode_texture(jobs[k].bytes, jobs[k].name));
+                texels += uint64_t(results[k].pixels->width) * results[k].pixels->height;
+            } catch (const ImageReadError& e) {
+                results[k].error = e.what();
+            } catch (const std::bad_alloc&) {
+                results[k].error = jobs[k].name + ": out of memory while decoding";
+            }
+            results[k].done = true;
+        }
+    };
+    std::thread helper(work);
+    work();
+    helper.join();
+    for (std::size_t k = 0; k < jobs.size(); ++k)
+        if (results[k].done) decoded_[jobs[k].index] = std::move(results[k]);
 }
 
 std::optional<uint32_t> GltfTextures::image(int index) {
@@ -90,34 +168,22 @@ std::optional<uint32_t> GltfTextures::image(int index) {
         return slot;
     }
     const tinygltf::Image& img = m_.images[static_cast<std::size_t>(index)];
-    std::vector<unsigned char> bytes;
-    std::string name = ctx;
-    if (const auto e = embedded_.bytes.find(index); e != embedded_.bytes.end()) {
-        bytes = e->second;
-    } else if (img.bufferView >= 0) {
-        bytes = view_bytes(img.bufferView, ctx);
-    } else if (!img.uri.empty() && img.uri.rfind("data:", 0) != 0) {
-        const InputFile* f = files_.open_reference_if_present(gltf_, uri_decode(img.uri), "image " + std::to_string(index) + " uri",
-                                                              kMaxTextureFileBytes);
-        if (!f) {
-            warn("image " + std::to_string(index) + " uri '" + quote_input(img.uri) + "' names no file; drawn untextured");
-            return slot;
-        }
-        bytes.assign(f->bytes->begin(), f->bytes->end());
-        name = f->name;
-    } else {
-        warn("image " + std::to_string(index) + " has no data lambert can read; drawn untextured");
+    std::string name, why;
+    const std::optional<std::span<const uint8_t>> bytes = bytes_of(index, name, why);
+    if (!bytes) {
+        warn("image " + std::to_string(index) + " " + why + "; drawn untextured");
         return slot;
     }
-    const std::span<const uint8_t> view(bytes.data(), bytes.size());
-    if (texture_codec(view) == TextureCodec::Unknown) {
+    if (texture_codec(*bytes) == TextureCodec::Unknown) {
         warn("image " + std::to_string(index) + " is neither a PNG nor a JPEG image (" +
              (img.mimeType.empty() ? std::string("no mimeType") : quote_input(img.mimeType)) + "); drawn untextured");
         return slot;
     }
     TextureImage t;
+    const auto pre = decoded_.find(index);
     try {
-        t.pixels = std::make_shared<const RgbaImage>(decode_texture(view, name));
+        if (pre != decoded_.end() && !pre->second.error.empty()) throw ImageReadError(pre->second.error);
+        t.pixels = pre != decoded_.end() ? pre->second.pixels : std::make_shared<const RgbaImage>(decode_texture(*bytes, name));
     } catch (const ImageReadError& e) {
         throw InputError(std::string(e.what()) + (name == ctx ? "" : " (" + ctx + ")"));
     }
@@ -129,6 +195,37 @@ std::optional<uint32_t> GltfTextures::image(int index) {
     slot = static_cast<uint32_t>(out_.images.size());
     out_.images.push_back(std::move(t));
     return slot;
+}
+
+// KHR_texture_transform on a textureInfo: offset [0, 0], rotation 0 (radians), scale [1, 1] and
+// texCoord by default. A malformed extension (not an object, a field of the wrong type or not
+// finite) is left out with a warning: the texture is read untransformed.
+void GltfTextures::read_transform(const tinygltf::TextureInfo& info, const std::string& ctx, GltfTextureRef& ref) {
+    const auto ext = info.extensions.find("KHR_texture_transform");
+    if (ext == info.extensions.end()) return;
+    const tinygltf::Value& v = ext->second;
+    const std::string what = ctx + ": KHR_texture_transform";
+    auto number = [](const tinygltf::Value& x, double& out) {
+        if (!x.IsNumber()) return false;
+        out = x.GetNumberAsDouble();
+        return std::isfinite(out);
+    };
+    auto pair = [&](const char* key, std::array<double, 2>& out) {
+        if (!v.Has(key)) return true;
+        const tinygltf::Value& a = v.Get(key);
+        return a.IsArray() && a.ArrayLen() == 2 && number(a.Get(0), out[0]) && number(a.Get(1), out[1]);
+    };
+    std::array<double, 2> offset{0.0, 0.0}, scale{1.0, 1.0};
+    double rotation = 0.0;
+    if (!v.IsObject() || !pair("offset", offset) || !pair("scale", scale) ||
+        (v.Has("rotation") && !number(v.Get("rotation"), rotation)) || (v.Has("texCoord") && !v.Get("texCoord").IsInt())) {
+        warn(what + " is malformed; the texture is read untransformed");
+        return;
+    }
+    if (v.Has("texCoord")) ref.texcoord = v.Get("texCoord").GetNumberAsInt();
+    const double c = std::cos(rotation), s = std::sin(rotation);
+    // translation * rotation * scale, rotation = mat3(c, s, 0, -s, c, 0, 0, 0, 1) (column-major).
+    ref.transform = {c * scale[0], -s * scale[1], offset[0], s * scale[0], c * scale[1], offset[1]};
 }
 
 std::optional<GltfTextureRef> GltfTextures::base_color(int material) {
@@ -147,8 +244,10 @@ std::optional<GltfTextureRef> GltfTextures::base_color(int material) {
         warn(ctx + ": an unlit material's texture is not drawn (lambert's unlit surface is its emission)");
         return slot;
     }
-    if (info.texCoord < 0 || info.texCoord > 7) {
-        warn(ctx + ": texCoord " + std::to_string(info.texCoord) + " is not a TEXCOORD set lambert reads; drawn untextured");
+    GltfTextureRef ref{-1, info.texCoord, {1.0, 0.0, 0.0, 0.0, 1.0, 0.0}};
+    read_transform(info, ctx, ref);
+    if (ref.texcoord < 0 || ref.texcoord > 7) {
+        warn(ctx + ": texCoord " + std::to_string(ref.texcoord) + " is not a TEXCOORD set lambert reads; drawn untextured");
         return slot;
     }
     const tinygltf::Texture& tex = m_.textures[static_cast<std::size_t>(info.index)];
@@ -165,7 +264,8 @@ std::optional<GltfTextureRef> GltfTextures::base_color(int material) {
         id = static_cast<int32_t>(out_.textures.size());
         out_.textures.push_back(t);
     }
-    slot = GltfTextureRef{id, info.texCoord};
+    ref.texture = id;
+    slot = ref;
     return slot;
 }
 

@@ -12,9 +12,12 @@
 //    Scene::warnings, and the material is drawn with its factors alone, untextured.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -41,7 +44,12 @@ bool capture_gltf_image(tinygltf::Image* image, const int index, std::string* er
 
 struct GltfTextureRef {
     int32_t texture = -1;  // index into Scene::textures
-    int texcoord = 0;      // the TEXCOORD_n set it is read at
+    int texcoord = 0;      // the TEXCOORD_n set it is read at (KHR_texture_transform's texCoord wins)
+    // KHR_texture_transform as the affine map uv' = [a b c; d e f] (u, v, 1): translation *
+    // rotation * scale of the extension's GLSL (rotation counter-clockwise in uv space), applied to
+    // the coordinates when the mesh is built. The identity without the extension.
+    std::array<double, 6> transform{1.0, 0.0, 0.0, 0.0, 1.0, 0.0};
+    bool operator==(const GltfTextureRef&) const = default;
 };
 
 class GltfTextures {
@@ -54,17 +62,29 @@ public:
     // when it has none or it is unusable (then with a warning).
     std::optional<GltfTextureRef> base_color(int material);
     void warn(const std::string& what) { out_.warnings.push_back(gltf_.name + ": " + what); }
+    // Decodes the images the file's materials name as base colour textures, two at a time on
+    // std::threads (when there are two or more), for base_color to take as it meets them; what
+    // fails is reported there, when a primitive uses the image.
+    void prefetch();
 
 private:
     std::optional<uint32_t> image(int index);  // into Scene::images; nullopt: unusable (warned)
     TextureSampler sampler(int index) const;
-    std::vector<unsigned char> view_bytes(int view, const std::string& ctx) const;
+    std::span<const uint8_t> view_bytes(int view, const std::string& ctx) const;
+    std::optional<std::span<const uint8_t>> bytes_of(int index, std::string& name, std::string& why) const;
+    void read_transform(const tinygltf::TextureInfo& info, const std::string& ctx, GltfTextureRef& ref);
 
     InputFiles& files_;
     const InputFile& gltf_;
     const tinygltf::Model& m_;
     const GltfEmbeddedImages& embedded_;
     Scene& out_;
+    struct Decoded {
+        std::shared_ptr<const RgbaImage> pixels;
+        std::string error;  // the decoder's refusal, thrown as an InputError when the image is used
+        bool done = false;
+    };
+    std::map<int, Decoded> decoded_;                           // by prefetch()
     std::map<int, std::optional<uint32_t>> images_;            // glTF image -> Scene::images
     std::map<int, std::optional<GltfTextureRef>> materials_;   // glTF material -> its reference
 };

@@ -28,7 +28,7 @@ namespace lambert {
 const char* viewer_keys_help() {
     return "lambert view keys:\n"
            "  left drag: orbit   middle drag: pan   right drag / wheel: zoom\n"
-           "  a: toggle ambient  d: toggle diffuse  p: toggle specular\n"
+           "  a: toggle ambient  d: toggle diffuse  p: toggle specular  t: toggle textures\n"
            "  arrows: turn the lights (directions, and point and spot lights about the scene's centre)\n"
            "  c: reset camera    r: reload scene and shaders   s: screenshot   h: this help   Esc: quit\n";
 }
@@ -200,6 +200,7 @@ void Viewer::handle(const Input& in, bool& quit, bool& screenshot) {
             case Key::ToggleAmbient: lights_.ambient = !lights_.ambient; break;
             case Key::ToggleDiffuse: lights_.diffuse = !lights_.diffuse; break;
             case Key::ToggleSpecular: lights_.specular = !lights_.specular; break;
+            case Key::ToggleTextures: renderer_.set_textures_shown(!renderer_.textures_shown()); break;
             case Key::LightLeft: lights_.yaw -= step; break;
             case Key::LightRight: lights_.yaw += step; break;
             case Key::LightUp: lights_.pitch -= step; break;

@@ -72,6 +72,7 @@ void Window::on_key(GLFWwindow* w, int key, int, int action, int) {
         case GLFW_KEY_A: in.keys.push_back(Key::ToggleAmbient); break;
         case GLFW_KEY_D: in.keys.push_back(Key::ToggleDiffuse); break;
         case GLFW_KEY_P: in.keys.push_back(Key::ToggleSpecular); break;
+        case GLFW_KEY_T: in.keys.push_back(Key::ToggleTextures); break;
         case GLFW_KEY_LEFT: in.keys.push_back(Key::LightLeft); break;
         case GLFW_KEY_RIGHT: in.keys.push_back(Key::LightRight); break;
         case GLFW_KEY_UP: in.keys.push_back(Key::LightUp); break;

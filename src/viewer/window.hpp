@@ -12,7 +12,7 @@ struct GLFWwindow;
 
 namespace lambert {
 
-enum class Key { Escape, Help, ToggleAmbient, ToggleDiffuse, ToggleSpecular, LightLeft, LightRight, LightUp, LightDown, ResetCamera,
+enum class Key { Escape, Help, ToggleAmbient, ToggleDiffuse, ToggleSpecular, ToggleTextures, LightLeft, LightRight, LightUp, LightDown, ResetCamera,
                  Reload, Screenshot };
 
 struct Input {
