@@ -16,6 +16,7 @@ import base64
 import json
 import os
 import re
+import shutil
 import statistics
 import struct
 import subprocess
@@ -67,7 +68,7 @@ def main():
     print("|---|---|---|---|---|---|---|")
     for image in a.images:
         with tempfile.TemporaryDirectory() as d:
-            os.symlink(os.path.abspath(image), os.path.join(d, os.path.basename(image)))
+            shutil.copyfile(image, os.path.join(d, os.path.basename(image)))  # a link would resolve outside the folder
             tex, plain = os.path.join(d, "tex.gltf"), os.path.join(d, "plain.gltf")
             open(tex, "w").write(quad(image))
             open(plain, "w").write(quad(None))
