@@ -110,6 +110,7 @@ lambert_add_gtest(test_feedback gpu test_feedback.cpp)
 # Positive controls: rules broken on purpose must be reported (proves the layer is really on).
 lambert_add_gtest(test_validation_control gpu test_validation_control.cpp)
 lambert_add_gtest(test_driver_choice gpu test_driver_choice.cpp)
+lambert_add_gtest(test_page_population gpu test_page_population.cpp)
 # Faults and limits through the CLI (Ctrl-C, unwritable outputs, huge inputs) and determinism.
 lambert_add_gtest(test_faults gpu test_faults.cpp)
 # Untrusted models: confinement of the files they name, no leaks through messages.

@@ -122,6 +122,19 @@ int render_input(const RenderArgs& args, Device& dev, const OutputName& output_n
     Renderer& renderer = *dev.renderer;
     const bool multi = args.frames > 1;
     const TargetFormat format = renderer.format();
+    // One frame: its images first, so that their pages are populated (render/frame_images.hpp)
+    // while the scene is uploaded and its pipeline built. The PNG is written on this thread once
+    // the frame is done, giving up (no file left) once Ctrl-C or SIGTERM arrived; WriteCancelled
+    // then becomes Interrupted. --ref without -o compares without writing a file (an empty path:
+    // PngSink writes nothing).
+    const bool write = args.ref.ref.empty() || args.output_given;
+    const std::filesystem::path output = write && !multi ? output_name.path(0, 1, model) : std::filesystem::path();
+    std::optional<PngSink> sink;
+    if (!multi) {
+        sink.emplace(ctx, extent, 1, [&](uint64_t) { return output; }, [] { return interrupted(); }, format.samples,
+                     plan.spec);
+        g_stages.mark("images");
+    }
     renderer.set_scene(scene, forced);
     g_stages.mark("upload + pipeline");
     if (args.explain) {
@@ -178,15 +191,7 @@ int render_input(const RenderArgs& args, Device& dev, const OutputName& output_n
             if (args.fail_on_empty) return kExitEmpty;
         }
     } else {
-        // The PNG is written on this thread once the frame is done, giving up (no file left) once
-        // Ctrl-C or SIGTERM arrived; WriteCancelled then becomes Interrupted.
-        // --ref without -o compares without writing a file (an empty path: PngSink writes nothing).
-        const bool write = args.ref.ref.empty() || args.output_given;
-        const std::filesystem::path output = write ? output_name.path(0, 1, model) : std::filesystem::path();
-        PngSink sink(ctx, extent, 1, [&](uint64_t) { return output; }, [] { return interrupted(); }, format.samples,
-                     plan.spec);
-        FrameLoop loop(ctx, sink);
-        g_stages.mark("images");
+        FrameLoop loop(ctx, *sink);
         FirstFrameMark first_frame;
         try {
             loop.render(renderer, scene.camera, &first_frame);
@@ -200,7 +205,7 @@ int render_input(const RenderArgs& args, Device& dev, const OutputName& output_n
             warn_empty(scene, scene.camera, extent, (args.scenes.size() > 1 ? model + ": " : "") + "the frame");
             if (args.fail_on_empty) return kExitEmpty;
         }
-        if (!args.ref.ref.empty()) return compare_frame(sink.pixels(0), plan.spec, args.ref, model);
+        if (!args.ref.ref.empty()) return compare_frame(sink->pixels(0), plan.spec, args.ref, model);
     }
     return kExitOk;
 }

@@ -61,7 +61,7 @@ void check_samples(const vk::Context& ctx, VkSampleCountFlagBits samples) {
 }
 
 FrameImages::FrameImages(const vk::Context& ctx, Extent extent, VkSampleCountFlagBits samples, ColorPrecision color,
-                         bool read_depth)
+                         bool read_depth, bool readback_now)
     : ctx_(ctx), extent_(extent), samples_(samples), precision_(color), read_depth_(read_depth) {
     check_extent(ctx, extent);
     check_samples(ctx, samples);
@@ -93,9 +93,29 @@ FrameImages::FrameImages(const vk::Context& ctx, Extent extent, VkSampleCountFla
     if (samples != VK_SAMPLE_COUNT_1_BIT)
         msaa_color_ = vk::Image(ctx, {f.color, e, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_ASPECT_COLOR_BIT,
                                       samples});
+    if (readback_now) make_readback_buffers();
+    populated_ = vk::PagePopulation(host_ranges());
+}
+
+std::vector<vk::HostRange> FrameImages::host_ranges() const {
+    std::vector<vk::HostRange> out;
+    for (const vk::HostRange r : {color_.host_range(), depth_.host_range(), msaa_color_.host_range(),
+                                  depth_resolve_.host_range(), readback_.host_range(), depth_readback_.host_range()})
+        if (r.data) out.push_back(r);
+    return out;
+}
+
+void FrameImages::make_readback_buffers() {
+    if (!readback_.handle())
+        readback_ = vk::Buffer(ctx_, VkDeviceSize(bytes_per_pixel()) * extent_.width * extent_.height,
+                               VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::HostAccess::Read);
+    if (read_depth_ && !depth_readback_.handle())
+        depth_readback_ = vk::Buffer(ctx_, VkDeviceSize(4) * extent_.width * extent_.height,
+                                     VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::HostAccess::Read);
 }
 
 void FrameImages::record_render(VkCommandBuffer cmd, Renderer& renderer, uint32_t slot, const Camera& camera) {
+    populated_.wait();  // the pages are there before the device writes them
     // Old contents are discarded (cleared on load). The source scopes cover the previous frame's
     // use of the same images (copy/blit out of colour, depth tests), which fences already
     // ordered; stating them keeps the layout transitions hazard-free for synchronization
@@ -142,18 +162,14 @@ void FrameImages::record_render(VkCommandBuffer cmd, Renderer& renderer, uint32_
 }
 
 void FrameImages::record_readback(VkCommandBuffer cmd) {
-    if (!readback_.handle())
-        readback_ = vk::Buffer(ctx_, VkDeviceSize(bytes_per_pixel()) * extent_.width * extent_.height,
-                               VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::HostAccess::Read);
+    make_readback_buffers();
+    recorded_readback_ = true;
     VkBufferImageCopy region{};
     region.bufferRowLength = 0;  // tightly packed: row pitch = bytes per pixel * width
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {extent_.width, extent_.height, 1};
     vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.handle(), 1, &region);
     if (read_depth_) {
-        if (!depth_readback_.handle())
-            depth_readback_ = vk::Buffer(ctx_, VkDeviceSize(4) * extent_.width * extent_.height,
-                                         VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::HostAccess::Read);
         region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};  // D32_SFLOAT: 4 bytes a texel
         vkCmdCopyImageToBuffer(cmd, depth_image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, depth_readback_.handle(), 1,
                                &region);
@@ -179,7 +195,7 @@ void FrameImages::record_readback(VkCommandBuffer cmd) {
 
 const float* FrameImages::depth_distances() const {
     if (!read_depth_) throw std::logic_error("FrameImages::depth_distances of a frame made without read_depth");
-    if (!depth_readback_.handle()) throw std::logic_error("FrameImages::depth_distances before any readback");
+    if (!recorded_readback_) throw std::logic_error("FrameImages::depth_distances before any readback");
     depth_readback_.invalidate();
     const auto* depth = static_cast<const float*>(depth_readback_.mapped());
     distances_.resize(std::size_t(extent_.width) * extent_.height);
@@ -190,14 +206,14 @@ const float* FrameImages::depth_distances() const {
 VkImage FrameImages::depth_image() const { return depth_resolve_.handle() ? depth_resolve_.handle() : depth_.handle(); }
 
 ImageView8 FrameImages::pixels() const {
-    if (!readback_.handle()) throw std::logic_error("FrameImages::pixels before any readback");
+    if (!recorded_readback_) throw std::logic_error("FrameImages::pixels before any readback");
     if (precision_ == ColorPrecision::Float32) throw std::logic_error("FrameImages::pixels of a float frame (pixels_float)");
     readback_.invalidate();
     return {static_cast<const uint8_t*>(readback_.mapped()), extent_.width, extent_.height, 4 * std::size_t(extent_.width)};
 }
 
 ImageViewF FrameImages::pixels_float() const {
-    if (!readback_.handle()) throw std::logic_error("FrameImages::pixels_float before any readback");
+    if (!recorded_readback_) throw std::logic_error("FrameImages::pixels_float before any readback");
     if (precision_ != ColorPrecision::Float32) throw std::logic_error("FrameImages::pixels_float of an 8-bit frame (pixels)");
     readback_.invalidate();
     return {static_cast<const float*>(readback_.mapped()), extent_.width, extent_.height, 4 * std::size_t(extent_.width)};

@@ -49,8 +49,11 @@ public:
     // colour attachment (with `samples`) is a vk::NoDeviceError.
     // `read_depth`: the depth buffer is kept and read back too (depth_distances; with MSAA,
     // sample 0 of each pixel, resolved into a single-sample image); otherwise it is never stored.
+    // `readback_now`: the readback buffers are made now rather than at the first record_readback.
+    // The memory of every image and buffer made here is backed with pages on a thread of its own
+    // (vk::PagePopulation) while the caller goes on; record_render waits for it.
     FrameImages(const vk::Context& ctx, Extent extent, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT,
-                ColorPrecision color = ColorPrecision::Unorm8, bool read_depth = false);
+                ColorPrecision color = ColorPrecision::Unorm8, bool read_depth = false, bool readback_now = false);
 
     // Records the frame: attachments to their layouts (old contents discarded), the renderer's
     // draws, then the colour image to TRANSFER_SRC_OPTIMAL for record_readback / blits.
@@ -72,6 +75,12 @@ public:
     const float* depth_distances() const;
     bool reads_depth() const { return read_depth_; }
 
+    // Waits until the pages of every image and buffer made at construction are backed (the first
+    // record_render does too). host_ranges(): their memory as the host sees it, where it is
+    // host-visible (colour, depth, MSAA colour, depth resolve, readback buffers, as made).
+    void wait_populated() { populated_.wait(); }
+    std::vector<vk::HostRange> host_ranges() const;
+
     VkImage color_image() const { return color_.handle(); }
     Extent extent() const { return extent_; }
     // The colour format with this frame's sample count: what the Renderer drawing into it must use.
@@ -79,6 +88,7 @@ public:
 
 private:
     uint32_t bytes_per_pixel() const { return precision_ == ColorPrecision::Float32 ? 16u : 4u; }
+    void make_readback_buffers();  // the colour (and with read_depth the depth) readback, once
     VkImage depth_image() const;  // the single-sample depth that is read back
 
     const vk::Context& ctx_;
@@ -89,11 +99,13 @@ private:
     vk::Image msaa_color_;     // only with samples_ > 1
     vk::Image depth_;          // samples_ samples
     vk::Image depth_resolve_;  // read_depth_ with samples_ > 1: sample 0 of depth_
-    vk::Buffer readback_;  // created on the first record_readback
+    vk::Buffer readback_;  // created on the first record_readback, or with readback_now at construction
+    bool recorded_readback_ = false;  // pixels() before any readback is a logic error
     bool read_depth_ = false;
     vk::Buffer depth_readback_;         // read_depth_: the depth values, 4 bytes a pixel
     Camera depth_camera_;               // the camera of the frame last recorded (its planes)
     mutable std::vector<float> distances_;
+    vk::PagePopulation populated_;      // last: joined before the memory above goes
 };
 
 // Throws std::invalid_argument, naming the device's limit, for a zero size or one that the

@@ -1,6 +1,10 @@
 #include "vk/memory.hpp"
 
+#include <cstdint>
 #include <string>
+
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include "vk/check.hpp"
 #include "vk/context.hpp"
@@ -30,6 +34,26 @@ VkDeviceMemory allocate(const Context& ctx, const VkMemoryRequirements& req, uin
 }
 
 }  // namespace
+
+void populate_host_pages(HostRange range) {
+#ifdef MADV_POPULATE_WRITE
+    if (!range.data || range.size == 0) return;
+    const auto page = static_cast<uintptr_t>(::sysconf(_SC_PAGESIZE));
+    const auto start = (reinterpret_cast<uintptr_t>(range.data) + page - 1) & ~(page - 1);
+    const auto end = (reinterpret_cast<uintptr_t>(range.data) + range.size) & ~(page - 1);
+    if (end <= start) return;
+    void* first = reinterpret_cast<void*>(start);
+    ::madvise(first, end - start, MADV_HUGEPAGE);  // a hint: ignored where THP is off
+    ::madvise(first, end - start, MADV_POPULATE_WRITE);  // EINVAL on older kernels: the pages come at first touch
+#else
+    (void)range;
+#endif
+}
+
+PagePopulation::PagePopulation(std::vector<HostRange> ranges)
+    : thread_([r = std::move(ranges)] {
+          for (const HostRange& range : r) populate_host_pages(range);
+      }) {}
 
 Buffer::Buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, HostAccess access)
     : device_(ctx.device()), size_(size) {
@@ -106,8 +130,12 @@ Image::Image(const Context& ctx, const ImageDesc& desc) : device_(ctx.device()),
     try {
         VkMemoryRequirements req;
         vkGetImageMemoryRequirements(device_, image_, &req);
-        memory_ = allocate(ctx, req, find_memory_type(ctx, req.memoryTypeBits, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT));
+        const uint32_t type = find_memory_type(ctx, req.memoryTypeBits, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+        memory_ = allocate(ctx, req, type);
+        memory_size_ = req.size;
         VK_CHECK(vkBindImageMemory(device_, image_, memory_, 0));
+        if (ctx.memory_properties().memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
+            VK_CHECK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
 
         VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
         vi.image = image_;
@@ -124,10 +152,12 @@ Image::Image(const Context& ctx, const ImageDesc& desc) : device_(ctx.device()),
 void Image::reset() {
     if (view_) vkDestroyImageView(device_, view_, nullptr);
     if (image_) vkDestroyImage(device_, image_, nullptr);
-    if (memory_) vkFreeMemory(device_, memory_, nullptr);
+    if (memory_) vkFreeMemory(device_, memory_, nullptr);  // unmaps implicitly
     view_ = VK_NULL_HANDLE;
     image_ = VK_NULL_HANDLE;
     memory_ = VK_NULL_HANDLE;
+    memory_size_ = 0;
+    mapped_ = nullptr;
 }
 
 void Image::swap(Image& o) noexcept {
@@ -135,6 +165,8 @@ void Image::swap(Image& o) noexcept {
     std::swap(image_, o.image_);
     std::swap(view_, o.view_);
     std::swap(memory_, o.memory_);
+    std::swap(memory_size_, o.memory_size_);
+    std::swap(mapped_, o.mapped_);
     std::swap(desc_, o.desc_);
 }
 

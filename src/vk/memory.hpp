@@ -3,13 +3,54 @@
 #pragma once
 
 #include <cstddef>
+#include <thread>
 #include <utility>
+#include <vector>
 
 #include <vulkan/vulkan.h>
 
 namespace lambert::vk {
 
 class Context;
+
+// A range of host memory: mapped Vulkan memory, on a device whose memory is host memory
+// (lavapipe) or in a host-visible type.
+struct HostRange {
+    void* data = nullptr;
+    std::size_t size = 0;
+};
+
+// Backs the whole pages inside `range` with physical memory now instead of at their first
+// touch: transparent huge pages where the kernel allows them (madvise MADV_HUGEPAGE), then
+// MADV_POPULATE_WRITE. The contents stay as they are. On lavapipe, device memory is host memory
+// and a first frame otherwise takes a page fault for every 4 KiB of its images (docs/performance.md#first-frame).
+// Does nothing for an empty range or where the kernel lacks MADV_POPULATE_WRITE (Linux < 5.14).
+void populate_host_pages(HostRange range);
+
+// populate_host_pages of several ranges on a thread of its own, started on construction; wait()
+// or destruction joins it. The ranges must stay mapped until then.
+class PagePopulation {
+public:
+    PagePopulation() = default;
+    explicit PagePopulation(std::vector<HostRange> ranges);
+    ~PagePopulation() { wait(); }
+    PagePopulation(PagePopulation&& o) noexcept = default;
+    PagePopulation& operator=(PagePopulation&& o) noexcept {
+        if (this != &o) {
+            wait();
+            thread_ = std::move(o.thread_);
+        }
+        return *this;
+    }
+    PagePopulation(const PagePopulation&) = delete;
+    PagePopulation& operator=(const PagePopulation&) = delete;
+    void wait() {
+        if (thread_.joinable()) thread_.join();
+    }
+
+private:
+    std::thread thread_;
+};
 
 enum class HostAccess {
     Write,  // host writes, device reads (vertex/index/uniform data): host-visible, coherent,
@@ -30,6 +71,7 @@ public:
     VkBuffer handle() const { return buffer_; }
     VkDeviceSize size() const { return size_; }
     void* mapped() const { return mapped_; }  // persistently mapped
+    HostRange host_range() const { return {mapped_, static_cast<std::size_t>(size_)}; }
     // Make device writes visible to the host before reading mapped() (no-op on coherent memory).
     void invalidate() const;
     // Make host writes visible to the device (no-op on coherent memory).
@@ -70,6 +112,10 @@ public:
     VkImage handle() const { return image_; }
     VkImageView view() const { return view_; }
     const ImageDesc& desc() const { return desc_; }
+    // The image's memory as the host sees it, when its memory type is host-visible (mapped for
+    // the image's lifetime; every type of lavapipe's is); empty otherwise. For populate_host_pages
+    // only: the layout of the texels in it is the driver's.
+    HostRange host_range() const { return {mapped_, mapped_ ? static_cast<std::size_t>(memory_size_) : 0}; }
 
 private:
     void reset();
@@ -79,6 +125,8 @@ private:
     VkImage image_ = VK_NULL_HANDLE;
     VkImageView view_ = VK_NULL_HANDLE;
     VkDeviceMemory memory_ = VK_NULL_HANDLE;
+    VkDeviceSize memory_size_ = 0;
+    void* mapped_ = nullptr;
     ImageDesc desc_{};
 };
 
