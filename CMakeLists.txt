@@ -247,6 +247,8 @@ add_library(lambert_bench STATIC
   src/bench/perf_batch.cpp
   src/bench/perf_encode.cpp
   src/bench/perf_frames.cpp
+  src/bench/perf_sizes.cpp
+  src/bench/perf_goals.cpp
   src/bench/perf_process.cpp
   src/bench/perf_peers.cpp
   src/bench/perf_report.cpp

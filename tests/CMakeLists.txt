@@ -52,6 +52,9 @@ lambert_add_gtest(test_output_name cpu test_output_name.cpp)
 # Render-farm tasks: frame ranges, shards and their environment, the CPU budget (docs/farm.md).
 lambert_add_gtest(test_frame_selection cpu test_frame_selection.cpp)
 lambert_add_gtest(test_cpu_budget cpu test_cpu_budget.cpp)
+# The goal verdicts of bench perf from made-up rows.
+lambert_add_gtest(test_perf_goals cpu test_perf_goals.cpp)
+target_link_libraries(test_perf_goals PRIVATE lambert_bench)
 target_link_libraries(test_cpu_budget PRIVATE nlohmann_json::nlohmann_json)
 
 # The scene files of assets/ and the docs' example against docs/scene.schema.json, with negative

@@ -1,6 +1,7 @@
 // `lambert bench perf --quick` through the real binary at a tiny size with the validation layer
-// on: it must run cleanly and write perf.csv and perf.md whose numbers are finite. Times are
-// never asserted (benchmarks are programs, not tests).
+// on: it must run cleanly and write perf.csv and perf.md whose numbers are finite, with the
+// image-size rows and the goal rows (each met, not met, or not measured). Times are never
+// asserted (benchmarks are programs, not tests).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -52,7 +53,8 @@ TEST(BenchPerf, QuickRunWritesFiniteResults) {
     ASSERT_TRUE(std::getline(csv, line));
     EXPECT_EQ(line, "group,case,value,unit,baseline,baseline_value,ratio,note");
     int rows = 0;
-    bool groups[5] = {false, false, false, false, false};  // frame, overhead, capture, load, term
+    bool groups[7] = {false, false, false, false, false, false, false};  // frame, overhead, capture, load, term, size, goal
+    int goals = 0, sizes = 0;
     while (std::getline(csv, line)) {
         const std::vector<std::string> c = cells(line);
         ASSERT_EQ(c.size(), 8u) << line;
@@ -61,11 +63,20 @@ TEST(BenchPerf, QuickRunWritesFiniteResults) {
         if (!c[6].empty()) {
             EXPECT_TRUE(std::isfinite(std::strtod(c[6].c_str(), nullptr))) << line;
         }
-        const char* names[5] = {"frame", "overhead", "capture", "load", "term"};
-        for (int k = 0; k < 5; ++k) groups[k] = groups[k] || c[0] == names[k];
+        const char* names[7] = {"frame", "overhead", "capture", "load", "term", "size", "goal"};
+        for (int k = 0; k < 7; ++k) groups[k] = groups[k] || c[0] == names[k];
+        if (c[0] == "size") ++sizes;
+        if (c[0] == "goal") {
+            ++goals;  // each says met, not met, or not measured and why
+            EXPECT_TRUE(c[7].find(": met") != std::string::npos || c[7].find(": not met") != std::string::npos ||
+                        c[7].find(": not measured: ") != std::string::npos)
+                << line;
+        }
         ++rows;
     }
     EXPECT_GE(rows, 8) << output;
+    EXPECT_EQ(sizes, 8) << output;  // two sizes x frame, readback, encode, floor
+    EXPECT_EQ(goals, 4) << output;  // capture / CPU bound, capture / render-only, one-shot / f3d, first frame / floor
     for (bool g : groups) EXPECT_TRUE(g) << output;
     fs::remove_all(dir);
 }

@@ -30,6 +30,8 @@ struct PerfArgs {
     bool msaa_only = false;
     bool encode_only = false;
     bool batch_only = false;
+    bool sizes_only = false;
+    bool capture_only = false;
     std::string model;  // empty: the 1M-triangle glb (--quick: Box.glb) of the assets folder
     std::string out = "bench-results";
     bool validation = false;
@@ -59,6 +61,8 @@ int run_perf(const PerfArgs& a) {
     o.msaa_only = a.msaa_only;
     o.encode_only = a.encode_only;
     o.batch_only = a.batch_only;
+    o.sizes_only = a.sizes_only;
+    o.capture_only = a.capture_only;
     o.validation = a.validation;
     o.device = a.device;
     o.lambert = running_executable();
@@ -123,6 +127,20 @@ Action add_bench_perf_command(CLI::App& bench, CLI::App** command) {
         ->excludes("--terms-only")
         ->excludes("--msaa-only")
         ->excludes("--encode-only");
+    cmd->add_flag("--sizes-only", a->sizes_only,
+                  "Only the rows of frame, readback and encode time by image size (320x180 ... 7680x4320), beside the "
+                  "clear + copy + memcpy floor")
+        ->excludes("--terms-only")
+        ->excludes("--msaa-only")
+        ->excludes("--encode-only")
+        ->excludes("--batch-only");
+    cmd->add_flag("--capture-only", a->capture_only,
+                  "Only the rows of render --frames N against render-only, encode-only and the CPU bound, with their goals")
+        ->excludes("--terms-only")
+        ->excludes("--msaa-only")
+        ->excludes("--encode-only")
+        ->excludes("--batch-only")
+        ->excludes("--sizes-only");
     cmd->add_flag("--no-culling", a->no_culling, "Turn frustum culling off in every case (for before/after rows)");
     cmd->add_option("--out", a->out, "Output folder for perf.csv and perf.md")->capture_default_str();
     cmd->add_flag("--validation", a->validation, "Enable the Khronos validation layer; any message fails the run");

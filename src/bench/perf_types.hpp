@@ -30,6 +30,8 @@ struct PerfOptions {
     bool msaa_only = false;           // only the "msaa" rows (the cost of 4x and 8x MSAA)
     bool encode_only = false;         // only the "encode" rows (the cost of each output format)
     bool batch_only = false;          // only the "batch" rows (what a batch of inputs saves)
+    bool sizes_only = false;          // only the "size" rows (frame, readback, encode by image size)
+    bool capture_only = false;        // only the "capture" rows and their goals
     int term_rounds = 5;              // paired rounds per lighting term (median and range reported)
 };
 

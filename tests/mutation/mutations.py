@@ -558,4 +558,15 @@ MUTATIONS = [
          replace="    f.texture = list.features.textures && f.diffuse;",
          what="textures left out of ambient-only scenes",
          tests=["test_textures:Textures.Nearest*"]),
+    # ---- start-up: pages before the first frame; bench goals ----
+    dict(id="populate-pages", file="src/vk/memory.cpp",
+         find="    ::madvise(first, end - start, MADV_POPULATE_WRITE);  // EINVAL on older kernels: the pages come at first touch\n",
+         replace="",
+         what="frame memory left to be faulted in page by page",
+         tests=["test_page_population"]),
+    dict(id="goal-direction", file="src/bench/perf_goals.cpp",
+         find="const bool met = measured && (at_most ? value <= limit : value >= limit);",
+         replace="const bool met = measured && (at_most ? value >= limit : value <= limit);",
+         what="bench perf goals judged the wrong way round",
+         tests=["test_perf_goals"]),
 ]
