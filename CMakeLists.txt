@@ -47,7 +47,9 @@ include(cmake/BuildInfo.cmake)
 # that change its interface (shaders/interface.glsl): the normal source and where the model is
 # evaluated (the presets below), whether the fragment stage receives the position (WORLD_POS),
 # whether materials come from the Materials buffer (MATERIALS), whether a vertex-colour
-# stream tints them (VERTEX_COLOR) and whether a base colour texture does (TEXTURE). Everything else a scene may
+# stream tints them (VERTEX_COLOR) and whether a base colour texture does (TEXTURE); and, only
+# for runs that write normal channels, whether the fragment stage writes its shading normal too
+# (NORMAL_OUT). Everything else a scene may
 # or may not use (each lighting term, each light kind) is a specialization constant of these
 # modules. The renderer, check-shaders and the tests find modules in this table by their
 # defines (src/render/shader_modules.cpp), never by a list of their own.
@@ -87,6 +89,11 @@ foreach(stage vert frag)
               string(APPEND defs ",TEXTURE=1")
             endif()
             list(APPEND shader_modules ${name} ${stage} shaders/lit.${stage} ${defs})
+            # The normal output (NORMAL_OUT): a fragment module with a normal to write; the
+            # per-fragment vertex modules pass the normal on already.
+            if(stage STREQUAL "frag" AND NOT pname STREQUAL "ambient")
+              list(APPEND shader_modules ${name}_nrm ${stage} shaders/lit.${stage} ${defs},NORMAL_OUT=1)
+            endif()
           endforeach()
         endforeach()
       endforeach()
@@ -113,11 +120,14 @@ foreach(mat 0 1)
         string(APPEND defs ",TEXTURE=1")
       endif()
       list(APPEND shader_modules gouraud_vert${suffix} vert shaders/lit.vert ${defs})
+      list(APPEND shader_modules gouraud_vert${suffix}_nrm vert shaders/lit.vert ${defs},NORMAL_OUT=1)
     endforeach()
   endforeach()
 endforeach()
 list(APPEND shader_modules gouraud_frag frag shaders/lit.frag LIGHTING=2,SHADING=1)
 list(APPEND shader_modules gouraud_frag_tex frag shaders/lit.frag LIGHTING=2,SHADING=1,TEXTURE=1)
+list(APPEND shader_modules gouraud_frag_nrm frag shaders/lit.frag LIGHTING=2,SHADING=1,NORMAL_OUT=1)
+list(APPEND shader_modules gouraud_frag_tex_nrm frag shaders/lit.frag LIGHTING=2,SHADING=1,TEXTURE=1,NORMAL_OUT=1)
 lambert_add_shader_library(lambert_shaders
   INCLUDES shaders/lighting.glsl shaders/interface.glsl
   VARIANTS ${shader_modules})

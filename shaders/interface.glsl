@@ -40,6 +40,15 @@
 // SHADING: where the formula is evaluated (default: per fragment).
 #define LAMBERT_SHADING_FRAGMENT 0  // per fragment, from the interpolated, renormalized normal
 #define LAMBERT_SHADING_VERTEX 1    // per vertex (Gouraud): the vertex stage shades, colours are interpolated
+// NORMAL_OUT 1 (only in a run that writes normal channels, `render --normal-channels`): the
+// fragment stage also writes the unit world-space normal its lighting used (facing the viewer on
+// a back face, as the lighting flips it) to a second colour attachment, LAMBERT_NORMAL_ATTACHMENT:
+// R32G32B32A32_UINT holding the float bits of x, y, z (an integer format, so that an MSAA resolve
+// keeps sample 0 instead of averaging unit vectors). Per vertex (Gouraud) the vertex stage passes
+// its unit vertex normal on (LAMBERT_VARYING_SHADING_NORMAL), written interpolated and
+// renormalized. Modules without it have no second output, varying or instruction for it.
+#define LAMBERT_NORMAL_ATTACHMENT 1
+#define LAMBERT_VARYING_SHADING_NORMAL 6
 // WORLD_POS 1: the fragment stage receives the camera-relative position (point and spot lights,
 // or specular with a local viewer, shaded per fragment). MATERIALS 1: the draw's material is a
 // record of the Materials buffer; 0: the pushed colour is ambient and diffuse, nothing else.

@@ -4,6 +4,9 @@
 #ifndef LAMBERT_LIGHTING_GLSL
 #define LAMBERT_LIGHTING_GLSL
 
+#ifndef NORMAL_OUT
+#define NORMAL_OUT 0
+#endif
 #ifndef SHADING
 #define SHADING LAMBERT_SHADING_FRAGMENT
 #endif

@@ -37,12 +37,24 @@ layout(location = LAMBERT_VARYING_COLOR) in vec3 in_color;
 #endif
 #endif
 layout(location = 0) out vec4 out_color;
+#if NORMAL_OUT == 1
+#if SHADING == LAMBERT_SHADING_VERTEX
+layout(location = LAMBERT_VARYING_SHADING_NORMAL) in vec3 in_shading_normal;
+#endif
+layout(location = LAMBERT_NORMAL_ATTACHMENT) out uvec4 out_normal;  // float bits of the unit normal
+#endif
 
 void main() {
 #if SHADING == LAMBERT_SHADING_VERTEX
     vec3 c = gl_FrontFacing ? in_front_color : in_back_color;
 #if TEXTURE == 1
     c = c * texture(base_texture, in_uv).rgb + (gl_FrontFacing ? in_front_rest : in_back_rest);
+#endif
+#if NORMAL_OUT == 1
+    // The vertex normals the vertex stage shaded with, interpolated; the back colour was shaded
+    // with the flipped one.
+    vec3 n = safe_normalize(in_shading_normal);
+    n = gl_FrontFacing ? n : -n;
 #endif
 #else
 #if MATERIALS == 1
@@ -72,4 +84,7 @@ void main() {
     vec3 c = lambert_shade(m, p, n);
 #endif
     out_color = vec4(c, 1.0);
+#if NORMAL_OUT == 1
+    out_normal = uvec4(floatBitsToUint(n), 0u);
+#endif
 }

@@ -47,6 +47,9 @@ layout(location = 1) out vec3 out_back_color;
 layout(location = LAMBERT_VARYING_REST_FRONT) out vec3 out_front_rest;
 layout(location = LAMBERT_VARYING_REST_BACK) out vec3 out_back_rest;
 #endif
+#if NORMAL_OUT == 1
+layout(location = LAMBERT_VARYING_SHADING_NORMAL) out vec3 out_shading_normal;  // unit, world space
+#endif
 #else
 #if LIGHTING != LAMBERT_LIGHTING_AMBIENT
 layout(location = 0) out vec3 out_normal;  // world space, not normalized
@@ -90,6 +93,9 @@ void main() {
 #else
     out_front_color = vertex_color(lambert_shade(m, p.xyz, un));
     out_back_color = vertex_color(lambert_shade(m, p.xyz, -un));
+#endif
+#if NORMAL_OUT == 1
+    out_shading_normal = un;
 #endif
 #else
 #if LIGHTING != LAMBERT_LIGHTING_AMBIENT

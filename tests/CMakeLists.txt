@@ -109,6 +109,9 @@ set_tests_properties(reference_ci PROPERTIES LABELS gpu TIMEOUT 120)
 # Output formats through the CLI, read back with libpng and OpenEXR themselves.
 lambert_add_gtest(test_output_formats gpu test_output_formats.cpp)
 target_link_libraries(test_output_formats PRIVATE PNG::PNG OpenEXR::OpenEXR)
+# --normal-channels through the CLI against face normals and an analytic ray cast (OpenEXR's reader).
+lambert_add_gtest(test_normal_channels gpu test_normal_channels.cpp)
+target_link_libraries(test_normal_channels PRIVATE OpenEXR::OpenEXR)
 lambert_add_gtest(test_feedback gpu test_feedback.cpp)
 # Positive controls: rules broken on purpose must be reported (proves the layer is really on).
 lambert_add_gtest(test_validation_control gpu test_validation_control.cpp)

@@ -58,15 +58,20 @@ std::map<uint32_t, int> ext_insts(const std::vector<uint32_t>& m) {
     return n;
 }
 
+// Locations of the module's variables of a storage class (Input, or Output).
+std::vector<uint32_t> variable_locations(std::span<const uint32_t> m, uint32_t storage);
+
 // Locations of the module's Input variables.
-std::vector<uint32_t> input_locations(std::span<const uint32_t> m) {
+std::vector<uint32_t> input_locations(std::span<const uint32_t> m) { return variable_locations(m, kStorageInput); }
+
+std::vector<uint32_t> variable_locations(std::span<const uint32_t> m, uint32_t storage) {
     std::map<uint32_t, uint32_t> location;  // id -> location
     std::vector<uint32_t> inputs;
     for (std::size_t i = 5; i < m.size();) {
         const uint32_t count = m[i] >> 16, op = m[i] & 0xffff;
         if (count == 0) break;
         if (op == kOpDecorate && count >= 4 && m[i + 2] == kDecorationLocation) location[m[i + 1]] = m[i + 3];
-        if (op == kOpVariable && count >= 4 && m[i + 3] == kStorageInput) inputs.push_back(m[i + 2]);
+        if (op == kOpVariable && count >= 4 && m[i + 3] == storage) inputs.push_back(m[i + 2]);
         i += count;
     }
     std::vector<uint32_t> out;
@@ -154,6 +159,62 @@ TEST(TermElimination, AmbientOnlyReadsNoNormal) {
     const ShaderFeatures lit = choose_features(prepare_draws(sphere_scene(shiny(), directional())), directional(), std::nullopt).features;
     const std::vector<uint32_t> lit_inputs = input_locations(embedded_spirv(shader_modules(lit).vertex));
     EXPECT_EQ(lit_inputs.size(), 2u);
+}
+
+// The normal output (NORMAL_OUT) only where the target has normal channels: otherwise the
+// fragment module's one output is the colour at location 0, and there is no bit cast (the
+// normal's floatBitsToUint); per vertex, the vertex module passes no unit normal on either.
+// Control: the same scenes with normal channels write location LAMBERT_NORMAL_ATTACHMENT.
+TEST(TermElimination, NormalOutputOnlyWithNormalChannels) {
+    constexpr uint32_t kStorageOutput = 3, kOpBitcast = 124;
+    const auto bitcasts = [](const std::vector<uint32_t>& m) {
+        int n = 0;
+        for (std::size_t i = 5; i < m.size();) {
+            const uint32_t count = m[i] >> 16, op = m[i] & 0xffff;
+            if (count == 0) break;
+            n += op == kOpBitcast ? 1 : 0;
+            i += count;
+        }
+        return n;
+    };
+    const auto sorted = [](std::vector<uint32_t> v) {
+        std::sort(v.begin(), v.end());
+        return v;
+    };
+    Lighting none;
+    for (const Scene& s : {sphere_scene(Material::colored({0.6, 0.5, 0.4}), directional()), sphere_scene(shiny(), directional()),
+                           sphere_scene(Material::colored({0.6, 0.5, 0.4}), none)})
+        for (const std::optional<Variant> v : {std::optional<Variant>(), std::optional<Variant>(Variant::Gouraud)}) {
+            const bool gouraud = v.has_value();
+            SCOPED_TRACE(gouraud ? "gouraud" : "per fragment");
+            const DrawList draws = prepare_draws(s);
+            const ShaderFeatures plain = choose_features(draws, s.lighting, v).features;
+            EXPECT_FALSE(plain.normal_output);
+            const std::vector<uint32_t> c = specialization_constants(plain, true);
+            const std::vector<uint32_t> frag = specialize(embedded_spirv(shader_modules(plain).fragment), c);
+            const std::vector<uint32_t> vert = specialize(embedded_spirv(shader_modules(plain).vertex), c);
+            EXPECT_EQ(variable_locations(frag, kStorageOutput), std::vector<uint32_t>{0});
+            EXPECT_EQ(bitcasts(frag), 0);
+            const std::vector<uint32_t> vert_out = variable_locations(vert, kStorageOutput);
+            EXPECT_EQ(std::count(vert_out.begin(), vert_out.end(), uint32_t(LAMBERT_VARYING_SHADING_NORMAL)), 0);
+
+            const ShaderFeatures with = choose_features(draws, s.lighting, v, true).features;
+            EXPECT_TRUE(with.normal_output);
+            EXPECT_TRUE(info(with.variant).normals);  // the ambient scene gets a normal to write
+            EXPECT_EQ(with.diffuse, plain.diffuse);   // and no term it did not have
+            EXPECT_EQ(with.specular, plain.specular);
+            const std::vector<uint32_t> wc = specialization_constants(with, true);
+            const std::vector<uint32_t> wfrag = specialize(embedded_spirv(shader_modules(with).fragment), wc);
+            const std::vector<uint32_t> wvert = specialize(embedded_spirv(shader_modules(with).vertex), wc);
+            EXPECT_EQ(sorted(variable_locations(wfrag, kStorageOutput)), (std::vector<uint32_t>{0, LAMBERT_NORMAL_ATTACHMENT}));
+            EXPECT_GE(bitcasts(wfrag), 1);
+            const std::vector<uint32_t> wvert_out = variable_locations(wvert, kStorageOutput);
+            EXPECT_EQ(std::count(wvert_out.begin(), wvert_out.end(), uint32_t(LAMBERT_VARYING_SHADING_NORMAL)),
+                      gouraud ? 1 : 0);
+        }
+    // A forced variant without normals cannot write them.
+    const Scene s = sphere_scene(Material::colored({0.6, 0.5, 0.4}), directional());
+    EXPECT_THROW(choose_features(prepare_draws(s), s.lighting, Variant::Ambient, true), std::invalid_argument);
 }
 
 TEST(TermElimination, ThePositionVaryingOnlyWhenATermNeedsIt) {

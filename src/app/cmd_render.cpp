@@ -106,7 +106,7 @@ int open_device(const RenderArgs& args, const OutputPlan& plan, Extent extent, D
     throw_if_interrupted();
     const TargetFormat format = FrameImages::format_of(
         plan.spec.needs_float() ? ColorPrecision::Float32 : plan.spec.srgb ? ColorPrecision::Srgb8 : ColorPrecision::Unorm8,
-        sample_bits(args.msaa));
+        sample_bits(args.msaa), plan.spec.normals);
     dev.renderer = std::make_unique<Renderer>(*dev.ctx, format, args.frames > 1 ? kCaptureSlots : 1);
     dev.renderer->set_transparent(plan.spec.alpha);
     dev.renderer->set_closed_back_culling(!args.draw_back_faces);
@@ -240,6 +240,10 @@ int run_render(const RenderArgs& args) {
         return kExitUsage;
     } catch (const OutputFormatError& e) {
         std::fprintf(stderr, "lambert: %s\n", e.what());
+        return kExitUsage;
+    }
+    if (plan.spec.normals && forced && !info(*forced).normals) {
+        std::fprintf(stderr, "lambert: --normal-channels: --variant %s has no normals to write\n", args.variant.c_str());
         return kExitUsage;
     }
     if (plan.to_stdout && ::isatty(STDOUT_FILENO) != 0) {

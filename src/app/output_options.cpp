@@ -20,6 +20,9 @@ void add_output_options(CLI::App& cmd, OutputOptions& o) {
                  "OpenEXR only: add a float Z channel, each pixel's distance along the view axis (inf where nothing is drawn)");
     cmd.add_flag("--srgb", o.srgb,
                  "8-bit PNG only: write sRGB-encoded values (the colour target is R8G8B8A8_SRGB) instead of linear ones");
+    cmd.add_flag("--normal-channels", o.normal_channels,
+                 "OpenEXR only: add float N.X, N.Y, N.Z channels, the unit world-space normal the lighting used (0 where "
+                 "nothing is drawn)");
 }
 
 std::optional<glm::dvec3> parse_colour(const std::string& text) {
@@ -47,7 +50,7 @@ OutputPlan resolve_output(const OutputOptions& o, const std::string& output, uin
     if (plan.to_stdout && frames > 1)
         throw OutputFormatError("-o - writes one image to standard output; --frames " + std::to_string(frames) +
                                 " needs a file name template (e.g. -o 'turn-{frame:04}.png')");
-    plan.spec = output_spec_for(output, o.format, o.bit_depth, o.transparent, o.depth_channel);
+    plan.spec = output_spec_for(output, o.format, o.bit_depth, o.transparent, o.depth_channel, o.normal_channels);
     if (o.srgb && plan.spec.format != ImageFormat::png8)
         throw OutputFormatError("--srgb: only 8-bit PNG output is sRGB-encoded; " + describe(plan.spec) +
                                 " holds linear values");

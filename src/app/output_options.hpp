@@ -4,6 +4,7 @@
 //   --background R,G,B the clear colour, overriding the scene's (each in [0, 1])
 //   --transparent      alpha 0 where nothing is drawn (RGBA PNG, EXR with A)
 //   --depth-channel    OpenEXR only: a Z channel, the distance along the view axis
+//   --normal-channels  OpenEXR only: N.X, N.Y, N.Z, the world-space shading normal
 // Parsed here, resolved into an OutputPlan before any file is read, so that a bad combination is
 // a usage error (exit 2) that leaves nothing behind.
 #pragma once
@@ -28,6 +29,7 @@ struct OutputOptions {
     bool transparent = false;
     bool depth_channel = false;
     bool srgb = false;
+    bool normal_channels = false;
 };
 
 void add_output_options(CLI::App& cmd, OutputOptions& options);

@@ -81,6 +81,7 @@ std::optional<std::vector<char>> encode_exr(const FramePixels& pixels, const Out
     const ImageViewF& img = pixels.rgbaf;
     if (!img.data) throw std::logic_error("encode_exr needs the float pixels of a frame");
     if (spec.depth && !pixels.depth) throw std::logic_error("encode_exr: a Z channel was asked for without depth");
+    if (spec.normals && !pixels.normals) throw std::logic_error("encode_exr: normal channels were asked for without normals");
     const Imf::PixelType colour = spec.format == ImageFormat::exr_float ? Imf::FLOAT : Imf::HALF;
     Imf::Header header(int(img.width), int(img.height));
     header.compression() = Imf::ZIP_COMPRESSION;
@@ -89,6 +90,11 @@ std::optional<std::vector<char>> encode_exr(const FramePixels& pixels, const Out
     const int channels = spec.alpha ? 4 : 3;
     for (int c = 0; c < channels; ++c) header.channels().insert(names[c], Imf::Channel(colour));
     if (spec.depth) header.channels().insert("Z", Imf::Channel(Imf::FLOAT));
+    // Layer "N" (the usual name of a normal pass), components X, Y, Z: OpenEXR's layer
+    // convention, channel C of layer L is "L.C" (docs/cli.md#output-formats).
+    const char* normal_names[3] = {"N.X", "N.Y", "N.Z"};
+    if (spec.normals)
+        for (const char* n : normal_names) header.channels().insert(n, Imf::Channel(Imf::FLOAT));
 
     // OpenEXR converts no pixel types on output: half channels are written from a half copy
     // of each block of lines, float channels straight from the frame.
@@ -121,6 +127,11 @@ std::optional<std::vector<char>> encode_exr(const FramePixels& pixels, const Out
             if (spec.depth)
                 fb.insert("Z", Imf::Slice::Make(Imf::FLOAT, pixels.depth + std::size_t(y) * w, Imath::V2i(0, y),
                                                 int64_t(w), lines, sizeof(float), w * sizeof(float)));
+            if (spec.normals)
+                for (int c = 0; c < 3; ++c)
+                    fb.insert(normal_names[c], Imf::Slice::Make(Imf::FLOAT, pixels.normals + 4 * std::size_t(y) * w + c,
+                                                                Imath::V2i(0, y), int64_t(w), lines, 4 * sizeof(float),
+                                                                4 * w * sizeof(float)));
             file.setFrameBuffer(fb);
             file.writePixels(lines);
         }

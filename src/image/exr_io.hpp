@@ -17,7 +17,8 @@ namespace lambert {
 // The whole file in memory (OpenEXR seeks back to write its offset table, so it cannot stream
 // to a pipe): scan lines in increasing y (top row first, lambert's row order), ZIP compression
 // (16 lines per block), channels R, G, B (half or float by spec.format), A with spec.alpha (the
-// frame's alpha: premultiplied, as OpenEXR defines it) and Z (float) with spec.depth. `cancel`
+// frame's alpha: premultiplied, as OpenEXR defines it), Z (float) with spec.depth and N.X, N.Y,
+// N.Z (float) with spec.normals. `cancel`
 // is polled between blocks of scan lines; nullopt when it asked to stop. Throws
 // std::runtime_error with the library's message on failure. `pixels.rgbaf` must be set.
 std::optional<std::vector<char>> encode_exr(const FramePixels& pixels, const OutputSpec& spec,

@@ -26,11 +26,12 @@ std::string describe(const OutputSpec& spec) {
     s += spec.alpha ? " RGBA" : " RGB";
     if (spec.depth) s += " + Z";
     if (spec.srgb) s += ", sRGB-encoded";
+    if (spec.normals) s += " + N.XYZ";
     return s;
 }
 
 OutputSpec output_spec_for(const std::string& name, const std::string& format, unsigned bit_depth, bool alpha,
-                           bool depth) {
+                           bool depth, bool normals) {
     std::string kind = lower(format);
     if (!kind.empty() && kind != "png" && kind != "exr")
         throw OutputFormatError("--format: '" + format + "' is not png or exr");
@@ -52,10 +53,13 @@ OutputSpec output_spec_for(const std::string& name, const std::string& format, u
     OutputSpec spec;
     spec.alpha = alpha;
     spec.depth = depth;
+    spec.normals = normals;
     if (kind == "png") {
         if (bit_depth != 0 && bit_depth != 8 && bit_depth != 16)
             throw OutputFormatError("--bit-depth " + std::to_string(bit_depth) + ": PNG files are 8 or 16 bits per channel");
         if (depth) throw OutputFormatError("--depth-channel needs an OpenEXR output (.exr): PNG has no depth channel");
+        if (normals)
+            throw OutputFormatError("--normal-channels needs an OpenEXR output (.exr): PNG has no normal channels");
         spec.format = bit_depth == 16 ? ImageFormat::png16 : ImageFormat::png8;
     } else {
         if (bit_depth != 0 && bit_depth != 16 && bit_depth != 32)

@@ -6,8 +6,9 @@
 //                      then round(65535 v))
 //   .exr               OpenEXR: half (bit depth 16, the default) or float (32) R, G, B and, with
 //                      alpha, A (premultiplied, as OpenEXR defines it); with depth, Z (float
-//                      distance along the view axis, --depth-channel); linear, unclamped values
-//                      of the float target
+//                      distance along the view axis, --depth-channel); with normals, N.X, N.Y,
+//                      N.Z (float unit world-space shading normal, --normal-channels); linear,
+//                      unclamped values of the float target
 //   "-"                standard output: PNG unless the format is named
 //   no extension       (/dev/stdout, a FIFO, "out") PNG unless the format is named, as before
 // Extensions are matched without regard to case; any other extension is refused.
@@ -34,6 +35,7 @@ struct OutputSpec {
     bool alpha = false;  // RGBA: alpha 0 where nothing is drawn, the covered share with MSAA
     bool depth = false;  // EXR only: a Z channel
     bool srgb = false;   // 8-bit PNG only: values sRGB-encoded (rendered into an _SRGB target)
+    bool normals = false;  // EXR only: N.X, N.Y, N.Z channels
 
     // Whether the frame must be rendered into the float target (everything but 8-bit PNG).
     bool needs_float() const { return format != ImageFormat::png8; }
@@ -47,16 +49,18 @@ std::string describe(const OutputSpec& spec);
 // The spec for output `name` (a path or name template; "-" is standard output). `format`:
 // "png" or "exr" or empty (from the extension); a named format must agree with the name's
 // extension. `bit_depth`: 0 for the format's default (PNG 8, EXR 16), else 8 or 16 for PNG, 16
-// or 32 for EXR. `depth`: only with EXR. Throws OutputFormatError naming the problem.
+// or 32 for EXR. `depth` and `normals`: only with EXR. Throws OutputFormatError naming the problem.
 OutputSpec output_spec_for(const std::string& name, const std::string& format, unsigned bit_depth, bool alpha,
-                           bool depth);
+                           bool depth, bool normals = false);
 
 // What one frame holds for writing: the 8-bit pixels (png8) or the float ones (every other
-// format), and, for a Z channel, one float per pixel (row-major, width per row).
+// format), for a Z channel one float per pixel (row-major, width per row), and for the normal
+// channels four floats per pixel (x, y, z, unused).
 struct FramePixels {
     ImageView8 rgba8;
     ImageViewF rgbaf;
     const float* depth = nullptr;
+    const float* normals = nullptr;
     uint32_t width() const { return rgba8.data ? rgba8.width : rgbaf.width; }
     uint32_t height() const { return rgba8.data ? rgba8.height : rgbaf.height; }
 };

@@ -31,13 +31,14 @@ void check_format(const vk::Context& ctx, VkFormat format, VkFormatFeatureFlags 
 
 // The float colour format as a (multisampled) attachment: its own sample counts, which the
 // framebuffer limits do not promise for every format.
-void check_color_samples(const vk::Context& ctx, VkFormat format, VkSampleCountFlagBits samples) {
+void check_color_samples(const vk::Context& ctx, VkFormat format, VkSampleCountFlagBits samples,
+                         const char* what = "float colour") {
     VkImageFormatProperties p{};
     const VkResult r = vkGetPhysicalDeviceImageFormatProperties(
         ctx.physical_device(), format, VK_IMAGE_TYPE_2D, VK_IMAGE_TILING_OPTIMAL,
         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | (samples == VK_SAMPLE_COUNT_1_BIT ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0), 0, &p);
     if (r != VK_SUCCESS || (p.sampleCounts & samples) == 0)
-        throw vk::NoDeviceError(std::string("the device cannot render float colour with ") +
+        throw vk::NoDeviceError(std::string("the device cannot render ") + what + " with " +
                                 std::to_string(unsigned(samples)) + " sample(s)");
 }
 
@@ -61,8 +62,8 @@ void check_samples(const vk::Context& ctx, VkSampleCountFlagBits samples) {
 }
 
 FrameImages::FrameImages(const vk::Context& ctx, Extent extent, VkSampleCountFlagBits samples, ColorPrecision color,
-                         bool read_depth, bool readback_now)
-    : ctx_(ctx), extent_(extent), samples_(samples), precision_(color), read_depth_(read_depth) {
+                         bool read_depth, bool readback_now, bool read_normals)
+    : ctx_(ctx), extent_(extent), samples_(samples), precision_(color), read_depth_(read_depth), read_normals_(read_normals) {
     check_extent(ctx, extent);
     check_samples(ctx, samples);
     const TargetFormat f = format();
@@ -93,6 +94,16 @@ FrameImages::FrameImages(const vk::Context& ctx, Extent extent, VkSampleCountFla
     if (samples != VK_SAMPLE_COUNT_1_BIT)
         msaa_color_ = vk::Image(ctx, {f.color, e, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_ASPECT_COLOR_BIT,
                                       samples});
+    if (read_normals) {
+        check_format(ctx, kNormalFormat, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT,
+                     "normal channels'");
+        check_color_samples(ctx, kNormalFormat, samples, "normal channels (R32G32B32A32_UINT)");
+        normal_ = vk::Image(ctx, {kNormalFormat, e, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                  VK_IMAGE_ASPECT_COLOR_BIT, VK_SAMPLE_COUNT_1_BIT});
+        if (samples != VK_SAMPLE_COUNT_1_BIT)
+            msaa_normal_ = vk::Image(ctx, {kNormalFormat, e, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_ASPECT_COLOR_BIT,
+                                           samples});
+    }
     if (readback_now) make_readback_buffers();
     populated_ = vk::PagePopulation(host_ranges());
 }
@@ -100,7 +111,8 @@ FrameImages::FrameImages(const vk::Context& ctx, Extent extent, VkSampleCountFla
 std::vector<vk::HostRange> FrameImages::host_ranges() const {
     std::vector<vk::HostRange> out;
     for (const vk::HostRange r : {color_.host_range(), depth_.host_range(), msaa_color_.host_range(),
-                                  depth_resolve_.host_range(), readback_.host_range(), depth_readback_.host_range()})
+                                  depth_resolve_.host_range(), readback_.host_range(), depth_readback_.host_range(),
+                                  normal_.host_range(), msaa_normal_.host_range(), normal_readback_.host_range()})
         if (r.data) out.push_back(r);
     return out;
 }
@@ -112,6 +124,9 @@ void FrameImages::make_readback_buffers() {
     if (read_depth_ && !depth_readback_.handle())
         depth_readback_ = vk::Buffer(ctx_, VkDeviceSize(4) * extent_.width * extent_.height,
                                      VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::HostAccess::Read);
+    if (read_normals_ && !normal_readback_.handle())
+        normal_readback_ = vk::Buffer(ctx_, VkDeviceSize(16) * extent_.width * extent_.height,
+                                      VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::HostAccess::Read);
 }
 
 void FrameImages::record_render(VkCommandBuffer cmd, Renderer& renderer, uint32_t slot, const Camera& camera) {
@@ -135,10 +150,23 @@ void FrameImages::record_render(VkCommandBuffer cmd, Renderer& renderer, uint32_
                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
                       VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
     depth_camera_ = camera;
+    if (read_normals_) {  // as the colour images: read by the previous frame's copy, or its resolve
+        vk::image_barrier(cmd, normal_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, 0,
+                          VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                          VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+        if (msaa_normal_.handle())
+            vk::image_barrier(cmd, msaa_normal_.handle(), VK_IMAGE_ASPECT_COLOR_BIT,
+                              VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                              VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                              VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                              VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+    }
 
     const VkExtent2D e{extent_.width, extent_.height};
     if (samples_ == VK_SAMPLE_COUNT_1_BIT) {
-        renderer.record(cmd, slot, camera, {color_.view(), depth_.view(), e, VK_NULL_HANDLE, samples_, read_depth_});
+        Attachments a{color_.view(), depth_.view(), e, VK_NULL_HANDLE, samples_, read_depth_};
+        a.normal = normal_.view();
+        renderer.record(cmd, slot, camera, a);
     } else {
         // The multisampled colour image: written by the previous frame's rendering and read by
         // its resolve, both in the colour-attachment stage.
@@ -146,8 +174,10 @@ void FrameImages::record_render(VkCommandBuffer cmd, Renderer& renderer, uint32_
                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                       VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                       VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-        renderer.record(cmd, slot, camera,
-                        {msaa_color_.view(), depth_.view(), e, color_.view(), samples_, read_depth_, depth_resolve_.view()});
+        Attachments a{msaa_color_.view(), depth_.view(), e, color_.view(), samples_, read_depth_, depth_resolve_.view()};
+        a.normal = msaa_normal_.view();
+        a.normal_resolve = normal_.view();
+        renderer.record(cmd, slot, camera, a);
     }
 
     vk::image_barrier(cmd, color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
@@ -159,6 +189,10 @@ void FrameImages::record_render(VkCommandBuffer cmd, Renderer& renderer, uint32_
                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
                       VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
                       VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    if (read_normals_)
+        vk::image_barrier(cmd, normal_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                          VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                          VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
 }
 
 void FrameImages::record_readback(VkCommandBuffer cmd) {
@@ -174,8 +208,13 @@ void FrameImages::record_readback(VkCommandBuffer cmd) {
         vkCmdCopyImageToBuffer(cmd, depth_image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, depth_readback_.handle(), 1,
                                &region);
     }
+    if (read_normals_) {
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        vkCmdCopyImageToBuffer(cmd, normal_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, normal_readback_.handle(), 1,
+                               &region);
+    }
 
-    VkBufferMemoryBarrier2 host[2]{};
+    VkBufferMemoryBarrier2 host[3]{};
     for (VkBufferMemoryBarrier2& b : host) {
         b.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2;
         b.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
@@ -186,9 +225,11 @@ void FrameImages::record_readback(VkCommandBuffer cmd) {
         b.size = VK_WHOLE_SIZE;
     }
     host[0].buffer = readback_.handle();
-    host[1].buffer = depth_readback_.handle();
+    uint32_t buffers = 1;
+    if (read_depth_) host[buffers++].buffer = depth_readback_.handle();
+    if (read_normals_) host[buffers++].buffer = normal_readback_.handle();
     VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.bufferMemoryBarrierCount = read_depth_ ? 2 : 1;
+    dep.bufferMemoryBarrierCount = buffers;
     dep.pBufferMemoryBarriers = host;
     vkCmdPipelineBarrier2(cmd, &dep);
 }
@@ -201,6 +242,15 @@ const float* FrameImages::depth_distances() const {
     distances_.resize(std::size_t(extent_.width) * extent_.height);
     for (std::size_t i = 0; i < distances_.size(); ++i) distances_[i] = float(view_distance(depth_camera_, depth[i]));
     return distances_.data();
+}
+
+const float* FrameImages::normals() const {
+    if (!read_normals_) throw std::logic_error("FrameImages::normals of a frame made without read_normals");
+    if (!recorded_readback_) throw std::logic_error("FrameImages::normals before any readback");
+    normal_readback_.invalidate();
+    // The attachment holds the float bits (floatBitsToUint in shaders/lit.frag): the same bytes.
+    static_assert(sizeof(float) == sizeof(uint32_t));
+    return static_cast<const float*>(normal_readback_.mapped());
 }
 
 VkImage FrameImages::depth_image() const { return depth_resolve_.handle() ? depth_resolve_.handle() : depth_.handle(); }

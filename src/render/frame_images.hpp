@@ -33,11 +33,16 @@ public:
     static constexpr TargetFormat kFormat{VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_D32_SFLOAT, VK_SAMPLE_COUNT_1_BIT};
     static constexpr TargetFormat kFloatFormat{VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_D32_SFLOAT,
                                                VK_SAMPLE_COUNT_1_BIT};
-    // The TargetFormat of a frame of this precision and sample count (what its Renderer needs).
-    static constexpr TargetFormat format_of(ColorPrecision color, VkSampleCountFlagBits samples) {
+    // The normal channels' attachment: the float bits of x, y, z (and 0) as integers, whose MSAA
+    // resolve keeps sample 0 (shaders/interface.glsl, NORMAL_OUT).
+    static constexpr VkFormat kNormalFormat = VK_FORMAT_R32G32B32A32_UINT;
+    // The TargetFormat of a frame of this precision and sample count, with or without normal
+    // channels (what its Renderer needs).
+    static constexpr TargetFormat format_of(ColorPrecision color, VkSampleCountFlagBits samples, bool normals = false) {
         TargetFormat f = color == ColorPrecision::Float32 ? kFloatFormat : kFormat;
         if (color == ColorPrecision::Srgb8) f.color = VK_FORMAT_R8G8B8A8_SRGB;
         f.samples = samples;
+        f.normal = normals ? kNormalFormat : VK_FORMAT_UNDEFINED;
         return f;
     }
 
@@ -52,8 +57,12 @@ public:
     // `readback_now`: the readback buffers are made now rather than at the first record_readback.
     // The memory of every image and buffer made here is backed with pages on a thread of its own
     // (vk::PagePopulation) while the caller goes on; record_render waits for it.
+    // `read_normals`: a normal attachment is rendered and read back (normals(); the renderer must
+    // have format().normal); otherwise there is none. A device that cannot render kNormalFormat
+    // with `samples` is a vk::NoDeviceError.
     FrameImages(const vk::Context& ctx, Extent extent, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT,
-                ColorPrecision color = ColorPrecision::Unorm8, bool read_depth = false, bool readback_now = false);
+                ColorPrecision color = ColorPrecision::Unorm8, bool read_depth = false, bool readback_now = false,
+                bool read_normals = false);
 
     // Records the frame: attachments to their layouts (old contents discarded), the renderer's
     // draws, then the colour image to TRANSFER_SRC_OPTIMAL for record_readback / blits.
@@ -74,6 +83,12 @@ public:
     // A std::logic_error without read_depth.
     const float* depth_distances() const;
     bool reads_depth() const { return read_depth_; }
+    // With read_normals, after the same fence: per pixel (row-major, width a row) four floats, the
+    // unit world-space shading normal x, y, z and 0; all 0 where nothing is drawn. With MSAA the
+    // normal of the surface covering sample 0. Valid until the next readback. A std::logic_error
+    // without read_normals.
+    const float* normals() const;
+    bool reads_normals() const { return read_normals_; }
 
     // Waits until the pages of every image and buffer made at construction are backed (the first
     // record_render does too). host_ranges(): their memory as the host sees it, where it is
@@ -84,7 +99,7 @@ public:
     VkImage color_image() const { return color_.handle(); }
     Extent extent() const { return extent_; }
     // The colour format with this frame's sample count: what the Renderer drawing into it must use.
-    TargetFormat format() const { return format_of(precision_, samples_); }
+    TargetFormat format() const { return format_of(precision_, samples_, read_normals_); }
 
 private:
     uint32_t bytes_per_pixel() const { return precision_ == ColorPrecision::Float32 ? 16u : 4u; }
@@ -105,6 +120,10 @@ private:
     vk::Buffer depth_readback_;         // read_depth_: the depth values, 4 bytes a pixel
     Camera depth_camera_;               // the camera of the frame last recorded (its planes)
     mutable std::vector<float> distances_;
+    bool read_normals_ = false;
+    vk::Image normal_;          // read_normals_: single-sample, rendered into (1x) or resolved into (MSAA)
+    vk::Image msaa_normal_;     // read_normals_ with samples_ > 1
+    vk::Buffer normal_readback_;  // read_normals_: 16 bytes a pixel
     vk::PagePopulation populated_;      // last: joined before the memory above goes
 };
 

@@ -29,10 +29,11 @@ public:
     // or a sample count the device cannot render (FrameImages). The Renderer drawing into it
     // must be made with format() and at least `slots` frame slots. `color`: 8-bit or float
     // colour (render/frame_images.hpp); read a float target with pixels_float(). `read_depth`:
-    // the depth is read back too (depth_distances).
+    // the depth is read back too (depth_distances). `read_normals`: a normal attachment is
+    // rendered and read back (normals).
     OffscreenTarget(const vk::Context& ctx, Extent extent, uint32_t slots = 1,
                     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, ColorPrecision color = ColorPrecision::Unorm8,
-                    bool read_depth = false);
+                    bool read_depth = false, bool read_normals = false);
 
     // Readback on (the default): each frame ends with the copy of its colour image to the host.
     // Off: the frame ends with rendering (as a peer that draws into an off-screen framebuffer
@@ -48,6 +49,9 @@ public:
     // With read_depth: FrameImages::depth_distances of the slot.
     const float* depth_distances(uint32_t slot) const { return images_.at(slot).depth_distances(); }
     bool reads_depth() const { return images_.front().reads_depth(); }
+    // With read_normals: FrameImages::normals of the slot.
+    const float* normals(uint32_t slot) const { return images_.at(slot).normals(); }
+    bool reads_normals() const { return images_.front().reads_normals(); }
     Extent extent() const { return images_.front().extent(); }
     TargetFormat format() const { return images_.front().format(); }
 

@@ -12,7 +12,7 @@ PngSink::PngSink(const vk::Context& ctx, Extent extent, uint32_t slots, PathOf p
     : frames_(ctx, extent, slots, samples, spec.needs_float() ? ColorPrecision::Float32
                        : spec.srgb       ? ColorPrecision::Srgb8
                                          : ColorPrecision::Unorm8,
-              spec.depth),
+              spec.depth, spec.normals),
       path_of_(std::move(path_of)),
       cancel_(std::move(cancel)),
       spec_(spec) {
@@ -41,6 +41,7 @@ FramePixels PngSink::pixels(uint32_t slot) const {
     else
         p.rgba8 = frames_.pixels(slot);
     if (frames_.reads_depth()) p.depth = frames_.depth_distances(slot);
+    if (frames_.reads_normals()) p.normals = frames_.normals(slot);
     return p;
 }
 

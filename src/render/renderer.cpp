@@ -117,7 +117,7 @@ void check_light_count(const Lighting& lighting, const std::string& scene_name) 
 
 void Renderer::set_lighting(const Lighting& lighting) {
     check_light_count(lighting, "(lighting)");
-    FeatureChoice choice = choose_features(draws_, materials_summary_, lighting, uploaded_.variant);
+    FeatureChoice choice = choose_features(draws_, materials_summary_, lighting, uploaded_.variant, uploaded_.normal_output);
     choice.variant = choice_.variant;  // the variant and its reason stay those of set_scene
     if (all_terms_) widen_to_all_terms(choice.features);
     keep_material_layout(choice.features, uploaded_);
@@ -159,7 +159,7 @@ void Renderer::set_scene(const Scene& scene, std::optional<Variant> force) {
                                         " of " + std::to_string(scene.meshes.size()));
     DrawList draws = prepare_draws(scene);
     const MaterialSummary summary = summarize_materials(draws);
-    FeatureChoice choice = choose_features(draws, summary, scene.lighting, force);
+    FeatureChoice choice = choose_features(draws, summary, scene.lighting, force, format_.normal != VK_FORMAT_UNDEFINED);
     if (all_terms_) {
         widen_to_all_terms(choice.features);
         choice.explain.push_back("  every term on: widened on request (Renderer::set_all_terms)");
@@ -238,6 +238,7 @@ Renderer::BuiltPipeline Renderer::build_pipeline(const ShaderFeatures& f) {
     desc.layout = layout.get();
     desc.color_format = format_.color;
     desc.depth_format = format_.depth;
+    desc.normal_format = format_.normal;
     desc.samples = format_.samples;
     desc.specialization = specialization_constants(f, clamps_color(format_.color));
     vk::UniquePipeline pipeline = vk::create_graphics_pipeline(dev, desc);
@@ -295,11 +296,31 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
     // Reverse-Z: depth 1 at the near plane, 0 at the far one (or infinity); cleared to the far end.
     const bool reverse = depth_mapping_ == DepthMapping::Reverse;
     depth.clearValue.depthStencil = {reverse ? 0.0f : 1.0f, 0};
+    // The normal channels: 0 where nothing is drawn; with MSAA sample 0 resolved (the mode an
+    // integer format must use), the normal of the surface that covers sample 0, like the depth.
+    VkRenderingAttachmentInfo attachments[2] = {color, {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO}};
+    VkRenderingAttachmentInfo& normal = attachments[LAMBERT_NORMAL_ATTACHMENT];
+    const bool normal_channels = format_.normal != VK_FORMAT_UNDEFINED;
+    if (normal_channels) {
+        if (!target.normal || (target.samples != VK_SAMPLE_COUNT_1_BIT && !target.normal_resolve))
+            throw std::logic_error("Renderer::record: a renderer with normal channels needs the normal attachments");
+        normal.imageView = target.normal;
+        normal.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        normal.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        normal.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        normal.clearValue.color = VkClearColorValue{.uint32 = {0, 0, 0, 0}};
+        if (target.samples != VK_SAMPLE_COUNT_1_BIT) {
+            normal.resolveMode = VK_RESOLVE_MODE_SAMPLE_ZERO_BIT;
+            normal.resolveImageView = target.normal_resolve;
+            normal.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+            normal.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        }
+    }
     VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
     ri.renderArea = {{0, 0}, target.extent};
     ri.layerCount = 1;
-    ri.colorAttachmentCount = 1;
-    ri.pColorAttachments = &color;
+    ri.colorAttachmentCount = normal_channels ? 2 : 1;
+    ri.pColorAttachments = attachments;
     ri.pDepthAttachment = &depth;
     if (coverage_) vkCmdResetQueryPool(cmd, coverage_.get(), slot, 1);
     vkCmdBeginRendering(cmd, &ri);

@@ -31,6 +31,9 @@ struct TargetFormat {
     VkFormat color = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depth = VK_FORMAT_D32_SFLOAT;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    // The normal channels' attachment (LAMBERT_NORMAL_ATTACHMENT, R32G32B32A32_UINT), or
+    // VK_FORMAT_UNDEFINED: none, and no pipeline has the normal output (ShaderFeatures::normal_output).
+    VkFormat normal = VK_FORMAT_UNDEFINED;
 };
 
 // Attachments of one frame, already in COLOR_ATTACHMENT_OPTIMAL / DEPTH_ATTACHMENT_OPTIMAL.
@@ -48,6 +51,10 @@ struct Attachments {
     // receives sample 0 of each pixel.
     bool keep_depth = false;
     VkImageView depth_resolve = VK_NULL_HANDLE;
+    // With TargetFormat::normal: the normal attachment (`samples` samples, cleared to 0) and, with
+    // more than one sample, `normal_resolve` (single-sample) that receives sample 0 of each pixel.
+    VkImageView normal = VK_NULL_HANDLE;
+    VkImageView normal_resolve = VK_NULL_HANDLE;
 };
 
 class Renderer {

@@ -108,19 +108,33 @@ MaterialSummary summarize_materials(const DrawList& list) {
     return m;
 }
 
-FeatureChoice choose_features(const DrawList& list, const Lighting& lighting, std::optional<Variant> force) {
-    return choose_features(list, summarize_materials(list), lighting, force);
+FeatureChoice choose_features(const DrawList& list, const Lighting& lighting, std::optional<Variant> force,
+                              bool normal_output) {
+    return choose_features(list, summarize_materials(list), lighting, force, normal_output);
 }
 
 FeatureChoice choose_features(const DrawList& list, const MaterialSummary& materials, const Lighting& lighting,
-                              std::optional<Variant> force) {
+                              std::optional<Variant> force, bool normal_output) {
     FeatureChoice out;
     ShaderFeatures& f = out.features;
     out.variant = choose_variant(list);
+    if (normal_output && !info(out.variant.variant).normals)  // the normal channels need a normal
+        out.variant = list.features.general_transform
+                          ? VariantChoice{Variant::Full, "the normal channels need normals (no lighting term does), and a "
+                                                         "transform has non-uniform scale, shear or is singular"}
+                          : VariantChoice{Variant::Rigid, "the normal channels need normals (no lighting term does); every "
+                                                          "transform is rigid or uniformly scaled"};
     if (force && *force != out.variant.variant)
         out.variant = {*force, std::string("forced by the caller (would be ") + info(out.variant.variant).name + ")"};
     f.variant = out.variant.variant;
     const VariantInfo& vi = info(f.variant);
+    if (normal_output && !vi.normals)
+        throw std::invalid_argument(std::string("the normal channels need a variant with normals; ") + vi.name +
+                                    " has none");
+    f.normal_output = normal_output;
+    out.explain.push_back(on_off(f.normal_output, "normal output",
+                                 f.normal_output ? "the target has normal channels: a second colour attachment"
+                                                 : "no normal channels asked for"));
 
     const bool mat_ambient = materials.ambient, mat_emission = materials.emission;
     f.shared_ambient = materials.shared_ambient;
@@ -194,6 +208,7 @@ FeatureChoice choose_features(const DrawList& list, const MaterialSummary& mater
 }
 
 void keep_material_layout(ShaderFeatures& f, const ShaderFeatures& up) {
+    f.normal_output = up.normal_output;  // of the target
     const bool up_ambient = up.ambient || up.light_ambient;
     f.ambient = f.ambient && up_ambient;
     f.light_ambient = f.light_ambient && up_ambient;
@@ -277,6 +292,8 @@ ModulePair shader_modules(const ShaderFeatures& f) {
     vert["LIGHTING"] = vi.vertex_lighting;
     frag["LIGHTING"] = vi.fragment_lighting;
     if (vi.per_vertex) frag["MATERIALS"] = frag["VERTEX_COLOR"] = 0;  // the Gouraud fragment stage reads neither
+    frag["NORMAL_OUT"] = f.normal_output ? 1 : 0;
+    if (vi.per_vertex) vert["NORMAL_OUT"] = f.normal_output ? 1 : 0;  // Gouraud passes its unit normal on
     return {find_module("vert", vert), find_module("frag", frag)};
 }
 
@@ -301,6 +318,15 @@ std::vector<PipelineShape> all_pipeline_shapes() {
                         if (tex) label += "+texture";
                         out.push_back({f, shader_modules(f), push_constant_bytes(f), label});
                     }
+    const std::size_t plain = out.size();
+    for (std::size_t i = 0; i < plain; ++i) {  // the same shapes with the normal output, where there is a normal
+        if (!info(out[i].features.variant).normals) continue;
+        PipelineShape s = out[i];
+        s.features.normal_output = true;
+        s.modules = shader_modules(s.features);
+        s.label += "+normals";
+        out.push_back(std::move(s));
+    }
     return out;
 }
 

@@ -22,6 +22,7 @@ namespace lambert {
 
 struct ShaderFeatures {
     Variant variant = Variant::Full;
+    bool normal_output = false;    // NORMAL_OUT: the fragment stage writes its shading normal (normal channels)
     bool world_position = false;   // WORLD_POS: the fragment stage gets the position
     bool material_buffer = false;  // MATERIALS: materials come from the Materials buffer
     bool vertex_color = false;     // VERTEX_COLOR: a colour stream tints ambient and diffuse
@@ -54,9 +55,14 @@ MaterialSummary summarize_materials(const DrawList& draws);
 // come from it, the material-side ones from the draws.
 // `force` replaces the variant (normal source, shading) the scene would get; a forced variant
 // without normals leaves out the diffuse and specular terms.
+// `normal_output`: the target has normal channels (TargetFormat::normal), so the fragment stage
+// writes the shading normal; a scene that needs no normal for its lighting then gets the rigid or
+// full variant instead of ambient (same colours: the terms stay those of the lighting). A forced
+// variant without normals is a std::invalid_argument.
 FeatureChoice choose_features(const DrawList& draws, const MaterialSummary& materials, const Lighting& lighting,
-                              std::optional<Variant> force);
-FeatureChoice choose_features(const DrawList& draws, const Lighting& lighting, std::optional<Variant> force);
+                              std::optional<Variant> force, bool normal_output = false);
+FeatureChoice choose_features(const DrawList& draws, const Lighting& lighting, std::optional<Variant> force,
+                              bool normal_output = false);
 
 // For a new lighting of an uploaded scene (Renderer::set_lighting): keeps `uploaded`'s materials
 // buffer and its layout, and leaves off every term whose material field it lacks. Terms can be
@@ -83,7 +89,8 @@ struct ModulePair {
 ModulePair shader_modules(const ShaderFeatures& f);
 
 // Every pipeline shape lambert can build: each variant with and without the position varying,
-// the materials buffer, the vertex colours and the texture. check-shaders and the tests go through this list.
+// the materials buffer, the vertex colours and the texture, and each of those with normals also
+// with the normal output. check-shaders and the tests go through this list.
 struct PipelineShape {
     ShaderFeatures features;  // variant, world_position, material_buffer, vertex_color set; terms as for a lit scene
     ModulePair modules;

@@ -26,6 +26,8 @@ struct GraphicsPipelineDesc {
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkFormat color_format = VK_FORMAT_UNDEFINED;
     VkFormat depth_format = VK_FORMAT_UNDEFINED;
+    // A second colour attachment (location 1, no blending), or VK_FORMAT_UNDEFINED: none.
+    VkFormat normal_format = VK_FORMAT_UNDEFINED;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     // Specialization constants for both stages: element i is the uint constant_id i.
     std::vector<uint32_t> specialization;
