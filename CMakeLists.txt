@@ -150,6 +150,7 @@ add_library(lambert_core STATIC
   src/io/atomic_file.cpp
   src/io/standard_output.cpp
   src/io/open_beneath.cpp
+  src/io/huge_pages.cpp
   src/scene/input_error.cpp
   src/scene/input_files.cpp
   src/scene/limits.cpp
@@ -164,6 +165,9 @@ add_library(lambert_core STATIC
   src/scene/gltf_textures.cpp
   src/scene/gltf_prescan.cpp
   src/scene/obj_import.cpp
+  src/scene/obj_parse_compare.cpp
+  src/scene/obj_parse_fast.cpp
+  src/scene/obj_parse_reference.cpp
   src/scene/model_import.cpp
   src/scene/json_reader.cpp
   src/scene/bounds.cpp
@@ -213,6 +217,9 @@ target_link_libraries(lambert_core
           tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer OpenEXR::OpenEXR)
 target_compile_definitions(lambert_core PUBLIC
   $<BUILD_INTERFACE:GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL>)
+# The fast OBJ parser repeats tinyobjloader's number arithmetic; no fused multiply-add may change
+# its roundings (scene/obj_parse.hpp).
+set_source_files_properties(src/scene/obj_parse_fast.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 set_source_files_properties(src/lambert/headless.cpp PROPERTIES COMPILE_DEFINITIONS LAMBERT_VERSION="${PROJECT_VERSION}")
 lambert_set_warnings(lambert_core)
 
@@ -269,6 +276,7 @@ lambert_set_warnings(lambert_bench)
 
 add_executable(lambert
   src/app/main.cpp
+  src/app/large_allocations.cpp
   src/app/top_level.cpp
   src/app/option_suggest.cpp
   src/app/data_dirs.cpp

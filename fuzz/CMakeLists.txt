@@ -28,6 +28,7 @@ add_library(lambert_loaders STATIC
   ${PROJECT_SOURCE_DIR}/src/math/normal_matrix.cpp
   ${PROJECT_SOURCE_DIR}/src/math/camera.cpp
   ${PROJECT_SOURCE_DIR}/src/io/open_beneath.cpp
+  ${PROJECT_SOURCE_DIR}/src/io/huge_pages.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/input_error.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/input_files.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/limits.cpp
@@ -41,6 +42,9 @@ add_library(lambert_loaders STATIC
   ${PROJECT_SOURCE_DIR}/src/image/texture_decode.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/gltf_prescan.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/obj_import.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/obj_parse_compare.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/obj_parse_fast.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/obj_parse_reference.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/model_import.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/json_reader.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/bounds.cpp
@@ -50,6 +54,7 @@ add_library(lambert_loaders STATIC
   ${PROJECT_SOURCE_DIR}/src/scene/scene_source.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/default_scene.cpp
 )
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/scene/obj_parse_fast.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_include_directories(lambert_loaders PUBLIC ${PROJECT_SOURCE_DIR}/src)
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)

@@ -37,6 +37,7 @@ lambert_add_gtest(test_check_shaders cpu test_check_shaders.cpp)
 target_link_libraries(test_check_shaders PRIVATE lambert_shaderc)
 lambert_add_gtest(test_import_gltf cpu test_import_gltf.cpp)
 lambert_add_gtest(test_import_obj cpu test_import_obj.cpp)
+lambert_add_gtest(test_obj_parse cpu test_obj_parse.cpp)
 lambert_add_gtest(test_import_bad cpu test_import_bad.cpp)
 lambert_add_gtest(test_scene_file cpu test_scene_file.cpp)
 # The fuzzers' findings (tests/data/fuzz-regressions/), replayed through their entry point.

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "io/huge_pages.hpp"
 #include "render/vertex_order.hpp"
 #include "vk/context.hpp"
 
@@ -49,6 +50,11 @@ GpuMeshes::GpuMeshes(const vk::Context& ctx, std::span<const Mesh> meshes, bool 
     if (with_uvs) uvs_ = vk::Buffer(ctx, sizeof(glm::vec2) * vertices, vb, vk::HostAccess::Write);
     indices_ = vk::Buffer(ctx, sizeof(uint32_t) * indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, vk::HostAccess::Write);
 
+    // Written once, front to back: on huge pages where the mapping allows (io/huge_pages.hpp).
+    advise_huge_pages(positions_.mapped(), sizeof(glm::vec3) * vertices);
+    if (with_normals) advise_huge_pages(normals_.mapped(), sizeof(glm::vec3) * vertices);
+    if (with_colors) advise_huge_pages(colors_.mapped(), sizeof(glm::vec3) * vertices);
+    advise_huge_pages(indices_.mapped(), sizeof(uint32_t) * indices);
     auto* pos = static_cast<glm::vec3*>(positions_.mapped());
     auto* nrm = with_normals ? static_cast<glm::vec3*>(normals_.mapped()) : nullptr;
     auto* col = with_colors ? static_cast<glm::vec3*>(colors_.mapped()) : nullptr;

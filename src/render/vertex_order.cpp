@@ -2,13 +2,33 @@
 
 #include <meshoptimizer.h>
 
+#include "io/huge_pages.hpp"
+
 namespace lambert {
 
+namespace {
+
+// meshoptimizer's temporaries (the FIFO optimizer's adjacency, several words per index) are
+// large, short-lived and written once: on huge pages (io/huge_pages.hpp).
+void* meshopt_allocate(std::size_t bytes) {
+    void* p = ::operator new(bytes);
+    advise_huge_pages(p, bytes);
+    return p;
+}
+void meshopt_deallocate(void* p) { ::operator delete(p); }
+
+}  // namespace
+
 VertexOrder optimize_vertex_order(std::span<const uint32_t> indices, std::size_t vertex_count) {
+    static const bool allocator_set = [] {
+        meshopt_setAllocator(meshopt_allocate, meshopt_deallocate);
+        return true;
+    }();
+    (void)allocator_set;
     VertexOrder o;
-    o.indices.resize(indices.size());
+    resize_huge(o.indices, indices.size());
     meshopt_optimizeVertexCacheFifo(o.indices.data(), indices.data(), indices.size(), vertex_count, kVertexCacheSize);
-    o.remap.resize(vertex_count);
+    resize_huge(o.remap, vertex_count);
     o.vertex_count = meshopt_optimizeVertexFetchRemap(o.remap.data(), o.indices.data(), o.indices.size(), vertex_count);
     meshopt_remapIndexBuffer(o.indices.data(), o.indices.data(), o.indices.size(), o.remap.data());
     return o;

@@ -1,14 +1,16 @@
-// OBJ import. tinyobjloader parses the text (with triangulation off, so every polygon arrives
-// whole); this file checks every index, triangulates by ear clipping and computes normals.
+// OBJ import. scene/obj_parse.hpp parses the text (every polygon whole); this file checks every
+// index, triangulates by ear clipping and computes normals.
 #include "scene/obj_import.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <limits>
 #include <map>
 #include <set>
+#include <span>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -17,176 +19,28 @@
 
 #include <glm/geometric.hpp>
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wconversion"
-#pragma GCC diagnostic ignored "-Wshadow"
-#pragma GCC diagnostic ignored "-Wold-style-cast"
-#include <tiny_obj_loader.h>
-#pragma GCC diagnostic pop
-
+#include "io/huge_pages.hpp"
 #include "scene/input_error.hpp"
 #include "scene/mesh_tools.hpp"
 #include "scene/model_import.hpp"
+#include "scene/obj_parse.hpp"
 
 namespace lambert {
 
 namespace {
 
-// True when `w` starts like a number and has an exponent of more than 9 digits: tinyobjloader's
-// number parser overflows an int on those ("1e-2147483648": undefined behaviour, found by
-// fuzz_obj), so such a word is refused before it reaches the parser.
-bool huge_exponent(const std::string& w) {
-    if (w.empty() || !(std::isdigit(static_cast<unsigned char>(w[0])) || w[0] == '+' || w[0] == '-' || w[0] == '.'))
-        return false;
-    for (std::size_t e = w.find_first_of("eE"); e != std::string::npos; e = w.find_first_of("eE", e + 1)) {
-        const std::size_t from = e + 1 < w.size() && (w[e + 1] == '+' || w[e + 1] == '-') ? e + 2 : e + 1;
-        if (std::min(w.find_first_not_of("0123456789", from), w.size()) - from > 9) return true;
-    }
-    return false;
-}
-
-// Reads `mtllib` files beneath the OBJ file's folder, through InputFiles. A missing one is not
-// an error: the faces that use its materials get the default colour. One that resolves outside
-// the folder, is not a regular file or is too large is an InputError, as is a number that
-// tinyobjloader cannot read safely (huge_exponent), named by the .mtl file and line. A file
-// named twice (under any spelling) is parsed once.
-class MtlReader : public tinyobj::MaterialReader {
-public:
-    MtlReader(InputFiles& files, const InputFile& obj) : files_(files), obj_(obj) {}
-    bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
-                    std::map<std::string, int>* names, std::string* warn, std::string* err) override {
-        if (name.empty()) return false;  // "mtllib " with nothing after it: no file, as before
-        const InputFile* mtl = files_.open_reference_if_present(obj_, name, "mtllib", kMaxMtlBytes);
-        if (!mtl) return false;
-        if (!parsed_.insert(mtl->id).second) return true;  // its materials are there already
-        const std::string& text = *mtl->bytes;
-        std::string word;
-        uint32_t n = 1;
-        for (std::size_t at = 0; at < text.size(); ++n) {
-            const std::size_t end = std::min(text.find('\n', at), text.size());
-            std::istringstream words(text.substr(at, end - at));
-            for (bool head = true; words >> word && word[0] != '#'; head = false)
-                if (!head && huge_exponent(word))
-                    throw InputError(mtl->name + ": line " + std::to_string(n) + ": '" + quote_input(word) +
-                                     "' has an exponent of more than 9 digits");
-            at = end + 1;
-        }
-        std::istringstream in(text);
-        tinyobj::LoadMtl(names, materials, &in, warn, err);
-        return true;
-    }
-
-private:
-    InputFiles& files_;
-    const InputFile& obj_;
-    std::set<std::pair<uint64_t, uint64_t>> parsed_;
-};
-
-// What the importer needs to know about the text besides what tinyobjloader reports.
-struct TextFacts {
-    bool smoothing_groups = false;  // any `s` statement
-    bool lines_or_points = false;   // any `l` or `p` statement
-    std::size_t objects = 0;        // objects and groups (`o`, `g`) with faces: each is a draw at least
-};
-
-// An optional sign and decimal digits whose value fits an int.
-bool is_int(const std::string& s) {
-    const std::size_t sign = s.find_first_not_of("+-") == 1 ? 1 : 0;  // length of one leading sign
-    if (s.size() == sign || s.size() - sign > 10 || s.find_first_not_of("0123456789", sign) != std::string::npos)
-        return false;
-    const long long v = std::strtoll(s.c_str(), nullptr, 10);
-    return v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max();
-}
-
-// Rewrites the text for tinyobjloader and checks what it would get silently wrong, with the
-// line number: line ends become \n (tinyobjloader also ends lines at a lone \r); empty trailing
-// face slots ("1//", "1/2/") are dropped, since it reads them as the invalid index 0; `v`/`vn`
-// numbers must be finite (it turns "nan" into 0); a face may have at most 255 vertices (it
-// counts them in a byte).
-TextFacts prepare_text(std::string_view in, std::string& out, const std::string& file) {
-    TextFacts facts;
-    out.clear();
-    out.reserve(in.size() + 1);
-    std::vector<std::string> words;
-    bool faces_since_group = false;
-    uint32_t line = 0;
-    for (std::size_t at = 0; at < in.size();) {
-        ++line;
-        std::size_t end = in.find_first_of("\r\n", at);
-        if (end == std::string::npos) end = in.size();
-        const std::size_t next = in.compare(end, 2, "\r\n") == 0 ? end + 2 : end + 1;
-        words.clear();
-        for (std::size_t k = at; k < end;) {
-            while (k < end && (in[k] == ' ' || in[k] == '\t')) ++k;
-            const std::size_t w = k;
-            while (k < end && in[k] != ' ' && in[k] != '\t') ++k;
-            if (k > w && in[w] == '#') break;  // a comment runs to the end of the line
-            if (k > w) words.emplace_back(in, w, k - w);
-        }
-        const std::string head = words.empty() ? std::string() : words[0];
-        const auto where = [&] { return file + ": line " + std::to_string(line) + ": "; };
-        for (std::size_t i = 1; i < words.size(); ++i)
-            if (huge_exponent(words[i])) throw InputError(where() + "'" + quote_input(words[i]) + "' has an exponent of more than 9 digits");
-        if (head == "v" || head == "vn") {
-            for (std::size_t i = 1; i < words.size() && i <= 3; ++i) {
-                char* stop = nullptr;
-                const double x = std::strtod(words[i].c_str(), &stop);
-                if (stop == words[i].c_str()) throw InputError(where() + "'" + quote_input(words[i]) + "' is not a number");
-                if (!std::isfinite(x) || std::abs(x) > std::numeric_limits<float>::max())
-                    throw InputError(where() + "'" + quote_input(words[i]) + "' is not a finite number");
-            }
-        } else if (head == "s") {
-            facts.smoothing_groups = true;
-        } else if (head == "o" || head == "g") {
-            if (faces_since_group) ++facts.objects;  // tinyobjloader starts a shape here
-            faces_since_group = false;
-        } else if (head == "l" || head == "p") {
-            facts.lines_or_points = true;
-        } else if (head == "f") {
-            if (words.size() - 1 > 255)
-                throw InputError(where() + "a face with " + std::to_string(words.size() - 1) +
-                                 " vertices; at most 255 are supported");
-            faces_since_group = true;
-            out += 'f';
-            for (std::size_t i = 1; i < words.size(); ++i) {
-                std::string& w = words[i];
-                while (!w.empty() && w.back() == '/') w.pop_back();
-                // tinyobjloader reads indices with atoi, which turns "99999999999" into -1 (the
-                // last vertex) and "2x" into 2: each part must be an integer that fits an int.
-                for (std::size_t p = 0; p <= w.size();) {
-                    const std::size_t slash = std::min(w.find('/', p), w.size());
-                    const std::string part = w.substr(p, slash - p);
-                    if (!part.empty() && !is_int(part))
-                        throw InputError(where() + "face index '" + quote_input(part) + "' is not an integer in the range of int");
-                    p = slash + 1;
-                }
-                out += ' ';
-                out += w;
-            }
-            out += '\n';
-            at = next;
-            continue;
-        }
-        out.append(in, at, end - at);
-        out += '\n';
-        at = next;
-    }
-    if (faces_since_group) ++facts.objects;
-    return facts;
-}
-
 // One output mesh being filled: one (shape, material) pair.
 struct Bucket {
     Mesh mesh;
     int material = -1;
-    std::unordered_map<uint64_t, uint32_t> vertex_of;  // dedup key -> vertex in mesh
-    std::vector<int64_t> smooth_key;                   // per vertex: welded smooth vertex, or -1
+    std::unordered_map<uint64_t, uint32_t> vertex_of;  // dedup key -> vertex in mesh, unless in ObjBuilder::first_
+    std::vector<std::pair<uint32_t, uint32_t>> smoothed;  // (vertex, welded smooth vertex)
     std::vector<std::pair<uint32_t, std::size_t>> creased;  // (vertex, corner of the welded triangles)
 };
 
 class ObjBuilder {
 public:
-    ObjBuilder(const std::string& file, const tinyobj::attrib_t& attrib, const TextFacts& facts, const ImportOptions& o)
+    ObjBuilder(const std::string& file, const tinyobj::attrib_t& attrib, const ObjFacts& facts, const ImportOptions& o)
         : file_(file), a_(attrib), facts_(facts), flat_(o.obj_flat_normals), crease_(o.obj_smooth_angle) {}
 
     void add_shape(const tinyobj::shape_t& shape, std::vector<Bucket>& out);
@@ -201,28 +55,71 @@ private:
         const auto i = static_cast<std::size_t>(v) * 3;
         return {a_.vertices[i], a_.vertices[i + 1], a_.vertices[i + 2]};
     }
-    uint32_t emit(Bucket& b, const tinyobj::index_t& idx, uint64_t key, int64_t smooth, const glm::vec3& normal);
+    uint32_t emit(std::vector<Bucket>& out, std::size_t bucket, const tinyobj::index_t& idx, uint64_t key,
+                  int64_t smooth, const glm::vec3& normal);
+    uint32_t weld(const tinyobj::index_t& idx, unsigned group);
 
     const std::string& file_;
     const tinyobj::attrib_t& a_;
-    const TextFacts& facts_;
+    const ObjFacts& facts_;
     bool flat_;
     std::optional<double> crease_;  // auto-smooth: one welded vertex per position, normals per corner
-    std::unordered_map<uint64_t, uint32_t> weld_of_;  // (vertex, smoothing group) -> welded vertex
+    // Dedup without a hash lookup for the common case: per file vertex, the first (bucket, key)
+    // that used it and the vertex it got; later keys of the same file vertex go to the maps.
+    struct FirstUse {
+        uint64_t key = 0;  // 0: unused (no key is 0)
+        std::size_t bucket = 0;
+        uint32_t vertex = 0;
+    };
+    std::vector<FirstUse> first_;
+    struct FirstWeld {
+        uint64_t key = 0;  // 0: unused
+        uint32_t welded = 0;
+    };
+    std::vector<FirstWeld> first_weld_;
+    std::unordered_map<uint64_t, uint32_t> weld_of_;  // (vertex, smoothing group) -> welded vertex, unless in first_weld_
+    std::vector<glm::dvec3> polygon_;
     std::vector<glm::vec3> weld_pos_;
     std::vector<uint32_t> weld_tris_;  // triangles of the smooth faces, in welded vertices
 };
 
-// The bucket's vertex for `key` (new if unseen, or always new with key == 0).
-uint32_t ObjBuilder::emit(Bucket& b, const tinyobj::index_t& idx, uint64_t key, int64_t smooth, const glm::vec3& normal) {
-    if (key != 0)
-        if (const auto it = b.vertex_of.find(key); it != b.vertex_of.end()) return it->second;
+// The bucket's vertex for `key` (new if unseen, or always new with key == 0). Vertices are
+// numbered in the order their key is first seen in the bucket.
+uint32_t ObjBuilder::emit(std::vector<Bucket>& out, std::size_t bucket, const tinyobj::index_t& idx, uint64_t key,
+                          int64_t smooth, const glm::vec3& normal) {
+    Bucket& b = out[bucket];
+    FirstUse* first = nullptr;
+    if (key != 0) {
+        if (first_.empty()) first_.resize(a_.vertices.size() / 3);
+        FirstUse& f = first_[static_cast<std::size_t>(idx.vertex_index)];
+        if (f.key == key && f.bucket == bucket) return f.vertex;
+        if (f.key == 0) first = &f;
+        else if (const auto it = b.vertex_of.find(key); it != b.vertex_of.end()) return it->second;
+    }
     const auto v = static_cast<uint32_t>(b.mesh.positions.size());
     b.mesh.positions.push_back(position(idx.vertex_index));
     b.mesh.normals.push_back(normal);
-    b.smooth_key.push_back(smooth);
-    if (key != 0) b.vertex_of.emplace(key, v);
+    if (smooth >= 0) b.smoothed.emplace_back(v, static_cast<uint32_t>(smooth));
+    if (first) *first = {key, bucket, v};
+    else if (key != 0) b.vertex_of.emplace(key, v);
     return v;
+}
+
+// The welded smooth vertex of (file vertex, smoothing group), new if unseen.
+uint32_t ObjBuilder::weld(const tinyobj::index_t& idx, unsigned group) {
+    const auto v = static_cast<uint64_t>(idx.vertex_index);
+    const uint64_t key = (v << 32) | group;  // group > 0 here, so key > 0
+    if (first_weld_.empty()) first_weld_.resize(a_.vertices.size() / 3);
+    FirstWeld& f = first_weld_[v];
+    if (f.key == key) return f.welded;
+    if (f.key != 0) {
+        const auto [w, fresh] = weld_of_.try_emplace(key, static_cast<uint32_t>(weld_pos_.size()));
+        if (fresh) weld_pos_.push_back(position(idx.vertex_index));
+        return w->second;
+    }
+    f = {key, static_cast<uint32_t>(weld_pos_.size())};
+    weld_pos_.push_back(position(idx.vertex_index));
+    return f.welded;
 }
 
 void ObjBuilder::add_shape(const tinyobj::shape_t& shape, std::vector<Bucket>& out) {
@@ -235,6 +132,13 @@ void ObjBuilder::add_shape(const tinyobj::shape_t& shape, std::vector<Bucket>& o
         fail(ctx + ": a face has more than 255 vertices (tinyobjloader's limit)");
     const auto nv = static_cast<int64_t>(a_.vertices.size() / 3), nn = static_cast<int64_t>(a_.normals.size() / 3);
     std::map<int, std::size_t> bucket_of;  // material -> index into out (this shape only)
+    // A shape of one material becomes one mesh: room for its triangles' corners (a bound on its
+    // vertices too) before the first is written.
+    std::size_t corners = 0;
+    for (const unsigned char n : m.num_face_vertices)
+        if (n >= 3) corners += 3 * (std::size_t(n) - 2);
+    const bool one_material = std::adjacent_find(m.material_ids.begin(), m.material_ids.end(), std::not_equal_to<>()) ==
+                              m.material_ids.end();
 
     std::size_t first = 0;
     for (std::size_t f = 0; f < m.num_face_vertices.size(); first += m.num_face_vertices[f], ++f) {
@@ -242,7 +146,8 @@ void ObjBuilder::add_shape(const tinyobj::shape_t& shape, std::vector<Bucket>& o
         if (count < 3) continue;  // tinyobjloader already drops these with a warning
         const tinyobj::index_t* face = m.indices.data() + first;
         bool has_normals = true;
-        std::vector<glm::dvec3> polygon;
+        std::vector<glm::dvec3>& polygon = polygon_;
+        polygon.clear();
         for (std::size_t k = 0; k < count; ++k) {
             if (face[k].vertex_index < 0 || face[k].vertex_index >= nv)
                 fail(ctx + " face " + std::to_string(f + 1) + ": vertex index " + std::to_string(face[k].vertex_index + 1) + " is out of range (the file has " +
@@ -257,15 +162,24 @@ void ObjBuilder::add_shape(const tinyobj::shape_t& shape, std::vector<Bucket>& o
             Bucket b;
             b.material = material;
             b.mesh.name = shape.name;
+            if (one_material) {
+                reserve_huge(b.mesh.positions, corners);
+                reserve_huge(b.mesh.normals, corners);
+                reserve_huge(b.mesh.indices, corners);
+            }
             out.push_back(std::move(b));
         }
-        Bucket& b = out[slot->second];
+        const std::size_t bi = slot->second;
+        Bucket& b = out[bi];
         // Computed normals: smooth within the face's smoothing group, flat for `s off`/`s 0` faces
         // and for every face of a file without `s`; flat everywhere with the flat option; with a
         // crease angle, one group for the whole file, normals per corner.
         const unsigned group = crease_ ? 1u : facts_.smoothing_groups ? m.smoothing_group_ids[f] : 0u;
         const bool flat = !has_normals && (flat_ || group == 0);
-        const std::vector<uint32_t> tris = triangulate_polygon(polygon);
+        static constexpr uint32_t kTriangle[3] = {0, 1, 2};
+        std::vector<uint32_t> clipped;
+        if (count > 3) clipped = triangulate_polygon(polygon);
+        const std::span<const uint32_t> tris = count > 3 ? std::span<const uint32_t>(clipped) : std::span<const uint32_t>(kTriangle);
         for (std::size_t t = 0; t < tris.size(); t += 3) {
             const tinyobj::index_t* c[3] = {&face[tris[t]], &face[tris[t + 1]], &face[tris[t + 2]]};
             glm::vec3 face_normal(0, 0, 1);
@@ -281,23 +195,25 @@ void ObjBuilder::add_shape(const tinyobj::shape_t& shape, std::vector<Bucket>& o
                     const auto ni = static_cast<std::size_t>(idx.normal_index) * 3;
                     const glm::vec3 n(a_.normals[ni], a_.normals[ni + 1], a_.normals[ni + 2]);
                     // Key: vertex and normal index (+1 so that no key is 0), top bit clear.
-                    b.mesh.indices.push_back(emit(b, idx, ((v << 31) | static_cast<uint64_t>(idx.normal_index)) + 1, -1, n));
+                    b.mesh.indices.push_back(emit(out, bi, idx, ((v << 31) | static_cast<uint64_t>(idx.normal_index)) + 1, -1, n));
                 } else if (flat) {
-                    b.mesh.indices.push_back(emit(b, idx, 0, -1, face_normal));
+                    b.mesh.indices.push_back(emit(out, bi, idx, 0, -1, face_normal));
                 } else {
-                    const uint64_t wkey = (v << 32) | group;
-                    auto [w, fresh] = weld_of_.try_emplace(wkey, static_cast<uint32_t>(weld_pos_.size()));
-                    if (fresh) weld_pos_.push_back(position(idx.vertex_index));
-                    welded[k] = w->second;
+                    const uint32_t w = weld(idx, group);
+                    welded[k] = w;
                     if (crease_) {  // a vertex of its own, its normal that of its corner
-                        b.creased.emplace_back(emit(b, idx, 0, -1, glm::vec3(0, 0, 1)), weld_tris_.size() + std::size_t(k));
-                        b.mesh.indices.push_back(b.creased.back().first);
+                        const uint32_t own = emit(out, bi, idx, 0, -1, glm::vec3(0, 0, 1));
+                        out[bi].creased.emplace_back(own, weld_tris_.size() + std::size_t(k));
+                        out[bi].mesh.indices.push_back(own);
                     } else {
-                        b.mesh.indices.push_back(emit(b, idx, (uint64_t{1} << 63) | w->second, w->second, glm::vec3(0, 0, 1)));
+                        b.mesh.indices.push_back(emit(out, bi, idx, (uint64_t{1} << 63) | w, w, glm::vec3(0, 0, 1)));
                     }
                 }
             }
-            if (!has_normals && !flat) weld_tris_.insert(weld_tris_.end(), welded, welded + 3);
+            if (!has_normals && !flat) {
+                if (weld_tris_.empty()) reserve_huge(weld_tris_, corners);
+                weld_tris_.insert(weld_tris_.end(), welded, welded + 3);
+            }
         }
     }
 }
@@ -354,23 +270,12 @@ void import_obj(InputFiles& files, const InputFile& obj, Scene& out, const glm::
     if (text.find('\0') != std::string::npos)
         throw InputError(file + ": the file contains NUL bytes; it is not an OBJ text file");
     if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 byte order mark
-    std::string prepared;
-    const TextFacts facts = prepare_text(text, prepared, file);
-    // Refused before tinyobjloader builds a shape per object (10^6 one-face objects would
-    // otherwise take gigabytes before any check).
-    if (facts.objects > options.max_draws)
-        throw InputError(file + ": " + std::to_string(facts.objects) + " objects or groups with faces; at most " +
-                         std::to_string(options.max_draws) + " draws are allowed");
-
-    tinyobj::attrib_t attrib;
-    std::vector<tinyobj::shape_t> shapes;
-    std::vector<tinyobj::material_t> materials;
-    std::string warn, err;
-    std::istringstream in(prepared);
-    MtlReader mtl(files, obj);
-    if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, &mtl, /*triangulate=*/false,
-                          /*default_vcols_fallback=*/false))
-        throw InputError(file + ": " + one_line(err, "tinyobjloader reported an unspecified error"));
+    std::optional<ObjText> fast = parse_obj_fast(text, files, obj, options.max_draws);
+    const ObjText parsed = fast ? std::move(*fast) : parse_obj_reference(text, file, files, obj, options.max_draws);
+    const tinyobj::attrib_t& attrib = parsed.attrib;
+    const std::vector<tinyobj::shape_t>& shapes = parsed.shapes;
+    const std::vector<tinyobj::material_t>& materials = parsed.materials;
+    const ObjFacts& facts = parsed.facts;
 
     // prepare_text checked the numbers already; this guards against parser surprises.
     for (std::size_t i = 0; i < attrib.vertices.size(); ++i)
@@ -392,8 +297,7 @@ void import_obj(InputFiles& files, const InputFile& obj, Scene& out, const glm::
 
     const std::vector<glm::vec3> smooth = builder.welded_normals();
     for (Bucket& b : buckets) {
-        for (std::size_t v = 0; v < b.mesh.positions.size(); ++v)
-            if (b.smooth_key[v] >= 0) b.mesh.normals[v] = smooth[static_cast<std::size_t>(b.smooth_key[v])];
+        for (const auto& [v, w] : b.smoothed) b.mesh.normals[v] = smooth[w];
         for (const auto& [v, corner] : b.creased) b.mesh.normals[v] = smooth[corner];
         validate_mesh(b.mesh, file + ": object '" + quote_input(b.mesh.name) + "'");
         drop_degenerate(b.mesh.indices, b.mesh.positions);

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
+
+#include "io/huge_pages.hpp"
 
 namespace lambert {
 
@@ -11,6 +14,18 @@ Mesh make_sphere(uint32_t segments, uint32_t rings) {
     Mesh m;
     m.name = "sphere";
     const double pi = std::numbers::pi;
+    const std::size_t row = std::size_t(segments) + 1;
+    reserve_huge(m.positions, row * (std::size_t(rings) + 1));
+    reserve_huge(m.normals, row * (std::size_t(rings) + 1));
+    reserve_huge(m.indices, std::size_t(segments) * (2 * std::size_t(rings) - 2) * 3);
+    // The angle around the axis depends on the column only: its sine and cosine once per column
+    // (the same expressions as per vertex, so the same values).
+    std::vector<double> sin_phi(row), cos_phi(row);
+    for (uint32_t s = 0; s <= segments; ++s) {
+        const double phi = 2.0 * pi * (s % segments) / segments;
+        sin_phi[s] = std::sin(phi);
+        cos_phi[s] = std::cos(phi);
+    }
     for (uint32_t r = 0; r <= rings; ++r) {
         const double theta = pi * r / rings;  // from +Y down to -Y
         // Exact poles and an exact seam (the last column repeats the first one's position), so
@@ -20,16 +35,15 @@ Mesh make_sphere(uint32_t segments, uint32_t rings) {
         const double sin_theta = pole ? 0.0 : std::sin(theta);
         const double cos_theta = r == 0 ? 1.0 : r == rings ? -1.0 : std::cos(theta);
         for (uint32_t s = 0; s <= segments; ++s) {
-            const double phi = 2.0 * pi * (s % segments) / segments;
-            const glm::dvec3 p(sin_theta * std::sin(phi), cos_theta, sin_theta * std::cos(phi));
+            const glm::dvec3 p(sin_theta * sin_phi[s], cos_theta, sin_theta * cos_phi[s]);
             m.positions.emplace_back(p);
             m.normals.emplace_back(p);
         }
     }
-    const uint32_t row = segments + 1;
+    const auto row32 = static_cast<uint32_t>(row);
     for (uint32_t r = 0; r < rings; ++r)
         for (uint32_t s = 0; s < segments; ++s) {
-            const uint32_t a = r * row + s, b = a + row, c = b + 1, d = a + 1;
+            const uint32_t a = r * row32 + s, b = a + row32, c = b + 1, d = a + 1;
             // Counter-clockwise seen from outside. The pole rows would give zero-area
             // triangles; skip those.
             if (r != 0) m.indices.insert(m.indices.end(), {a, b, d});

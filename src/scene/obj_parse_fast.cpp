@@ -1,0 +1,373 @@
+// parse_obj_fast (scene/obj_parse.hpp): one pass over the OBJ text that reproduces what
+// prepare_text + tinyobjloader's LoadObj (triangulation off) give, for the statements it knows;
+// any other line makes it decline. Built with -ffp-contract=off (CMakeLists.txt), so that the
+// number arithmetic below is the same sequence of roundings as tinyobjloader's.
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "io/huge_pages.hpp"
+#include "scene/input_error.hpp"
+#include "scene/obj_parse.hpp"
+
+namespace lambert {
+namespace {
+
+bool is_space(char c) { return c == ' ' || c == '\t'; }
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// tinyobjloader's tryParseDouble, the same operations in the same order (so the same double),
+// over one whole word [s, end). False, where the reference might read it otherwise or refuse it,
+// unless the word is entirely [sign] (digits [. digits] | . digits) [(e|E) [sign] 1-9 digits].
+bool parse_number(const char* s, const char* end, double& out) {
+    static constexpr double kPowLut[] = {1.0, 0.1, 0.01, 0.001, 0.0001, 0.00001, 0.000001, 0.0000001};
+    const char* c = s;
+    char sign = '+';
+    if (c < end && (*c == '+' || *c == '-')) sign = *c++;
+    double mantissa = 0.0;
+    int digits = 0;
+    while (c < end && is_digit(*c)) {
+        mantissa *= 10;
+        mantissa += static_cast<int>(*c - 0x30);
+        ++c;
+        ++digits;
+    }
+    if (c < end && *c == '.') {
+        ++c;
+        int read = 1;
+        while (c < end && is_digit(*c)) {
+            mantissa += static_cast<int>(*c - 0x30) * (read < 8 ? kPowLut[read] : std::pow(10.0, -read));
+            ++read;
+            ++c;
+            ++digits;
+        }
+    }
+    if (digits == 0) return false;
+    int exponent = 0;
+    if (c < end && (*c == 'e' || *c == 'E')) {
+        ++c;
+        char exp_sign = '+';
+        if (c < end && (*c == '+' || *c == '-')) exp_sign = *c++;
+        int read = 0;
+        while (c < end && is_digit(*c)) {
+            if (++read > 9) return false;
+            exponent *= 10;
+            exponent += static_cast<int>(*c - 0x30);
+            ++c;
+        }
+        if (read == 0) return false;
+        exponent *= (exp_sign == '+' ? 1 : -1);
+    }
+    if (c != end) return false;
+    out = (sign == '+' ? 1 : -1) * (exponent ? std::ldexp(mantissa * std::pow(5.0, exponent), exponent) : mantissa);
+    return true;
+}
+
+// A face index as tinyobjloader's atoi + fixIndex reads it, where that agrees with prepare_text's
+// is_int: an optional sign and 1 to 9 digits, not 0; negative counts back from `n`.
+bool parse_index(const char*& c, const char* end, int n, int& out) {
+    bool negative = false;
+    if (c < end && (*c == '+' || *c == '-')) negative = *c++ == '-';
+    int value = 0, read = 0;
+    while (c < end && is_digit(*c)) {
+        if (++read > 9) return false;
+        value = value * 10 + (*c++ - '0');
+    }
+    if (read == 0 || value == 0) return false;
+    out = negative ? n - value : value - 1;
+    return true;
+}
+
+// The words of a line after its first, up to a word that starts with '#' (prepare_text's rule).
+struct Words {
+    const char* at;
+    const char* end;
+    bool next(std::string_view& w) {
+        while (at < end && is_space(*at)) ++at;
+        if (at == end || *at == '#') return false;
+        const char* from = at;
+        while (at < end && !is_space(*at)) ++at;
+        w = std::string_view(from, std::size_t(at - from));
+        return true;
+    }
+};
+
+bool any_huge_exponent(const char* at, const char* end) {
+    Words words{at, end};
+    for (std::string_view w; words.next(w);)
+        if (huge_exponent(w)) return true;
+    return false;
+}
+
+// tinyobjloader's SplitString(s, ' ', '\\') for mtllib.
+std::vector<std::string> split_mtllib(std::string_view s) {
+    std::vector<std::string> out;
+    std::string token;
+    bool escaping = false;
+    for (const char ch : s) {
+        if (escaping) {
+            escaping = false;
+        } else if (ch == '\\') {
+            escaping = true;
+            continue;
+        } else if (ch == ' ') {
+            if (!token.empty()) out.push_back(token);
+            token.clear();
+            continue;
+        }
+        token += ch;
+    }
+    out.push_back(token);
+    return out;
+}
+
+class FastParser {
+public:
+    FastParser(InputFiles& files, const InputFile& obj, std::size_t max_draws)
+        : mtl_(files, obj), max_draws_(max_draws) {}
+    bool run(std::string_view text);
+    ObjText result() { return std::move(out_); }
+
+private:
+    bool line(const char* p, const char* e);
+    bool vector3(const char* p, const char* e, std::vector<tinyobj::real_t>& to);
+    bool face(const char* p, const char* e);
+    // tinyobjloader's exportGroupsToShape for faces appended to shape_ as they came.
+    void export_faces() {
+        if (pending_) shape_.name = name_;
+        pending_ = false;
+    }
+    bool new_group();
+
+    MtlReader mtl_;
+    std::size_t max_draws_;
+    ObjText out_;
+    tinyobj::shape_t shape_;
+    std::string name_;
+    bool pending_ = false;  // faces in shape_ not exported yet (tinyobjloader's prim_group)
+    bool faces_since_group_ = false;
+    int material_ = -1;
+    unsigned smoothing_ = 0;
+    int texcoords_ = 0;
+    std::map<std::string, int> material_map_;
+    std::set<std::string> material_files_;
+    std::vector<tinyobj::index_t> corners_;
+};
+
+bool FastParser::vector3(const char* p, const char* e, std::vector<tinyobj::real_t>& to) {
+    Words words{p, e};
+    std::string_view w;
+    double v[3];
+    for (double& x : v) {
+        if (!words.next(w) || !parse_number(w.data(), w.data() + w.size(), x)) return false;
+        // prepare_text refuses what is not finite or beyond float's range; its strtod and the
+        // arithmetic above might round a value near that bound apart, so the reference decides.
+        if (!(std::abs(x) <= 0.5 * double(std::numeric_limits<float>::max()))) return false;
+    }
+    while (words.at < e && is_space(*words.at)) ++words.at;
+    if (words.at != e) return false;  // a fourth word or a comment: vertex colours, or not
+    for (const double x : v) to.push_back(static_cast<tinyobj::real_t>(x));
+    return true;
+}
+
+bool FastParser::face(const char* p, const char* e) {
+    const int nv = static_cast<int>(out_.attrib.vertices.size() / 3);
+    const int nn = static_cast<int>(out_.attrib.normals.size() / 3);
+    corners_.clear();
+    Words words{p, e};
+    for (std::string_view w; words.next(w);) {
+        while (!w.empty() && w.back() == '/') w.remove_suffix(1);  // "1//", "1/2/": prepare_text drops them
+        const char* c = w.data();
+        const char* end = c + w.size();
+        tinyobj::index_t idx{-1, -1, -1};
+        if (!parse_index(c, end, nv, idx.vertex_index)) return false;
+        if (c < end) {
+            if (*c++ != '/') return false;
+            if (*c == '/') {  // v//vn
+                ++c;
+                if (!parse_index(c, end, nn, idx.normal_index)) return false;
+            } else {  // v/vt or v/vt/vn
+                if (!parse_index(c, end, texcoords_, idx.texcoord_index)) return false;
+                if (c < end) {
+                    if (*c++ != '/' || !parse_index(c, end, nn, idx.normal_index)) return false;
+                }
+            }
+            if (c != end) return false;
+        }
+        corners_.push_back(idx);
+    }
+    if (corners_.size() < 3 || corners_.size() > 255) return false;
+    tinyobj::mesh_t& m = shape_.mesh;
+    m.indices.insert(m.indices.end(), corners_.begin(), corners_.end());
+    m.num_face_vertices.push_back(static_cast<unsigned char>(corners_.size()));
+    m.material_ids.push_back(material_);
+    m.smoothing_group_ids.push_back(smoothing_);
+    pending_ = true;
+    faces_since_group_ = true;
+    return true;
+}
+
+// An `o` or `g` line: the faces so far become a shape; prepare_text counts an object.
+bool FastParser::new_group() {
+    if (faces_since_group_ && ++out_.facts.objects > max_draws_) return false;  // the reference refuses it
+    faces_since_group_ = false;
+    export_faces();
+    if (!shape_.mesh.indices.empty()) {
+        if (out_.shapes.empty()) {  // the first shape had the room for all faces: give back the rest
+            shape_.mesh.indices.shrink_to_fit();
+            shape_.mesh.num_face_vertices.shrink_to_fit();
+            shape_.mesh.material_ids.shrink_to_fit();
+            shape_.mesh.smoothing_group_ids.shrink_to_fit();
+        }
+        out_.shapes.push_back(std::move(shape_));
+    }
+    shape_ = tinyobj::shape_t();
+    return true;
+}
+
+bool FastParser::line(const char* p, const char* e) {
+    while (p < e && is_space(*p)) ++p;
+    if (p == e || *p == '#') return true;
+    const char* head_end = p;
+    while (head_end < e && !is_space(*head_end)) ++head_end;
+    const std::string_view head(p, std::size_t(head_end - p));
+    const bool spaced = head_end < e;  // tinyobjloader wants a space or tab after the keyword
+    if (head == "v") return spaced && vector3(head_end, e, out_.attrib.vertices);
+    if (head == "f") return spaced && face(head_end, e);
+    if (head == "vn") return spaced && vector3(head_end, e, out_.attrib.normals);
+    if (head == "vt") {
+        if (!spaced || any_huge_exponent(head_end, e)) return false;
+        ++texcoords_;  // their values are not used
+        return true;
+    }
+    if (head == "s") {
+        out_.facts.smoothing_groups = true;
+        Words words{head_end, e};
+        std::string_view w, more;
+        if (!words.next(w) || words.next(more)) return false;
+        if (w == "off") {
+            smoothing_ = 0;
+            return true;
+        }
+        if (w.size() > 9) return false;
+        unsigned id = 0;
+        for (const char c : w) {
+            if (!is_digit(c)) return false;
+            id = id * 10 + unsigned(c - '0');
+        }
+        smoothing_ = id;
+        return true;
+    }
+    if (any_huge_exponent(head_end, e)) return false;
+    if (head == "o") {
+        if (!spaced || !new_group()) return false;
+        name_.assign(p + 2, e);  // the rest of the line as it is, as tinyobjloader takes it
+        return true;
+    }
+    if (head == "g") {
+        if (!spaced || !new_group()) return false;
+        name_.clear();  // every word after "g" (comments too), joined by single spaces
+        for (const char* c = head_end; c < e;) {
+            while (c < e && is_space(*c)) ++c;
+            const char* from = c;
+            while (c < e && !is_space(*c)) ++c;
+            if (c == from) break;
+            if (!name_.empty()) name_ += ' ';
+            name_.append(from, c);
+        }
+        return true;
+    }
+    if (head == "usemtl") {
+        const char* c = head_end;
+        while (c < e && is_space(*c)) ++c;
+        const char* from = c;
+        while (c < e && !is_space(*c)) ++c;
+        const auto it = material_map_.find(std::string(from, c));
+        const int id = it != material_map_.end() ? it->second : -1;
+        if (id != material_) {
+            export_faces();
+            material_ = id;
+        }
+        return true;
+    }
+    if (head == "mtllib") {
+        if (!spaced) return false;
+        std::string warn, err;
+        for (const std::string& f : split_mtllib(std::string_view(p + 7, std::size_t(e - p - 7)))) {
+            if (material_files_.count(f) > 0) continue;
+            if (mtl_(f, &out_.materials, &material_map_, &warn, &err)) {
+                material_files_.insert(f);
+                break;
+            }
+        }
+        return true;
+    }
+    return false;  // l, p and everything else: the reference
+}
+
+// Upper bounds on what the text holds, from the first characters of each line: so that every
+// array is allocated once, at its final size or a little more (io/huge_pages.hpp).
+struct Counts {
+    std::size_t v = 0, vn = 0, f = 0, f_bytes = 0;
+};
+
+Counts count_lines(std::string_view text) {
+    Counts n;
+    const char* at = text.data();
+    const char* const end = at + text.size();
+    while (at < end) {
+        const char* e = static_cast<const char*>(std::memchr(at, '\n', std::size_t(end - at)));
+        if (!e) e = end;
+        const char* p = at;
+        while (p < e && is_space(*p)) ++p;
+        if (e - p >= 2) {
+            if (p[0] == 'v' && is_space(p[1])) ++n.v;
+            else if (p[0] == 'v' && p[1] == 'n') ++n.vn;
+            else if (p[0] == 'f' && is_space(p[1])) {
+                ++n.f;
+                n.f_bytes += std::size_t(e - p);
+            }
+        }
+        at = e + 1;
+    }
+    return n;
+}
+
+bool FastParser::run(std::string_view text) {
+    // Lines that end in a lone \r are counted as one here: the bounds are then too small, which
+    // only costs a reallocation.
+    const Counts n = count_lines(text);
+    reserve_huge(out_.attrib.vertices, 3 * n.v);
+    reserve_huge(out_.attrib.normals, 3 * n.vn);
+    reserve_huge(shape_.mesh.indices, n.f_bytes / 2);  // a corner takes at least 2 bytes ("f 1 2 3")
+    reserve_huge(shape_.mesh.num_face_vertices, n.f);
+    reserve_huge(shape_.mesh.material_ids, n.f);
+    reserve_huge(shape_.mesh.smoothing_group_ids, n.f);
+    const char* at = text.data();
+    const char* const end = at + text.size();
+    while (at < end) {
+        const char* e = at;
+        while (e < end && *e != '\n' && *e != '\r') ++e;
+        if (!line(at, e)) return false;
+        at = e < end && *e == '\r' && e + 1 < end && e[1] == '\n' ? e + 2 : e + 1;
+    }
+    if (faces_since_group_ && ++out_.facts.objects > max_draws_) return false;
+    export_faces();
+    if (!shape_.mesh.indices.empty()) out_.shapes.push_back(std::move(shape_));
+    return true;
+}
+
+}  // namespace
+
+std::optional<ObjText> parse_obj_fast(std::string_view text, InputFiles& files, const InputFile& obj,
+                                      std::size_t max_draws) {
+    FastParser parser(files, obj, max_draws);
+    try {
+        if (!parser.run(text)) return std::nullopt;
+    } catch (const InputError&) {
+        return std::nullopt;  // an mtllib the reader refused: the reference reports what comes first
+    }
+    return parser.result();
+}
+
+}  // namespace lambert

@@ -1,0 +1,193 @@
+// The fast OBJ parser against the reference (prepare_text + tinyobjloader's LoadObj): wherever
+// the fast one answers, its attributes, shapes and materials are those of the reference bit for
+// bit (scene/obj_parse.hpp), on every OBJ file of the repository and on generated text; it
+// answers for the forms real files use and declines the others. CPU only.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "scene/input_error.hpp"
+#include "scene/obj_parse.hpp"
+#include "support/import_util.hpp"
+
+using namespace lambert;
+using namespace lambert::test;
+
+namespace {
+
+struct Outcome {
+    std::optional<ObjText> fast;
+    std::optional<ObjText> reference;  // nullopt: refused
+    std::string refusal;
+};
+
+Outcome parse_both(const fs::path& path) {
+    InputFiles files;
+    const InputFile& obj = files.open(path, uint64_t{1} << 30);
+    std::string_view text = *obj.bytes;
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+    Outcome o;
+    o.fast = parse_obj_fast(text, files, obj, 1000);
+    InputFiles files2;
+    const InputFile& obj2 = files2.open(path, uint64_t{1} << 30);
+    try {
+        o.reference = parse_obj_reference(text, obj2.name, files2, obj2, 1000);
+    } catch (const InputError& e) {
+        o.refusal = e.what();
+    }
+    return o;
+}
+
+// Every fast answer is the reference's; returns whether the fast parser answered.
+bool expect_agree(const fs::path& path) {
+    const Outcome o = parse_both(path);
+    if (!o.fast) return false;
+    EXPECT_TRUE(o.reference) << path << ": the fast parser accepted what the reference refuses: " << o.refusal;
+    if (o.reference) {
+        EXPECT_EQ(obj_text_difference(*o.fast, *o.reference), "") << path;
+    }
+    return true;
+}
+
+bool has_nul_or_utf16(const fs::path& p) {
+    const std::string t = read_text(p);
+    return t.find('\0') != std::string::npos || t.rfind("\xFE\xFF", 0) == 0 || t.rfind("\xFF\xFE", 0) == 0;
+}
+
+}  // namespace
+
+TEST(ObjParse, EveryRepositoryObjFileAgrees) {
+    std::size_t files = 0, answered = 0;
+    std::string declined;
+    for (const char* dir : {"assets", "tests/data", "fuzz/seeds"})
+        for (const auto& e : fs::recursive_directory_iterator(fs::path(LAMBERT_SOURCE_DIR) / dir)) {
+            if (!e.is_regular_file() || e.path().extension() != ".obj" || has_nul_or_utf16(e.path())) continue;
+            ++files;
+            if (expect_agree(e.path())) ++answered;
+            else declined += " " + e.path().filename().string();
+        }
+    EXPECT_GT(files, 30u);
+    // The rest have lines, points, vertex colours, crease tags, or numbers and indices broken on
+    // purpose (the fuzz regressions, tests/data/bad).
+    EXPECT_GE(answered, 20u) << answered << " of " << files << "; declined:" << declined;
+    // The models of assets/ that are not about edge cases of the format are all read fast.
+    for (const char* model : {"assets/models/spot-obj/spot.obj", "assets/scenes/models/octahedron.obj",
+                              "assets/models/obj-edge/cornell_box.obj", "assets/models/obj-edge/cube.obj"})
+        EXPECT_TRUE(expect_agree(fs::path(LAMBERT_SOURCE_DIR) / model)) << model;
+}
+
+TEST(ObjParse, TheCommonFormsAreReadByTheFastParser) {
+    TempDir dir;
+    dir.write("m.mtl", "newmtl red\nKd 1 0 0\nnewmtl blue\nKd 0 0 1\n");
+    const std::vector<std::string> texts = {
+        "v 0.296502 -0.907931 0.450151\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",  // the bunny's form
+        "# comment\r\nv 1 2 3\r\nv 4 5 6\r\nv 7 8 -9\r\nvn 0 0 1\r\nf 1//1 2//1 3//1\r\n",
+        "v 1 0 0\rv 0 1 0\rv 0 0 1\rf 1 2 3\r",
+        "v -.5 +1. 1e3\nv 1E-3 -0.0 3.14159265358979\nv 0.1234567890123 12345678901234567890 7\nf -3 -2 -1 # tail\n",
+        "mtllib m.mtl\no  spaced name  \nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 1\nusemtl red\n"
+        "s 1\nf 1/1 2/2 3/1 4/2\nusemtl blue\ns off\nf 1/1/ 2/2/ 3/1/\ng a  b #c\nusemtl nothing\nf 1 3 4\n"
+        "g \nf 4 3 1\no\tx\nusemtl red\n",
+        "v 1 0 0\nv 0 1 0\nv 0 0 1\nvn 1 0 0\nf 1/1/1 2/2/1 3/3/1\nf 1// 2// 3//\ns 7\nf 3 2 1\n",
+    };
+    for (std::size_t i = 0; i < texts.size(); ++i) {
+        const fs::path p = dir.write("t" + std::to_string(i) + ".obj", texts[i]);
+        EXPECT_TRUE(expect_agree(p)) << "text " << i << " was not read by the fast parser:\n" << texts[i];
+    }
+}
+
+TEST(ObjParse, DeclinesWhatItDoesNotReproduce) {
+    TempDir dir;
+    const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    const std::vector<std::string> texts = {
+        tri + "l 1 2\nf 1 2 3\n",         tri + "p 1\nf 1 2 3\n",
+        "v 1 2 3 0.5 0.5 0.5\n" + tri + "f 1 2 3\n",
+        "v 1 nan 2\n" + tri + "f 1 2 3\n", tri + "f 1 2 0\n",
+        tri + "f 1e1 2 3\n",              "v 3.4028235e38 0 0\n" + tri + "f 1 2 3\n",
+        tri + "f 1 2\n",                  tri + "s\nf 1 2 3\n",
+        tri + "o\nf 1 2 3\n",             tri + "f 1 2 99999999999\n",
+        tri + "vw 0 0 1\nf 1 2 3\n",      tri + "f 1/2/3/4 2 3\n",
+        "v 1e1234567890 0 0\n" + tri + "f 1 2 3\n",
+        tri + "o 1e12345678901\nf 1 2 3\n",
+    };
+    for (std::size_t i = 0; i < texts.size(); ++i) {
+        const fs::path p = dir.write("d" + std::to_string(i) + ".obj", texts[i]);
+        EXPECT_FALSE(parse_both(p).fast) << "text " << i << ":\n" << texts[i];
+    }
+}
+
+// Random files in the grammar the fast parser reads, numbers in many spellings (every digit
+// count up to 17, leading dots, signs, exponents to 1e±40, more than 7 decimals, which take
+// tinyobjloader's pow path), relative and absolute indices in each slot form, objects, groups,
+// materials and smoothing groups.
+TEST(ObjParse, GeneratedFilesAgree) {
+    TempDir dir;
+    dir.write("g.mtl", "newmtl a\nKd 1 0 0\nnewmtl b\nKd 0 1 0\n");
+    std::mt19937_64 rng(12345);
+    auto pick = [&](int n) { return int(rng() % unsigned(n)); };
+    auto number = [&]() {
+        const double x = std::ldexp(double(rng() % 1000000007) / 1000000007.0 - 0.5, pick(60) - 30);
+        char buf[64];
+        switch (pick(5)) {
+            case 0: std::snprintf(buf, sizeof buf, "%.*g", 1 + pick(17), x); break;
+            case 1: std::snprintf(buf, sizeof buf, "%.*e", pick(12), x * std::pow(10.0, pick(20) - 10)); break;
+            case 2: std::snprintf(buf, sizeof buf, "%.*f", pick(12), x); break;
+            case 3: std::snprintf(buf, sizeof buf, "%d", pick(2000) - 1000); break;
+            default: std::snprintf(buf, sizeof buf, "%.6f", x); break;
+        }
+        std::string s = buf;
+        if (s.rfind("0.", 0) == 0 && pick(3) == 0) s.erase(0, 1);  // ".5"
+        if (s.rfind("-0.", 0) == 0 && pick(3) == 0) s.erase(1, 1);  // "-.5"
+        if (s[0] != '-' && pick(8) == 0) s = "+" + s;
+        return s;
+    };
+    std::size_t answered = 0;
+    for (int f = 0; f < 60; ++f) {
+        std::ostringstream t;
+        int v = 0, vt = 0, vn = 0;
+        if (pick(2)) t << "mtllib g.mtl\n";
+        for (int l = 0; l < 300; ++l) {
+            const int kind = pick(20);
+            if (kind < 7 || v < 3) {
+                t << "v " << number() << ' ' << number() << ' ' << number() << '\n';
+                ++v;
+            } else if (kind < 9) {
+                t << "vn " << number() << ' ' << number() << ' ' << number() << '\n';
+                ++vn;
+            } else if (kind < 10) {
+                t << "vt " << number() << ' ' << number() << '\n';
+                ++vt;
+            } else if (kind < 16) {
+                const int corners = 3 + (pick(4) == 0 ? pick(6) : 0);
+                const int form = pick(4);  // v, v/vt, v//vn, v/vt/vn (each slot only when there is one)
+                t << 'f';
+                for (int c = 0; c < corners; ++c) {
+                    auto index = [&](int n) { return pick(2) ? std::to_string(1 + pick(n)) : std::to_string(-1 - pick(n)); };
+                    t << (pick(4) ? " " : "\t") << index(v);
+                    if (form == 1 && vt) t << '/' << index(vt);
+                    if (form == 2 && vn) t << "//" << index(vn);
+                    if (form == 3 && vt && vn) t << '/' << index(vt) << '/' << index(vn);
+                    if (form == 0 && pick(6) == 0) t << "//";
+                }
+                t << (pick(8) == 0 ? " # c\n" : "\n");
+            } else if (kind == 16) {
+                t << (pick(2) ? "o obj " : "g grp ") << pick(5) << (pick(3) ? "" : "  ") << '\n';
+            } else if (kind == 17) {
+                t << "usemtl " << (pick(3) == 0 ? "none" : pick(2) ? "a" : "b") << '\n';
+            } else if (kind == 18) {
+                t << "s " << (pick(3) == 0 ? "off" : std::to_string(pick(4))) << '\n';
+            } else {
+                t << "# " << number() << '\n';
+            }
+        }
+        const fs::path p = dir.write("gen" + std::to_string(f) + ".obj", t.str());
+        if (expect_agree(p)) ++answered;
+    }
+    EXPECT_GT(answered, 50u);
+}
