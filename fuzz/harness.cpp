@@ -12,6 +12,8 @@
 #include "math/model_stack.hpp"
 #include "scene/input_error.hpp"
 #include "scene/model_import.hpp"
+#include "scene/limits.hpp"
+#include "scene/obj_parse.hpp"
 #include "scene/scene_file.hpp"
 #include "scene/scene_source.hpp"
 
@@ -74,6 +76,33 @@ const fs::path& work_dir() {
     return dir;
 }
 
+namespace {
+
+// The fast OBJ parser must agree with the reference wherever it answers (scene/obj_parse.hpp):
+// a disagreement, or a fast answer for a text the reference refuses, aborts (a finding).
+void check_obj_parsers(const fs::path& file) {
+    InputFiles fast_files, reference_files;
+    const InputFile& a = fast_files.open(file, kMaxObjBytes);
+    std::string_view text = *a.bytes;
+    if (text.find('\0') != std::string_view::npos) return;  // import_obj refuses these before parsing
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+    const std::optional<ObjText> fast = parse_obj_fast(text, fast_files, a, SceneLimits::kDefaultMaxDraws);
+    if (!fast) return;
+    const InputFile& b = reference_files.open(file, kMaxObjBytes);
+    std::string difference;
+    try {
+        difference = obj_text_difference(*fast, parse_obj_reference(text, b.name, reference_files, b, SceneLimits::kDefaultMaxDraws));
+    } catch (const InputError& e) {
+        difference = std::string("the reference refuses it: ") + e.what();
+    }
+    if (!difference.empty()) {
+        std::fprintf(stderr, "fuzz_obj: the fast OBJ parser differs from the reference: %s\n", difference.c_str());
+        std::abort();
+    }
+}
+
+}  // namespace
+
 bool load_input(Format format, const uint8_t* data, std::size_t size, std::string* refusal) {
     const fs::path& dir = work_dir();
     try {
@@ -92,6 +121,7 @@ bool load_input(Format format, const uint8_t* data, std::size_t size, std::strin
                 write_file(dir / "in.obj", data, obj_size);
                 if (at != std::string_view::npos)
                     write_file(dir / "fuzz.mtl", data + at + kMarker.size(), size - at - kMarker.size());
+                check_obj_parsers(dir / "in.obj");
                 (void)load_scene((dir / "in.obj").string(), SceneFileOptions{});
                 return true;
             }
