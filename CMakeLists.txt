@@ -179,6 +179,7 @@ add_library(lambert_core STATIC
   src/render/shader_features.cpp
   src/render/gpu_mesh.cpp
   src/render/gpu_textures.cpp
+  src/render/mesh_layout.cpp
   src/render/draw_constants.cpp
   src/render/renderer.cpp
   src/render/frame_images.cpp
@@ -268,6 +269,7 @@ add_library(lambert_bench STATIC
   src/bench/perf_goals.cpp
   src/bench/perf_process.cpp
   src/bench/perf_peers.cpp
+  src/bench/perf_prep.cpp
   src/bench/perf_report.cpp
   src/bench/perf_run.cpp
 )

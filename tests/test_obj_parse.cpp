@@ -191,3 +191,30 @@ TEST(ObjParse, GeneratedFilesAgree) {
     }
     EXPECT_GT(answered, 50u);
 }
+
+// The importer's vertex dedup (a first-use table per file vertex, a map per mesh for the rest):
+// the same file vertex used by faces of two materials, and with two normals in one material,
+// gives each mesh its own vertices, every corner the position and normal its face names.
+TEST(ObjParse, SharedVerticesStayApartPerMaterialAndNormal) {
+    TempDir dir;
+    dir.write("m.mtl", "newmtl a\nKd 1 0 0\nnewmtl b\nKd 0 1 0\n");
+    const fs::path p = dir.write("shared.obj",
+                                 "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\nvn 0 0 -1\n"
+                                 "usemtl a\nf 1//1 2//1 3//1\nf 1//2 3//2 2//2\nusemtl b\nf 1//1 3//1 4//1\n");
+    const Scene s = load(p);
+    ASSERT_EQ(s.meshes.size(), 2u);
+    const glm::vec3 v[4] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    const uint32_t corners[2][6] = {{0, 1, 2, 0, 2, 1}, {0, 2, 3, 0, 0, 0}};
+    const float nz[2][2] = {{1, -1}, {1, 1}};
+    for (std::size_t m = 0; m < 2; ++m) {
+        const Mesh& mesh = s.meshes[m];
+        ASSERT_EQ(mesh.indices.size(), m == 0 ? 6u : 3u);
+        EXPECT_EQ(mesh.positions.size(), m == 0 ? 6u : 3u) << "mesh " << m;  // (vertex, normal) pairs of its own
+        for (std::size_t k = 0; k < mesh.indices.size(); ++k) {
+            const uint32_t i = mesh.indices[k];
+            ASSERT_LT(i, mesh.positions.size());
+            EXPECT_EQ(mesh.positions[i], v[corners[m][k]]) << "mesh " << m << " corner " << k;
+            EXPECT_EQ(mesh.normals[i], glm::vec3(0, 0, nz[m][k / 3])) << "mesh " << m << " corner " << k;
+        }
+    }
+}

@@ -32,6 +32,8 @@ struct PerfArgs {
     bool batch_only = false;
     bool sizes_only = false;
     bool capture_only = false;
+    bool prep_only = false;
+    bool prep_big = false;
     std::string model;  // empty: the 1M-triangle glb (--quick: Box.glb) of the assets folder
     std::string out = "bench-results";
     bool validation = false;
@@ -63,6 +65,8 @@ int run_perf(const PerfArgs& a) {
     o.batch_only = a.batch_only;
     o.sizes_only = a.sizes_only;
     o.capture_only = a.capture_only;
+    o.prep_only = a.prep_only;
+    if (a.prep_big) o.prep_max_triangles = 9000000;
     o.validation = a.validation;
     o.device = a.device;
     o.lambert = running_executable();
@@ -134,6 +138,13 @@ Action add_bench_perf_command(CLI::App& bench, CLI::App** command) {
         ->excludes("--msaa-only")
         ->excludes("--encode-only")
         ->excludes("--batch-only");
+    cmd->add_flag("--prep-only", a->prep_only,
+                  "Only the rows of how preparing a mesh grows with its size (parse, load, upload, first frame, "
+                  "peak memory; spheres, OBJ and glb files of 1k triangles and up)")
+        ->excludes("--terms-only")
+        ->excludes("--msaa-only")
+        ->excludes("--encode-only")
+        ->excludes("--batch-only");
     cmd->add_flag("--capture-only", a->capture_only,
                   "Only the rows of render --frames N against render-only, encode-only and the CPU bound, with their goals")
         ->excludes("--terms-only")
@@ -141,6 +152,8 @@ Action add_bench_perf_command(CLI::App& bench, CLI::App** command) {
         ->excludes("--encode-only")
         ->excludes("--batch-only")
         ->excludes("--sizes-only");
+    cmd->add_flag("--prep-big", a->prep_big,
+                  "Take the prep rows up to the 8.4M-triangle sphere (default: up to 1M triangles; about a minute more)");
     cmd->add_flag("--no-culling", a->no_culling, "Turn frustum culling off in every case (for before/after rows)");
     cmd->add_option("--out", a->out, "Output folder for perf.csv and perf.md")->capture_default_str();
     cmd->add_flag("--validation", a->validation, "Enable the Khronos validation layer; any message fails the run");

@@ -137,6 +137,7 @@ int render_input(const RenderArgs& args, Device& dev, const OutputName& output_n
     }
     renderer.set_scene(scene, forced);
     g_stages.mark("upload + pipeline");
+    g_stages.detail("of which mesh upload", renderer.upload_ms());
     if (args.explain) {
         std::printf("device: %s\n%s\nvariant: %s (%s)\n", ctx.properties().deviceName, cpu_budget_line(g_task).c_str(),
                     info(renderer.variant().variant).name, renderer.variant().reason.c_str());

@@ -20,6 +20,12 @@ public:
         stages_.emplace_back(std::move(name), std::chrono::duration<double, std::milli>(now - last_).count());
         last_ = now;
     }
+    // A part of the stage marked last, measured by its owner: printed indented below it, not
+    // counted in the total.
+    void detail(std::string name, double ms) {
+        if (!enabled_) return;
+        stages_.emplace_back("  " + std::move(name), ms);
+    }
     void print(std::FILE* out) const {
         if (!enabled_) return;
         for (const auto& [name, ms] : stages_) std::fprintf(out, "timings: %-28s %8.1f ms\n", name.c_str(), ms);

@@ -8,6 +8,7 @@
 #include "bench/perf_frames.hpp"
 #include "bench/perf_goals.hpp"
 #include "bench/perf_peers.hpp"
+#include "bench/perf_prep.hpp"
 #include "bench/perf_report.hpp"
 #include "bench/perf_sizes.hpp"
 #include "render/frame_images.hpp"
@@ -16,9 +17,17 @@
 namespace lambert::bench {
 
 uint32_t run_perf_bench(const PerfOptions& o, PerfResult& result, std::FILE* log) {
-    const bool all = !o.terms_only && !o.msaa_only && !o.encode_only && !o.batch_only && !o.sizes_only && !o.capture_only;
+    const bool all = !o.terms_only && !o.msaa_only && !o.encode_only && !o.batch_only && !o.sizes_only && !o.capture_only &&
+                     !o.prep_only;
+    if (all || o.prep_only) run_prep_rows(o, result, log);  // whole processes, before this one holds a device
     if (all) run_load_rows(o, result, log);
     std::shared_ptr<const vk::MessageCounter> messages;
+    if (o.prep_only) {
+        write_perf_csv(o.out / "perf.csv", result);
+        write_perf_markdown(o.out / "perf.md", result);
+        for (const std::string& s : result.skipped) std::fprintf(log, "skipped: %s\n", s.c_str());
+        return 0;
+    }
     {
         vk::ContextOptions co;
         co.validation = o.validation;

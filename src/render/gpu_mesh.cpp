@@ -54,33 +54,22 @@ GpuMeshes::GpuMeshes(const vk::Context& ctx, std::span<const Mesh> meshes, bool 
     advise_huge_pages(positions_.mapped(), sizeof(glm::vec3) * vertices);
     if (with_normals) advise_huge_pages(normals_.mapped(), sizeof(glm::vec3) * vertices);
     if (with_colors) advise_huge_pages(colors_.mapped(), sizeof(glm::vec3) * vertices);
+    if (with_uvs) advise_huge_pages(uvs_.mapped(), sizeof(glm::vec2) * vertices);
     advise_huge_pages(indices_.mapped(), sizeof(uint32_t) * indices);
-    auto* pos = static_cast<glm::vec3*>(positions_.mapped());
-    auto* nrm = with_normals ? static_cast<glm::vec3*>(normals_.mapped()) : nullptr;
-    auto* col = with_colors ? static_cast<glm::vec3*>(colors_.mapped()) : nullptr;
-    auto* uv = with_uvs ? static_cast<glm::vec2*>(uvs_.mapped()) : nullptr;
-    auto* idx = static_cast<uint32_t*>(indices_.mapped());
-    uint32_t vertex_at = 0, index_at = 0;
-    ranges_.reserve(meshes.size());
-    for (const Mesh& m : meshes) {
-        // Triangles in vertex-cache order, vertices in first-use order (render/vertex_order.hpp):
-        // the same triangles with the same winding, fewer vertex shader runs.
-        const VertexOrder order = optimize_vertex_order(m.indices, m.positions.size());
-        apply_vertex_order<glm::vec3>(order, m.positions, pos + vertex_at);
-        if (nrm) apply_vertex_order<glm::vec3>(order, m.normals, nrm + vertex_at);
-        if (col && !m.colors.empty()) apply_vertex_order<glm::vec3>(order, m.colors, col + vertex_at);
-        if (col && m.colors.empty()) std::fill_n(col + vertex_at, order.vertex_count, glm::vec3(1.0f));
-        if (uv && !m.uvs.empty()) apply_vertex_order<glm::vec2>(order, m.uvs, uv + vertex_at);
-        if (uv && m.uvs.empty()) std::fill_n(uv + vertex_at, order.vertex_count, glm::vec2(0.0f));
-        std::memcpy(idx + index_at, order.indices.data(), sizeof(uint32_t) * order.indices.size());
-        ranges_.push_back({index_at, static_cast<uint32_t>(order.indices.size()), static_cast<int32_t>(vertex_at)});
-        vertex_at += static_cast<uint32_t>(order.vertex_count);
-        index_at += static_cast<uint32_t>(order.indices.size());
-    }
+    MeshStreams out;
+    out.positions = static_cast<glm::vec3*>(positions_.mapped());
+    out.normals = with_normals ? static_cast<glm::vec3*>(normals_.mapped()) : nullptr;
+    out.colors = with_colors ? static_cast<glm::vec3*>(colors_.mapped()) : nullptr;
+    out.uvs = with_uvs ? static_cast<glm::vec2*>(uvs_.mapped()) : nullptr;
+    out.indices = static_cast<uint32_t*>(indices_.mapped());
+    out.indices_readable = indices_.host_cached();
+    // Triangles in vertex-cache order, vertices in first-use order (render/mesh_layout.hpp): the
+    // same triangles with the same winding, fewer vertex shader runs.
+    ranges_ = write_mesh_streams(meshes, out);
     positions_.flush();
-    if (nrm) normals_.flush();
-    if (col) colors_.flush();
-    if (uv) uvs_.flush();
+    if (with_normals) normals_.flush();
+    if (with_colors) colors_.flush();
+    if (with_uvs) uvs_.flush();
     indices_.flush();
 }
 

@@ -8,20 +8,13 @@
 #include <span>
 #include <vector>
 
+#include "render/mesh_layout.hpp"
 #include "scene/scene.hpp"
 #include "vk/memory.hpp"
 
 namespace lambert {
 
 namespace vk { class Context; }
-
-// Where one mesh lies in the shared buffers: vkCmdDrawIndexed(index_count, 1, first_index,
-// vertex_offset, 0) draws it.
-struct MeshRange {
-    uint32_t first_index = 0;
-    uint32_t index_count = 0;
-    int32_t vertex_offset = 0;
-};
 
 class GpuMeshes {
 public:

@@ -1,6 +1,7 @@
 #include "render/renderer.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -166,17 +167,21 @@ void Renderer::set_scene(const Scene& scene, std::optional<Variant> force) {
     }
     const VariantInfo& vi = info(choice.features.variant);
 
+    const auto upload_start = std::chrono::steady_clock::now();
     auto meshes = std::make_unique<GpuMeshes>(ctx_, scene.meshes, vi.normals, choice.features.vertex_color,
                                               choice.features.texture);
+    const double mesh_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - upload_start).count();
     // Textures only when the pipeline reads them: an untextured scene uploads no image.
     auto textures = choice.features.texture ? std::make_unique<GpuTextures>(ctx_, scene, texture_layout_.get()) : nullptr;
     if (textures) choice.explain.insert(choice.explain.end(), textures->explain().begin(), textures->explain().end());
+    const auto analysis_start = std::chrono::steady_clock::now();
     std::vector<MeshBox> boxes;
     for (const Mesh& m : scene.meshes) boxes.push_back(mesh_box(m.positions));
     std::vector<bool> two_sided(scene.meshes.size(), false), closed(scene.meshes.size(), false);
     for (const Draw& d : scene.draws) two_sided[d.mesh] = two_sided[d.mesh] || d.double_sided;
     for (std::size_t m = 0; m < scene.meshes.size(); ++m)
         if (two_sided[m]) closed[m] = analyse_shape(scene.meshes[m]).outward;
+    upload_ms_ = mesh_ms + std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - analysis_start).count();
     MaterialTable table = material_table(draws);
     const std::vector<glm::vec4> packed = pack_materials(table.materials, choice.features);
     vk::Buffer materials = storage_buffer(ctx_, packed.size());

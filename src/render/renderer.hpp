@@ -71,6 +71,9 @@ public:
     // The scene must have passed validate() (scene/limits.hpp); more lights than the pipelines
     // hold is a std::logic_error.
     void set_scene(const Scene& scene, std::optional<Variant> force = std::nullopt);
+    // Wall time of the last set_scene's mesh work: the upload into GpuMeshes, the bounds and the
+    // closed-mesh analysis (the rest of set_scene is mostly the pipeline): `render --timings`.
+    double upload_ms() const { return upload_ms_; }
     const VariantChoice& variant() const { return choice_.variant; }
     const TargetFormat& format() const { return format_; }
     // The terms and inputs kept and left out, and why (render/shader_features.hpp).
@@ -190,6 +193,7 @@ private:
     bool textures_on_ = true;
     std::vector<MeshBox> boxes_;  // model-space bounds of each mesh, computed at set_scene
     std::vector<bool> closed_;    // analyse_shape(mesh).outward, for meshes of double-sided draws
+    double upload_ms_ = 0.0;
     bool culling_ = true;
     uint32_t culled_ = 0;
     vk::Unique<VkQueryPool, vkDestroyQueryPool> coverage_;  // one occlusion query per frame slot

@@ -19,18 +19,25 @@ void meshopt_deallocate(void* p) { ::operator delete(p); }
 
 }  // namespace
 
-VertexOrder optimize_vertex_order(std::span<const uint32_t> indices, std::size_t vertex_count) {
+VertexOrder optimize_vertex_order_into(std::span<const uint32_t> indices, std::size_t vertex_count, uint32_t* out) {
     static const bool allocator_set = [] {
         meshopt_setAllocator(meshopt_allocate, meshopt_deallocate);
         return true;
     }();
     (void)allocator_set;
     VertexOrder o;
-    resize_huge(o.indices, indices.size());
-    meshopt_optimizeVertexCacheFifo(o.indices.data(), indices.data(), indices.size(), vertex_count, kVertexCacheSize);
+    meshopt_optimizeVertexCacheFifo(out, indices.data(), indices.size(), vertex_count, kVertexCacheSize);
     resize_huge(o.remap, vertex_count);
-    o.vertex_count = meshopt_optimizeVertexFetchRemap(o.remap.data(), o.indices.data(), o.indices.size(), vertex_count);
-    meshopt_remapIndexBuffer(o.indices.data(), o.indices.data(), o.indices.size(), o.remap.data());
+    o.vertex_count = meshopt_optimizeVertexFetchRemap(o.remap.data(), out, indices.size(), vertex_count);
+    meshopt_remapIndexBuffer(out, out, indices.size(), o.remap.data());
+    return o;
+}
+
+VertexOrder optimize_vertex_order(std::span<const uint32_t> indices, std::size_t vertex_count) {
+    std::vector<uint32_t> out;
+    resize_huge(out, indices.size());
+    VertexOrder o = optimize_vertex_order_into(indices, vertex_count, out.data());
+    o.indices = std::move(out);
     return o;
 }
 

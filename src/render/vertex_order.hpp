@@ -28,6 +28,9 @@ inline constexpr unsigned kVertexCacheSize = 32;
 // then vertices renumbered in first-use order (meshopt_optimizeVertexFetchRemap).
 // `indices.size()` must be a multiple of 3 and every index < vertex_count.
 VertexOrder optimize_vertex_order(std::span<const uint32_t> indices, std::size_t vertex_count);
+// The same, with the reordered indices written to `out` (indices.size() of them) instead of
+// VertexOrder::indices, which stays empty.
+VertexOrder optimize_vertex_order_into(std::span<const uint32_t> indices, std::size_t vertex_count, uint32_t* out);
 
 // Writes `src` reordered by `order.remap` into `dst` (order.vertex_count elements).
 template <typename T>

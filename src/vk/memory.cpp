@@ -70,7 +70,9 @@ Buffer::Buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, 
         const VkMemoryPropertyFlags preferred =
             access == HostAccess::Write ? VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT : VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
         const uint32_t type = find_memory_type(ctx, req.memoryTypeBits, required, preferred);
-        coherent_ = (ctx.memory_properties().memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) != 0;
+        const VkMemoryPropertyFlags flags = ctx.memory_properties().memoryTypes[type].propertyFlags;
+        coherent_ = (flags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) != 0;
+        cached_ = (flags & VK_MEMORY_PROPERTY_HOST_CACHED_BIT) != 0;
         memory_ = allocate(ctx, req, type);
         VK_CHECK(vkBindBufferMemory(device_, buffer_, memory_, 0));
         VK_CHECK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
@@ -112,6 +114,7 @@ void Buffer::swap(Buffer& o) noexcept {
     std::swap(size_, o.size_);
     std::swap(mapped_, o.mapped_);
     std::swap(coherent_, o.coherent_);
+    std::swap(cached_, o.cached_);
 }
 
 Image::Image(const Context& ctx, const ImageDesc& desc) : device_(ctx.device()), desc_(desc) {

@@ -72,6 +72,9 @@ public:
     VkDeviceSize size() const { return size_; }
     void* mapped() const { return mapped_; }  // persistently mapped
     HostRange host_range() const { return {mapped_, static_cast<std::size_t>(size_)}; }
+    // Host-cached memory: reading mapped() is as fast as reading any memory (lavapipe's is; a
+    // GPU's device-local mapping is usually write-combined, fast to write and slow to read).
+    bool host_cached() const { return cached_; }
     // Make device writes visible to the host before reading mapped() (no-op on coherent memory).
     void invalidate() const;
     // Make host writes visible to the device (no-op on coherent memory).
@@ -87,6 +90,7 @@ private:
     VkDeviceSize size_ = 0;
     void* mapped_ = nullptr;
     bool coherent_ = true;
+    bool cached_ = false;
 };
 
 struct ImageDesc {

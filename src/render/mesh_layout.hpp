@@ -1,0 +1,49 @@
+// How GpuMeshes lays a scene's meshes out in its shared streams: per mesh, the triangles in
+// vertex-cache order and the vertices in first-use order (render/vertex_order.hpp), the meshes one
+// after the other. write_mesh_streams does it on two threads — the meshes' orders split between
+// them, a mesh's vertex streams split between them, and while one thread orders a single large
+// mesh the other touches the destination pages for the first time (a fresh page is the costly part
+// of writing there: io/huge_pages.hpp) — and writes exactly what the one-thread loop writes
+// (write_mesh_streams_serial, kept for test_vertex_order to compare against).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "scene/scene.hpp"
+
+namespace lambert {
+
+// Where one mesh lies in the shared buffers: vkCmdDrawIndexed(index_count, 1, first_index,
+// vertex_offset, 0) draws it.
+struct MeshRange {
+    uint32_t first_index = 0;
+    uint32_t index_count = 0;
+    int32_t vertex_offset = 0;
+};
+
+// Destinations with room for every mesh's vertices and indices (the sums of positions.size() and
+// indices.size()). normals, colors and uvs may be null (the stream is not written). A mesh without
+// colours gets white ones, one without texture coordinates (0, 0).
+struct MeshStreams {
+    glm::vec3* positions = nullptr;
+    glm::vec3* normals = nullptr;
+    glm::vec3* colors = nullptr;
+    glm::vec2* uvs = nullptr;
+    uint32_t* indices = nullptr;
+    // False for memory that is slow to read back (a GPU's write-combined mapping): the orders are
+    // then made in ordinary memory and copied, since ordering reads the indices it wrote.
+    bool indices_readable = true;
+};
+
+// Meshes must have triangles, in-range indices, a normal per vertex when normals are written and
+// colours and texture coordinates empty or one per vertex (GpuMeshes checks).
+std::vector<MeshRange> write_mesh_streams(std::span<const Mesh> meshes, const MeshStreams& out);
+std::vector<MeshRange> write_mesh_streams_serial(std::span<const Mesh> meshes, const MeshStreams& out);
+
+}  // namespace lambert
