@@ -33,13 +33,6 @@ void both(const std::function<void()>& a, const std::function<void()>& b) {
     if (failed) std::rethrow_exception(failed);
 }
 
-// Writes a zero into every 4 KiB page of [p, p + bytes): the page faults happen here, on the
-// thread that has nothing else to do, instead of in the scatter that follows.
-void touch_pages(void* p, std::size_t bytes) {
-    auto* c = static_cast<volatile unsigned char*>(p);
-    for (std::size_t at = 0; at < bytes; at += 4096) c[at] = 0;
-}
-
 struct Ordered {
     std::vector<uint32_t> remap;  // old vertex -> new (~0u: unused)
     std::size_t vertex_count = 0;
@@ -101,11 +94,7 @@ std::vector<MeshRange> write_mesh_streams(std::span<const Mesh> meshes, const Me
     // vertex offset, so every mesh can be ordered at once. Vertices: their offsets need the
     // vertex counts after ordering (unused vertices are dropped), so they are written afterwards.
     std::vector<std::size_t> first_index(n + 1, 0);
-    std::size_t vertex_bound = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        first_index[i + 1] = first_index[i] + meshes[i].indices.size();
-        vertex_bound += meshes[i].positions.size();
-    }
+    for (std::size_t i = 0; i < n; ++i) first_index[i + 1] = first_index[i] + meshes[i].indices.size();
     // Below some 100k triangles a second thread costs more than it saves (its start, and on a
     // busy machine the wait for a core).
     if (first_index[n] < kTwoThreadIndices) return write_mesh_streams_serial(meshes, out);
@@ -117,18 +106,11 @@ std::vector<MeshRange> write_mesh_streams(std::span<const Mesh> meshes, const Me
     const auto order_range = [&](std::size_t from, std::size_t to) {
         for (std::size_t i = from; i < to; ++i) ordered[i] = order_into(meshes[i], out.indices + first_index[i], out.indices_readable);
     };
-    if (n == 1) {
-        // One mesh: while it is ordered, the other thread takes the vertex streams' page faults.
-        both([&] { order_range(0, 1); },
-             [&] {
-                 touch_pages(out.positions, sizeof(glm::vec3) * vertex_bound);
-                 if (out.normals) touch_pages(out.normals, sizeof(glm::vec3) * vertex_bound);
-                 if (out.colors) touch_pages(out.colors, sizeof(glm::vec3) * vertex_bound);
-                 if (out.uvs) touch_pages(out.uvs, sizeof(glm::vec2) * vertex_bound);
-             });
-    } else {
-        both([&] { order_range(0, split); }, [&] { order_range(split, n); });
-    }
+    // One mesh is ordered on this thread alone: its vertex pages are not touched meanwhile, which
+    // would add them to the peak memory of meshoptimizer's temporaries (and the faults are
+    // taken on both threads below anyway).
+    if (n == 1) order_range(0, 1);
+    else both([&] { order_range(0, split); }, [&] { order_range(split, n); });
     std::vector<MeshRange> ranges(n);
     std::vector<std::size_t> vertex_at(n, 0);
     for (std::size_t i = 0, at = 0; i < n; at += ordered[i].vertex_count, ++i) {

@@ -1,10 +1,10 @@
 // How GpuMeshes lays a scene's meshes out in its shared streams: per mesh, the triangles in
 // vertex-cache order and the vertices in first-use order (render/vertex_order.hpp), the meshes one
 // after the other. write_mesh_streams does it on two threads — the meshes' orders split between
-// them, a mesh's vertex streams split between them, and while one thread orders a single large
-// mesh the other touches the destination pages for the first time (a fresh page is the costly part
-// of writing there: io/huge_pages.hpp) — and writes exactly what the one-thread loop writes
-// (write_mesh_streams_serial, kept for test_vertex_order to compare against).
+// them, the vertex streams split between them (positions on one, normals and colours on the
+// other: the first write to each fresh page is the costly part, io/huge_pages.hpp), a single
+// mesh's indices ordered straight into the index buffer — and writes exactly what the one-thread
+// loop writes (write_mesh_streams_serial, kept for test_vertex_order to compare against).
 #pragma once
 
 #include <cstddef>

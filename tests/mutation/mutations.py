@@ -471,9 +471,9 @@ MUTATIONS = [
          tests=["test_batch:Batch.References*"]),
     # ---- preparing meshes: the fast OBJ parser, the importer's dedup, the two-thread upload ----
     dict(id="obj-fast-fraction", file="src/scene/obj_parse_fast.cpp",
-         find="mantissa += static_cast<int>(*c - 0x30) * (read < 8 ? kPowLut[read] : std::pow(10.0, -read));",
-         replace="mantissa += static_cast<int>(*c - 0x30) / std::pow(10.0, read);",
-         what="decimals read with another rounding than tinyobjloader's",
+         find="int read = 1;",
+         replace="int read = 2;",
+         what="decimals read one place too far right",
          tests=["test_obj_parse:ObjParse.Generated*:ObjParse.TheCommon*"]),
     dict(id="obj-fast-relative-index", file="src/scene/obj_parse_fast.cpp",
          find="out = negative ? n - value : value - 1;",
