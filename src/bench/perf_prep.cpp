@@ -195,7 +195,8 @@ void run_prep_rows(const PerfOptions& o, PerfResult& result, std::FILE* log) {
     const std::string size = std::to_string(o.size.width) + "x" + std::to_string(o.size.height);
     const fs::path png = dir / "frame.png";
     std::vector<double> floor_rss, floor_wall;
-    for (int run = 0; run < o.runs; ++run) {
+    const int runs = std::min(o.runs, 3);  // whole processes of up to 8.4M triangles: three are enough
+    for (int run = 0; run < runs; ++run) {
         const ProcessResult f = run_process({o.lambert.string(), "render", "clear", "--size", size, "-o", png.string()});
         floor_rss.push_back(f.max_rss_mb);
         floor_wall.push_back(f.wall_ms);
@@ -238,7 +239,7 @@ void run_prep_rows(const PerfOptions& o, PerfResult& result, std::FILE* log) {
                            "range " + range_text(floor_wall, "%.0f") + " ms; VmHWM " + fmt("%.1f", median(floor_rss)) +
                                " MB; peak memory rows are over " + floor_name + "'s VmHWM, " + fmt("%.1f", rss0) + " MB"});
     std::fprintf(log, "prep (%s, %d runs, medians): triangles | parse+load | mesh upload | upload+pipeline | first frame | "
-                      "total | peak over %s / mesh data\n", size.c_str(), o.runs, floor_name.c_str());
+                      "total | peak over %s / mesh data\n", size.c_str(), runs, floor_name.c_str());
 
     double worst_ns = 0.0, worst_mem = 0.0, big_ms = NAN, bunny_mbps = NAN;
     std::string worst_ns_case, worst_mem_case;
