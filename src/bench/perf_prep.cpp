@@ -266,8 +266,9 @@ void run_prep_rows(const PerfOptions& o, PerfResult& result, std::FILE* log) {
         add("parse + load + mesh upload", prep, "");
         add("first frame", first, "");
         add("one-shot total", c.wall, "; whole process, wall");
-        const double over = median(c.rss) - rss0;
-        result.rows.push_back({"prep", c.label + ": peak memory over the clear scene's", over,
+        // VmHWM moves by a few hundred kB between runs: a small case can land below the floor.
+        const double over = std::max(0.0, median(c.rss) - rss0);
+        result.rows.push_back({"prep", c.label + ": peak memory over the floor", over,
                                "vertex + index data", c.mesh_mb, ratio_of(over, c.mesh_mb), "MB",
                                "VmHWM " + fmt("%.1f", median(c.rss)) + " MB (range " + range_text(c.rss, "%.1f") + ")"});
         const double ns = ns_per_tri(median(prep), c.triangles);
