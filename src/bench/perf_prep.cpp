@@ -290,8 +290,9 @@ void run_prep_rows(const PerfOptions& o, PerfResult& result, std::FILE* log) {
         }
         if (c.label == "bunny.obj") bunny_mbps = c.file_mb / (median(load) / 1e3);
     }
+    // Goal rows in the form of bench/perf_goals.hpp's: the note ends "goal <= L: met" or "not met".
     const auto goal = [&](const std::string& name, double value, const std::string& unit, bool met, const std::string& note) {
-        result.rows.push_back({"goal", name, value, "", NAN, NAN, unit, std::string(met ? "met" : "not met") + ": " + note});
+        result.rows.push_back({"goal", name, value, "", NAN, NAN, unit, note + "; goal: " + (met ? "met" : "not met")});
         std::fprintf(log, "goal 2: %s: %s (%.1f %s; %s)\n", name.c_str(), met ? "met" : "not met", value, unit.c_str(),
                      note.c_str());
     };
