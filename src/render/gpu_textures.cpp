@@ -6,6 +6,7 @@
 #include <map>
 
 #include "render/gpu_interface.hpp"
+#include "vk/barrier.hpp"
 #include "vk/check.hpp"
 #include "vk/commands.hpp"
 #include "vk/context.hpp"
@@ -20,23 +21,12 @@ uint32_t full_mip_levels(uint32_t w, uint32_t h) {
 
 namespace {
 
+// A transition of mip levels [level, level + levels) of a colour image.
 void barrier(VkCommandBuffer cmd, VkImage image, uint32_t level, uint32_t levels, VkPipelineStageFlags2 src_stage,
              VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access, VkImageLayout from,
              VkImageLayout to) {
-    VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-    b.srcStageMask = src_stage;
-    b.srcAccessMask = src_access;
-    b.dstStageMask = dst_stage;
-    b.dstAccessMask = dst_access;
-    b.oldLayout = from;
-    b.newLayout = to;
-    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    b.image = image;
-    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, level, levels, 0, 1};
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.imageMemoryBarrierCount = 1;
-    dep.pImageMemoryBarriers = &b;
-    vkCmdPipelineBarrier2(cmd, &dep);
+    vk::image_barrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, src_stage, src_access, dst_stage, dst_access, from, to, level,
+                      levels);
 }
 
 VkFilter filter(TextureFilter f) { return f == TextureFilter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR; }
