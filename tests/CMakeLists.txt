@@ -64,6 +64,10 @@ find_program(LAMBERT_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIR
 add_test(NAME scene_schema COMMAND ${LAMBERT_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_scene_schema.py
   ${PROJECT_SOURCE_DIR})
 set_tests_properties(scene_schema PROPERTIES LABELS cpu)
+# Every mutation of tests/mutation/mutations.py still applies (its text occurs once; its tests
+# exist): a refactor that moves the text is caught here, not by the mutation run at the end of CI.
+add_test(NAME mutation_texts COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/mutation/run.py --check)
+set_tests_properties(mutation_texts PROPERTIES LABELS cpu)
 
 # ---- GPU tests (lavapipe, validation layer on, zero messages required) ----
 lambert_add_gtest(test_lighting gpu test_lighting.cpp)

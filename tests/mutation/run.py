@@ -118,6 +118,26 @@ def run_tests(build_dir, tests, timeout, every=False):
     return (", ".join(failed) if failed else None), ""
 
 
+def check_mutations(mutations):
+    """0 when every mutation can run: its `find` text occurs exactly once in its file and each test
+    binary it names has a tests/<binary>.cpp; otherwise 1, naming each problem."""
+    problems = []
+    for m in mutations:
+        path = REPO / m["file"]
+        count = path.read_text().count(m["find"]) if path.is_file() else -1
+        if count != 1:
+            problems.append(f"{m['id']}: its text occurs {count} times in {m['file']}" if count >= 0
+                            else f"{m['id']}: {m['file']} does not exist")
+        for t in m["tests"]:
+            binary = t.partition(":")[0]
+            if not (REPO / "tests" / f"{binary}.cpp").is_file():
+                problems.append(f"{m['id']}: no test source tests/{binary}.cpp")
+    for p in problems:
+        log("mutation: " + p)
+    log(f"mutation: {len(mutations)} mutations checked, {len(problems)} problems")
+    return 1 if problems else 0
+
+
 def targets_of(m):
     return ["lambert"] + sorted({t.partition(":")[0] for t in m["tests"]})
 
@@ -127,6 +147,9 @@ def main():
     ap.add_argument("--ci", action="store_true", help="only the mutations marked for CI")
     ap.add_argument("--only", help="comma-separated mutation ids")
     ap.add_argument("--list", action="store_true", help="list the mutations and exit")
+    ap.add_argument("--check", action="store_true",
+                    help="check, without building, that every mutation's text occurs exactly once in its file "
+                         "and that its tests name test sources that exist; exit 1 naming those that do not")
     ap.add_argument("--work", default=str(REPO / "build-mutation"), help="scratch folder (tree/ and build/)")
     ap.add_argument("--timeout", type=int, default=300, help="seconds per test binary")
     ap.add_argument("--markdown", help="also write the table to this file")
@@ -150,6 +173,8 @@ def main():
     ids = [m["id"] for m in MUTATIONS]
     if len(ids) != len(set(ids)):
         sys.exit("duplicate mutation ids")
+    if args.check:
+        return check_mutations(MUTATIONS)
     if args.list:
         for m in chosen:
             log(f"{m['id']:<24} {'ci' if m.get('ci') else '  '} {m['file']}  ->  {' '.join(m['tests'])}")
