@@ -10,21 +10,11 @@
 #include <png.h>
 
 #include "image/exr_io.hpp"
+#include "image/png_memory.hpp"
 
 namespace lambert {
 namespace {
 
-struct Reader {
-    std::span<const uint8_t> bytes;
-    std::size_t pos = 0;
-};
-
-void read_bytes(png_structp png, png_bytep out, png_size_t n) {
-    auto* r = static_cast<Reader*>(png_get_io_ptr(png));
-    if (r->pos > r->bytes.size() || n > r->bytes.size() - r->pos) png_error(png, "the file ends early");
-    std::memcpy(out, r->bytes.data() + r->pos, n);
-    r->pos += n;
-}
 
 [[noreturn]] void on_error(png_structp png, png_const_charp message) {
     auto* text = static_cast<std::string*>(png_get_error_ptr(png));
@@ -39,9 +29,9 @@ void on_warning(png_structp, png_const_charp) {}
 
 // The libpng part, apart so that nothing with a destructor lives across its setjmp. Fills `out`
 // and `kind`; returns false with `error` set on failure.
-bool decode_png(const Reader& source, const ImageReadLimits& limits, RgbaImageF& out, char (&kind_buf)[32],
+bool decode_png(const PngMemorySource& source, const ImageReadLimits& limits, RgbaImageF& out, char (&kind_buf)[32],
                 std::string& error) {
-    Reader reader = source;
+    PngMemorySource reader = source;
     png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &error, on_error, on_warning);
     if (!png) {
         error = "out of memory";
@@ -61,7 +51,7 @@ bool decode_png(const Reader& source, const ImageReadLimits& limits, RgbaImageF&
         return false;
     }
     if (!info) png_error(png, "out of memory");
-    png_set_read_fn(png, &reader, read_bytes);
+    png_set_read_fn(png, &reader, png_read_from_memory);
     png_set_user_limits(png, limits.max_side, limits.max_side);
     png_set_chunk_cache_max(png, 1000);             // ancillary chunks kept, at most
     png_set_chunk_malloc_max(png, 16u << 20);       // bytes of any one ancillary chunk
@@ -112,7 +102,7 @@ DecodedImage decode_image(std::span<const uint8_t> bytes, const std::string& nam
     if (bytes.size() >= 8 && std::memcmp(bytes.data(), kPng, 8) == 0) {
         std::string error;
         char kind[32] = "PNG";
-        if (!decode_png(Reader{bytes}, limits, d.pixels, kind, error))
+        if (!decode_png(PngMemorySource{bytes}, limits, d.pixels, kind, error))
             throw ImageReadError(name + ": not a readable PNG: " + error);
         d.kind = kind;
         return d;

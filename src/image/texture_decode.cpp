@@ -8,6 +8,8 @@
 #include <jpeglib.h>
 #include <png.h>
 
+#include "image/png_memory.hpp"
+
 namespace lambert {
 namespace {
 
@@ -29,17 +31,6 @@ bool within(const TextureLimits& limits, uint32_t w, uint32_t h, char (&why)[160
 
 // ---- PNG (libpng) ----
 
-struct PngReader {
-    std::span<const uint8_t> bytes;
-    std::size_t pos = 0;
-};
-
-void png_read_bytes(png_structp png, png_bytep out, png_size_t n) {
-    auto* r = static_cast<PngReader*>(png_get_io_ptr(png));
-    if (r->pos > r->bytes.size() || n > r->bytes.size() - r->pos) png_error(png, "the file ends early (truncated)");
-    std::memcpy(out, r->bytes.data() + r->pos, n);
-    r->pos += n;
-}
 
 [[noreturn]] void png_on_error(png_structp png, png_const_charp message) {
     auto* text = static_cast<char*>(png_get_error_ptr(png));
@@ -53,7 +44,7 @@ void png_on_warning(png_structp, png_const_charp) {}
 // new[] block of 4 * w * h bytes on success.
 bool decode_png(std::span<const uint8_t> bytes, const TextureLimits& limits, uint8_t*& pixels_out, uint32_t& w_out,
                 uint32_t& h_out, char (&error)[160]) {
-    PngReader reader{bytes};
+    PngMemorySource reader{bytes};
     png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, error, png_on_error, png_on_warning);
     if (!png) {
         std::snprintf(error, sizeof error, "out of memory");
@@ -69,7 +60,7 @@ bool decode_png(std::span<const uint8_t> bytes, const TextureLimits& limits, uin
         return false;
     }
     if (!info) png_error(png, "out of memory");
-    png_set_read_fn(png, &reader, png_read_bytes);
+    png_set_read_fn(png, &reader, png_read_from_memory);
     // libpng's own limit is set above lambert's so that lambert's check, with its message, decides.
     png_set_user_limits(png, 0x7fffffff, 0x7fffffff);
     png_set_chunk_cache_max(png, 1000);
