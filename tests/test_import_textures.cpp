@@ -20,6 +20,7 @@
 #include "image/png_encode.hpp"
 #include "image/texture_decode.hpp"
 #include "scene/input_error.hpp"
+#include "support/base64.hpp"
 #include "support/import_util.hpp"
 
 namespace lambert {
@@ -75,20 +76,7 @@ RgbaImage checker(uint32_t w, uint32_t h) {
     return img;
 }
 
-std::string b64(const std::string& bytes) {
-    static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    for (std::size_t i = 0; i < bytes.size(); i += 3) {
-        uint32_t v = uint32_t(uint8_t(bytes[i])) << 16;
-        if (i + 1 < bytes.size()) v |= uint32_t(uint8_t(bytes[i + 1])) << 8;
-        if (i + 2 < bytes.size()) v |= uint32_t(uint8_t(bytes[i + 2]));
-        out += k[(v >> 18) & 63];
-        out += k[(v >> 12) & 63];
-        out += i + 1 < bytes.size() ? k[(v >> 6) & 63] : '=';
-        out += i + 2 < bytes.size() ? k[v & 63] : '=';
-    }
-    return out;
-}
+using test::base64;
 
 // A textured triangle: positions and TEXCOORD_0 in a data: URI buffer; `materials` and
 // `textures`, `images`, `samplers` as given (JSON text), every primitive using material
@@ -107,7 +95,7 @@ std::string textured_triangle(const std::string& images, const std::string& text
            R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"},)" +
            R"({"bufferView":1,"componentType":5126,"count":3,"type":"VEC2"}],)" +
            R"("bufferViews":[{"buffer":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":24}],)" +
-           R"("buffers":[{"byteLength":60,"uri":"data:application/octet-stream;base64,)" + b64(data) + "\"}]," +
+           R"("buffers":[{"byteLength":60,"uri":"data:application/octet-stream;base64,)" + base64(data) + "\"}]," +
            R"("images":)" + images + R"(,"textures":)" + textures + R"(,"samplers":)" + samplers + R"(,"materials":)" + materials + "}";
 }
 
@@ -141,7 +129,7 @@ TEST(TextureImport, BoxTexturedHasItsImageSamplerAndCoordinates) {
 
 TEST(TextureImport, AnImageIsDecodedOnceHoweverManyMaterialsUseIt) {
     test::TempDir dir;
-    const std::string uri = "data:image/png;base64," + b64(png_bytes(checker(16, 8)));
+    const std::string uri = "data:image/png;base64," + base64(png_bytes(checker(16, 8)));
     const std::string gltf = textured_triangle(R"([{"uri":")" + uri + "\"}]", R"([{"source":0},{"source":0,"sampler":0}])",
                                                R"([{"magFilter":9728,"wrapS":33071}])",
                                                R"([{"pbrMetallicRoughness":{"baseColorTexture":{"index":0}}},)"

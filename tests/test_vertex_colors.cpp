@@ -22,6 +22,7 @@
 #include "scene/draw_list.hpp"
 #include "scene/input_error.hpp"
 #include "scene/procedural.hpp"
+#include "support/base64.hpp"
 #include "support/gpu_fixture.hpp"
 #include "support/import_util.hpp"
 
@@ -141,20 +142,7 @@ TEST(VertexColorChoice, LeftOutWithoutColoursOrWithoutATermThatReadsThem) {
 
 // ---- import ----
 
-std::string b64(const std::string& bytes) {
-    static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    for (std::size_t i = 0; i < bytes.size(); i += 3) {
-        uint32_t v = uint32_t(uint8_t(bytes[i])) << 16;
-        if (i + 1 < bytes.size()) v |= uint32_t(uint8_t(bytes[i + 1])) << 8;
-        if (i + 2 < bytes.size()) v |= uint32_t(uint8_t(bytes[i + 2]));
-        out += k[(v >> 18) & 63];
-        out += k[(v >> 12) & 63];
-        out += i + 1 < bytes.size() ? k[(v >> 6) & 63] : '=';
-        out += i + 2 < bytes.size() ? k[v & 63] : '=';
-    }
-    return out;
-}
+using test::base64;
 
 template <class T>
 std::string raw(const std::vector<T>& v) {
@@ -173,7 +161,7 @@ std::string coloured_triangle(int component_type, const char* type, bool normali
            (normalized ? R"(,"normalized":true)" : "") + "}]," +
            R"("bufferViews":[{"buffer":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":)" +
            std::to_string(colour.size()) + "}]," + R"("buffers":[{"byteLength":)" + std::to_string(data.size()) +
-           R"(,"uri":"data:application/octet-stream;base64,)" + b64(data) + "\"}]}";
+           R"(,"uri":"data:application/octet-stream;base64,)" + base64(data) + "\"}]}";
 }
 
 TEST(VertexColorImport, EveryComponentTypeOfTheSpecification) {
