@@ -245,5 +245,44 @@ TEST_F(Textures, BoxTexturedShowsTheLogosSkyAboveItsHill) {
     }
 }
 
+// Duck (assets/models/duck), the glTF sample whose colour is all texture: a yellow duck with an
+// orange beak in the Khronos reference screenshot. Seen from the fitted front (glTF's +Z, where
+// f3d looks too), the beak points right. In linear output the texture's yellow (sRGB 255, 216, 0)
+// is (1, 0.69, 0) times the light, its orange (255, 126, 0) is (1, 0.21, 0): the ratio G/R tells
+// them apart whatever the shading. Without its texture the duck is the factor's white, lit grey.
+TEST_F(Textures, DuckIsYellowWithAnOrangeBeakPointingRight) {
+    SceneFileOptions o;
+    o.aspect = 1.5;
+    const Scene s = load_scene(std::string(LAMBERT_SOURCE_DIR) + "/assets/models/duck/Duck.glb", o);
+    const Extent size{144, 96};
+    for (const bool textured : {true, false}) {
+        Scene drawn = s;
+        if (!textured)
+            for (Draw& d : drawn.draws) d.base_texture = -1;
+        const RgbaImage img = render(drawn, size);
+        int body = 0, beak = 0;
+        double body_x = 0, body_y = 0, beak_x = 0, beak_y = 0;
+        for (uint32_t y = 0; y < size.height; ++y)
+            for (uint32_t x = 0; x < size.width; ++x) {
+                const double r = img.pixel(x, y)[0], g = img.pixel(x, y)[1], b = img.pixel(x, y)[2];
+                if (r < 40 || b > 0.1 * r) continue;  // background, dark or not a warm colour
+                if (g > 0.5 * r && g < 0.85 * r) ++body, body_x += x, body_y += y;
+                if (g < 0.35 * r) ++beak, beak_x += x, beak_y += y;
+            }
+        std::printf("[duck] %s: %d body pixels (mean %.1f, %.1f), %d beak pixels (mean %.1f, %.1f)\n",
+                    textured ? "textured" : "untextured", body, body ? body_x / body : 0.0, body ? body_y / body : 0.0, beak,
+                    beak ? beak_x / beak : 0.0, beak ? beak_y / beak : 0.0);
+        if (!textured) {
+            EXPECT_EQ(body + beak, 0);
+            continue;
+        }
+        EXPECT_GE(body, 2000);
+        EXPECT_GE(beak, 40);
+        EXPECT_LT(beak, body / 10);
+        EXPECT_GT(beak_x / beak, body_x / body + 0.15 * size.width);  // in front, to the right
+        EXPECT_LT(beak_y / beak, body_y / body);                      // at the head's height
+    }
+}
+
 }  // namespace
 }  // namespace lambert
