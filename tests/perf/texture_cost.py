@@ -10,6 +10,13 @@ with the texture: "parse + load" (the file read and the decode) and "upload + pi
 staging copy, the mipmap blits and, for the textured quad, its pipeline), each minus the
 untextured quad's, with the bytes the GPU holds for the texture (from --explain). Run it on an
 idle machine and say the load (uptime) with the numbers.
+
+    python3 tests/perf/texture_cost.py build/lambert IMAGE.png --parallel 4 [--runs 7]
+
+measures the parallel decode instead: a file of 4 quads, each with its own copy of the image,
+rendered on both CPUs and under `taskset -c 0` (one CPU: lambert's CPU budget follows the
+affinity mask, so the images are decoded one after another), interleaved, and prints "parse +
+load" of each with the ratio.
 """
 import argparse
 import base64
@@ -44,8 +51,37 @@ def quad(image):
     return json.dumps(d)
 
 
-def run(lambert, model):
-    r = subprocess.run([lambert, "render", model, "--size", "64x64", "--timings", "--explain", "-o",
+def quads(n):
+    """n quads side by side, quad i textured with image i (uri img<i>.png)."""
+    d = json.loads(quad("img0.png"))
+    d["scenes"] = [{"nodes": list(range(n))}]
+    d["meshes"] = [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}, "indices": 2, "material": i}]} for i in range(n)]
+    d["nodes"] = [{"mesh": i, "translation": [2.2 * i, 0, 0]} for i in range(n)]
+    d["images"] = [{"uri": f"img{i}.png"} for i in range(n)]
+    d["textures"] = [{"source": i} for i in range(n)]
+    d["materials"] = [{"pbrMetallicRoughness": {"baseColorFactor": [1, 1, 1, 1], "baseColorTexture": {"index": i}}} for i in range(n)]
+    return json.dumps(d)
+
+
+def parallel(a):
+    print(f"uptime: {os.popen('uptime').read().strip()}")
+    with tempfile.TemporaryDirectory() as d:
+        for i in range(a.parallel):
+            shutil.copyfile(a.images[0], os.path.join(d, f"img{i}.png"))
+        model = os.path.join(d, "many.gltf")
+        open(model, "w").write(quads(a.parallel))
+        both, one = [], []
+        for _ in range(a.runs):
+            both.append(run(a.lambert, model)[0]["parse + load"])
+            one.append(run(a.lambert, model, ["taskset", "-c", "0"])[0]["parse + load"])
+        mb, mo = statistics.median(both), statistics.median(one)
+        print(f"{a.parallel} images of {os.path.basename(a.images[0])}: parse + load on 2 CPUs {mb:.1f} ms "
+              f"({min(both):.1f}–{max(both):.1f}), on 1 CPU {mo:.1f} ms ({min(one):.1f}–{max(one):.1f}); "
+              f"1 CPU / 2 CPUs = {mo / mb:.2f}")
+
+
+def run(lambert, model, prefix=()):
+    r = subprocess.run([*prefix, lambert, "render", model, "--size", "64x64", "--timings", "--explain", "-o",
                         os.path.join(os.path.dirname(model), "out.png")], capture_output=True, text=True)
     if r.returncode != 0:
         sys.exit(f"{model}: exit {r.returncode}: {r.stderr}")
@@ -62,7 +98,10 @@ def main():
     ap.add_argument("lambert")
     ap.add_argument("images", nargs="+")
     ap.add_argument("--runs", type=int, default=7)
+    ap.add_argument("--parallel", type=int, default=0, help="N quads, each with its own copy of the first image")
     a = ap.parse_args()
+    if a.parallel:
+        return parallel(a)
     print(f"uptime: {os.popen('uptime').read().strip()}")
     print("| image | size | file | parse + load − untextured (ms) | per MP | upload + pipeline − untextured (ms) | GPU bytes (mips) |")
     print("|---|---|---|---|---|---|---|")
