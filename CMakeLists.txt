@@ -159,6 +159,7 @@ add_library(lambert_core STATIC
   src/scene/draw_list.cpp
   src/scene/mesh_tools.cpp
   src/scene/mesh_shape.cpp
+  src/scene/mesh_lod.cpp
   src/scene/gltf_import.cpp
   src/scene/gltf_classic.cpp
   src/scene/gltf_fs.cpp
@@ -257,6 +258,7 @@ add_library(lambert_bench STATIC
   src/bench/accuracy_configs.cpp
   src/bench/frame_timer.cpp
   src/bench/accuracy_run.cpp
+  src/bench/accuracy_lod.cpp
   src/bench/accuracy_report.cpp
   src/bench/accuracy_csv.cpp
   src/bench/accuracy_plot.cpp
@@ -289,6 +291,7 @@ add_executable(lambert
   src/app/size_option.cpp
   src/app/interrupt.cpp
   src/app/limit_options.cpp
+  src/app/lod_option.cpp
   src/app/msaa_option.cpp
   src/app/camera_options.cpp
   src/app/number_option.cpp

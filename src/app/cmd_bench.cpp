@@ -7,6 +7,7 @@
 // A new benchmark adds its subcommand in add_bench_command and a branch in its action.
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -19,10 +20,14 @@
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
 #include "app/size_option.hpp"
+#include "app/data_dirs.hpp"
 #include "bench/accuracy_csv.hpp"
+#include "bench/accuracy_lod.hpp"
 #include "bench/accuracy_plot.hpp"
 #include "bench/accuracy_report.hpp"
 #include "bench/accuracy_run.hpp"
+#include "bench/perf_scenes.hpp"
+#include "scene/scene_source.hpp"
 #include "app/cmd_bench_perf.hpp"
 #include "render/frame_images.hpp"
 #include "vk/context.hpp"
@@ -41,6 +46,28 @@ struct AccuracyArgs {
     std::string images;  // empty: no PNGs
     std::string plot_from;  // a CSV of an earlier run: redraw its plot only
 };
+
+// The models of the level-of-detail rows, loaded for `size`: glmark2's bunny.obj and the
+// 1M-triangle glb of the assets folder (--quick: a 20k-triangle sphere); `skipped` says why one
+// is missing.
+std::vector<bench::LodModel> lod_models(bool quick, Extent size, std::vector<std::string>& skipped) {
+    std::vector<bench::LodModel> models;
+    if (quick) {
+        models.push_back({"sphere 20k", bench::sphere_scene(20000)});
+        return models;
+    }
+    SceneFileOptions so;
+    so.aspect = size.aspect();
+    const std::filesystem::path bunny = "/usr/share/glmark2/models/bunny.obj";
+    if (std::filesystem::exists(bunny)) models.push_back({"bunny.obj", load_scene(bunny.string(), so)});
+    else skipped.push_back("bunny.obj: " + bunny.string() + " not found (Debian package glmark2-data)");
+    const DataLookup assets = find_data_dir("assets");
+    const std::string glb = "models/metal-rough-spheres-notex/MetalRoughSpheresNoTextures.glb";
+    if (assets.found && std::filesystem::exists(*assets.found / glb))
+        models.push_back({"MetalRoughSpheresNoTextures.glb", load_scene((*assets.found / glb).string(), so)});
+    else skipped.push_back("the 1M-triangle glb: lambert's assets folder was not found (" + assets.tried_text() + ")");
+    return models;
+}
 
 // The folder of an output option, created when missing; false (after the message) when it
 // cannot be.
@@ -108,9 +135,13 @@ int run_accuracy(const AccuracyArgs& args) {
     std::printf("device: %s%s%s\n", ctx.properties().deviceName, ctx.validation_enabled() ? ", validation layer " : "",
                 ctx.validation_enabled() ? ctx.validation_layer_version().c_str() : "");
     bench::BenchResult result;
+    std::vector<bench::LodRow> lod_rows;
+    std::vector<std::string> lod_skipped;
     try {
         for (const Extent& e : options.sizes) check_extent(ctx, e);  // refuse before any work
         result = bench::run_accuracy_bench(ctx, options, stdout);
+        lod_rows = bench::run_lod_rows(ctx, lod_models(args.quick, options.sizes.front(), lod_skipped), options.sizes.front(),
+                                       args.quick, options.warmup, options.frames, stdout);
     } catch (const std::invalid_argument& e) {  // a size or sample count the device cannot render
         std::fprintf(stderr, "lambert: bench accuracy: %s\n", e.what());
         return kExitUsage;
@@ -121,6 +152,12 @@ int run_accuracy(const AccuracyArgs& args) {
         const bench::PlotOutcome plot = bench::write_plot(out, result);
         bench::write_markdown(out / "accuracy.md", result, plot.message);
         std::printf("%s\n", plot.message.c_str());
+        bench::write_lod_csv(out / "lod.csv", lod_rows);
+        const bench::PlotOutcome lod_plot = bench::write_lod_plot(out, lod_rows);
+        std::ofstream md(out / "accuracy.md", std::ios::app);
+        md << bench::lod_markdown(lod_rows, lod_skipped) << "\n" << lod_plot.message << "\n";
+        if (!md) throw std::runtime_error("cannot append to " + (out / "accuracy.md").string());
+        std::printf("%s\n", lod_plot.message.c_str());
     } catch (const std::runtime_error& e) {
         std::fprintf(stderr, "lambert: %s\n", e.what());
         return kExitOutput;

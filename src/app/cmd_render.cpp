@@ -18,6 +18,7 @@
 #include "app/feedback.hpp"
 #include "app/interrupt.hpp"
 #include "app/limit_options.hpp"
+#include "app/lod_option.hpp"
 #include "app/msaa_option.hpp"
 #include "app/normal_options.hpp"
 #include "app/output_options.hpp"
@@ -58,6 +59,7 @@ struct RenderArgs {
     bool fail_on_empty = false;
     bool timings = false;
     double timeout_seconds = 0.0;  // 0: none
+    double lod_error = 0.0;        // --lod-error PX; 0: exact (app/lod_option.hpp)
     SceneLimits limits;
     FarmArgs farm;  // --frame-range, --shard, --skip-existing, --summary (app/farm_options.hpp)
     OutputOptions out;  // app/output_options.hpp
@@ -117,7 +119,7 @@ int open_device(const RenderArgs& args, const OutputPlan& plan, Extent extent, D
 // The frames of one input (`model` its {model} name): pipelines, frames, files, --ref.
 int render_input(const RenderArgs& args, Device& dev, const OutputName& output_name, const OutputPlan& plan,
                  const std::vector<uint32_t>& frames, const Scene& scene, const std::string& model, Extent extent,
-                 std::optional<Variant> forced) {
+                 std::optional<Variant> forced, const std::vector<LodMesh>& lod) {
     vk::Context& ctx = *dev.ctx;
     Renderer& renderer = *dev.renderer;
     const bool multi = args.frames > 1;
@@ -152,6 +154,7 @@ int render_input(const RenderArgs& args, Device& dev, const OutputName& output_n
                     "terms and inputs (+ kept, - left out):\n",
                     modules.vertex, modules.fragment, push_constant_bytes(f), renderer.pipelines_built());
         for (const std::string& line : renderer.features().explain) std::printf("%s\n", line.c_str());
+        print_lod(stdout, args.lod_error, lod);
         uint32_t two_sided = 0;
         for (const Draw& d : scene.draws) two_sided += d.double_sided ? 1u : 0u;
         if (two_sided != 0)
@@ -284,11 +287,16 @@ int run_render(const RenderArgs& args) {
             warn_scene(scene);
             plan.apply(scene);
             g_stages.mark("parse + load");
+            // From the camera the frames start at: with --frames, any turntable angle.
+            const std::vector<LodMesh> lod = apply_lod_option(
+                scene, args.lod_error, LodView{scene.camera, *extent, args.frames > 1 && args.turn_degrees != 0.0});
+            if (!lod.empty()) g_stages.mark("level of detail");
             throw_if_interrupted();
             if (frames[i].empty()) continue;  // every frame of this task exists, or its shard is empty
             if (!dev.ctx)
                 if (const int c = open_device(args, plan, *extent, dev, messages); c != kExitOk) return c;
-            const int c = render_input(args, dev, *output_name, plan, frames[i], scene, model_stem(inputs[i]), *extent, forced);
+            const int c = render_input(args, dev, *output_name, plan, frames[i], scene, model_stem(inputs[i]), *extent, forced,
+                                        lod);
             if (c == kExitDiffers || c == kExitEmpty) {  // the other inputs still run; the first such code stays
                 if (code == kExitOk) code = c;
             }
@@ -337,6 +345,7 @@ Action add_render_command(CLI::App& app) {
                     "Give up after this many seconds (exit 124, no partial file); 0: no limit")
         ->check(CLI::Range(0.0, 1e9));
     add_msaa_option(*cmd, args->msaa);
+    add_lod_option(*cmd, args->lod_error);
     args->camera.add_to(*cmd);
     add_output_options(*cmd, args->out);
     add_reference_options(*cmd, args->ref);

@@ -9,6 +9,7 @@
 #include "app/data_dirs.hpp"
 #include "app/exit_codes.hpp"
 #include "app/limit_options.hpp"
+#include "app/lod_option.hpp"
 #include "app/msaa_option.hpp"
 #include "app/normal_options.hpp"
 #include "app/size_option.hpp"
@@ -81,6 +82,7 @@ Action add_view_command(CLI::App& app) {
                     "Scripted run: reload the scene and shaders after this many frames");
     cmd->add_flag("--frame-times", args->options.print_frame_times, "Print the median frame time at exit");
     add_msaa_option(*cmd, args->options.msaa);
+    add_lod_option(*cmd, args->options.lod_error);
     args->camera.add_to(*cmd);
     args->normals.add_to(*cmd);
     add_limit_options(*cmd, args->options.limits);

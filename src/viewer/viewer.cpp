@@ -15,6 +15,7 @@
 #include "render/frame_loop.hpp"
 #include "render/renderer.hpp"
 #include "scene/input_error.hpp"
+#include "scene/mesh_lod.hpp"
 #include "scene/scene_source.hpp"
 #include "viewer/orbit_camera.hpp"
 #include "viewer/shader_reload.hpp"
@@ -83,6 +84,7 @@ private:
     void handle(const Input& in, bool& quit, bool& screenshot);
     void reload();
     void save_screenshot(const FrameImages& images, const std::filesystem::path& path);
+    void simplify(Scene& scene, Extent extent) const;
     vk::ContextOptions context_options() const;
 
     ViewerOptions options_;
@@ -100,6 +102,18 @@ private:
     uint32_t recreations_ = 0;      // swapchain (re)creations
     std::vector<double> frame_ms_;
 };
+
+// --lod-error: the scene simplified for its camera at load (scene/mesh_lod.hpp); nothing without it.
+void Viewer::simplify(Scene& scene, Extent extent) const {
+    if (options_.lod_error == 0.0) return;
+    uint64_t before = 0, after = 0;
+    for (const LodMesh& m : simplify_for_lod(scene, options_.lod_error, LodView{scene.camera, extent, false})) {
+        before += m.triangles_before;
+        after += m.triangles_after;
+    }
+    std::printf("lambert: level of detail (--lod-error %g px from the first view): %llu of %llu triangles kept\n",
+                options_.lod_error, static_cast<unsigned long long>(after), static_cast<unsigned long long>(before));
+}
 
 vk::ContextOptions Viewer::context_options() const {
     vk::ContextOptions o;
@@ -125,6 +139,7 @@ Viewer::Viewer(const ViewerOptions& o)
     so.import = o.import;
     scene_ = load_scene(o.scene, so);
     for (const std::string& w : scene_.warnings) std::fprintf(stderr, "lambert: warning: %s\n", w.c_str());
+    simplify(scene_, o.size);
     renderer_.set_scene(scene_, o.variant);
     orbit_ = OrbitCamera(scene_.camera);
 }
@@ -177,6 +192,7 @@ void Viewer::reload() {
             so.import = options_.import;
             Scene fresh = load_scene(options_.scene, so);
             for (const std::string& w : fresh.warnings) std::fprintf(stderr, "lambert: warning: %s\n", w.c_str());
+            simplify(fresh, {presenter_.extent().width, std::max(1u, presenter_.extent().height)});
             renderer_.set_scene(fresh, options_.variant);
             scene_ = std::move(fresh);
             std::printf("lambert: reloaded %s\n", options_.scene.c_str());

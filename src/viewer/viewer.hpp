@@ -36,6 +36,9 @@ struct ViewerOptions {
     uint32_t reload_after = 0;
     bool print_frame_times = false;   // the median frame time at exit, on stdout
     SceneLimits limits;               // for the scene and every reload
+    // --lod-error PX: each mesh simplified for the scene's first camera (scene/mesh_lod.hpp), at
+    // load and at every reload; 0: exact. Orbiting closer than that camera can show more error.
+    double lod_error = 0.0;
 };
 
 // The device cannot render ViewerOptions::msaa samples (what() names the device and the counts it
