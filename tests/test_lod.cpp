@@ -180,6 +180,19 @@ TEST(LodSimplify, TheModelScaleCountsInTheObjectSpaceError) {
     EXPECT_DOUBLE_EQ(simplify_for_lod(twice, 2.0, LodView{twice.camera, kSize, false})[0].allowed_error, a);
 }
 
+TEST(LodSimplify, AMeshSmallerThanTheBoundIsKeptWhole) {
+    // Far away and with a large bound the simplifier would remove every triangle; the renderer
+    // draws no empty mesh, so such a mesh stays as it was.
+    for (Mesh mesh : {make_cube(), make_sphere(8, 4), make_cylinder(6)}) {
+        Scene s = sphere_scene(8, 4);
+        s.meshes[0] = mesh;
+        s.draws[0].model = glm::translate(glm::dmat4(1.0), {0.0, 0.0, -500.0});
+        const auto r = simplify_for_lod(s, 1000.0, LodView{s.camera, kSize, false});
+        EXPECT_EQ(s.meshes[0].indices, mesh.indices) << mesh.name;
+        EXPECT_EQ(r[0].triangles_after, r[0].triangles_before) << mesh.name;
+    }
+}
+
 TEST(LodSimplify, NoDrawNoChangeAndBadValuesRefused) {
     Scene s = sphere_scene(64, 32);
     s.meshes.push_back(make_sphere(64, 32));  // drawn by nobody

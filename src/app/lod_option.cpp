@@ -21,13 +21,16 @@ std::vector<LodMesh> apply_lod_option(Scene& scene, double px, const LodView& vi
 
 void print_lod(std::FILE* out, double px, const std::vector<LodMesh>& meshes) {
     if (meshes.empty()) return;
-    uint64_t before = 0, after = 0;
+    uint64_t before = 0, after = 0, drawn_before = 0, drawn_after = 0;
     for (const LodMesh& m : meshes) {
         before += m.triangles_before;
         after += m.triangles_after;
+        drawn_before += m.draws * m.triangles_before;
+        drawn_after += m.draws * m.triangles_after;
     }
-    std::fprintf(out, "level of detail (--lod-error %g px): %llu of %llu triangles kept\n", px,
-                 static_cast<unsigned long long>(after), static_cast<unsigned long long>(before));
+    std::fprintf(out, "level of detail (--lod-error %g px): %llu of %llu triangles kept in %zu meshes, %llu of %llu drawn\n",
+                 px, static_cast<unsigned long long>(after), static_cast<unsigned long long>(before), meshes.size(),
+                 static_cast<unsigned long long>(drawn_after), static_cast<unsigned long long>(drawn_before));
     constexpr std::size_t kListed = 32;  // a file of many meshes gets a line per mesh up to here
     for (std::size_t i = 0; i < meshes.size(); ++i) {
         if (i == kListed) {
@@ -40,9 +43,9 @@ void print_lod(std::FILE* out, double px, const std::vector<LodMesh>& meshes) {
                          static_cast<unsigned long long>(m.triangles_before));
             continue;
         }
-        std::fprintf(out, "  mesh %zu '%s': %llu -> %llu triangles; error allowed %.3g, meshoptimizer's estimate %.3g "
-                          "(model units)\n",
-                     i, quote_input(m.name).c_str(), static_cast<unsigned long long>(m.triangles_before),
+        std::fprintf(out, "  mesh %zu '%s' (%u draws): %llu -> %llu triangles; error allowed %.3g, meshoptimizer's "
+                          "estimate %.3g (model units)\n",
+                     i, quote_input(m.name).c_str(), m.draws, static_cast<unsigned long long>(m.triangles_before),
                      static_cast<unsigned long long>(m.triangles_after), m.allowed_error, m.estimated_error);
     }
 }

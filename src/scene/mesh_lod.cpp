@@ -114,6 +114,7 @@ std::vector<LodMesh> simplify_for_lod(Scene& scene, double px, const LodView& vi
         if (d.mesh >= scene.meshes.size() || scene.meshes[d.mesh].positions.empty()) continue;
         LodMesh& o = out[d.mesh];
         o.drawn = true;
+        ++o.draws;
         const double ppu = pixels_per_world_unit(view, world_corners(lo[d.mesh], hi[d.mesh], d.model));
         const double allowed = px / (ppu * largest_stretch(d.model));
         if (!(allowed >= o.allowed_error)) o.allowed_error = allowed;  // NaN (a degenerate view) allows nothing
@@ -148,7 +149,9 @@ std::vector<LodMesh> simplify_for_lod(Scene& scene, double px, const LodView& vi
         float result_error = 0.0f;
         const std::size_t count = meshopt_simplify(kept.data(), tris.data(), tris.size(), &positions[0].x,
                                                    positions.size(), sizeof(glm::vec3), 0, relative, 0, &result_error);
-        if (count >= m.indices.size()) continue;  // nothing removed: the mesh stays exactly as loaded
+        // Nothing removed, or everything (a mesh smaller than the bound): the mesh stays exactly as
+        // loaded (the renderer draws no mesh without triangles).
+        if (count >= m.indices.size() || count == 0) continue;
         kept.resize(count);
         for (uint32_t& v : kept) v = original[v];
         o.triangles_after = count / 3;

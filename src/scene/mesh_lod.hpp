@@ -57,6 +57,7 @@ struct LodMesh {
     uint64_t triangles_before = 0;
     uint64_t triangles_after = 0;  // equal to before when the mesh was kept as it was
     bool drawn = false;            // a draw uses the mesh (a mesh no draw uses is left alone)
+    uint32_t draws = 0;            // how many draws use it
     double allowed_error = 0.0;    // object-space units: the smallest error any of its draws allows
     double estimated_error = 0.0;  // meshoptimizer's estimate for the result, object-space units
 };
@@ -69,7 +70,8 @@ struct LodMesh {
 // the mesh is left exactly as it was. A faceted mesh (each triangle its own three vertices with
 // the triangle's normal: OBJ without normals, make_flat) is simplified on its positions welded
 // and faceted again (make_flat), so its normals are those of the simplified triangles; a corner's
-// colour and uv are then those of the first vertex at its position. Everything downstream (the
+// colour and uv are then those of the first vertex at its position. A mesh the simplifier would
+// remove whole (smaller than the bound) is kept as loaded too. Everything downstream (the
 // closed-mesh analysis, vertex-cache order, bounds) sees the simplified mesh.
 std::vector<LodMesh> simplify_for_lod(Scene& scene, double px, const LodView& view);
 

@@ -667,4 +667,9 @@ MUTATIONS = [
          replace="    if (px == 0.0) return simplify_for_lod(scene, 0.5, view);",
          what="--lod-error 0 simplifies",
          tests=["test_lod:LodCli.*"]),
+    dict(id="lod-empty-mesh", file="src/scene/mesh_lod.cpp",
+         find="if (count >= m.indices.size() || count == 0) continue;",
+         replace="if (count >= m.indices.size()) continue;",
+         what="a mesh simplified to no triangle at all (the renderer refuses it)",
+         tests=["test_lod:LodSimplify.*"]),
 ]
