@@ -45,6 +45,7 @@ struct AccuracyArgs {
     std::string device;
     std::string images;  // empty: no PNGs
     std::string plot_from;  // a CSV of an earlier run: redraw its plot only
+    bool lod_only = false;  // only the level-of-detail rows (lod.csv, lod.png, accuracy.md with their table)
 };
 
 // The models of the level-of-detail rows, loaded for `size`: glmark2's bunny.obj and the
@@ -139,7 +140,7 @@ int run_accuracy(const AccuracyArgs& args) {
     std::vector<std::string> lod_skipped;
     try {
         for (const Extent& e : options.sizes) check_extent(ctx, e);  // refuse before any work
-        result = bench::run_accuracy_bench(ctx, options, stdout);
+        if (!args.lod_only) result = bench::run_accuracy_bench(ctx, options, stdout);
         lod_rows = bench::run_lod_rows(ctx, lod_models(args.quick, options.sizes.front(), lod_skipped), options.sizes.front(),
                                        args.quick, options.warmup, options.frames, stdout);
     } catch (const std::invalid_argument& e) {  // a size or sample count the device cannot render
@@ -148,10 +149,15 @@ int run_accuracy(const AccuracyArgs& args) {
     }
 
     try {
-        bench::write_csv(out / "accuracy.csv", result);
-        const bench::PlotOutcome plot = bench::write_plot(out, result);
-        bench::write_markdown(out / "accuracy.md", result, plot.message);
-        std::printf("%s\n", plot.message.c_str());
+        if (args.lod_only) {
+            std::ofstream(out / "accuracy.md") << "# lambert bench accuracy --lod-only\n\ndevice: "
+                                               << ctx.properties().deviceName << "\n";
+        } else {
+            bench::write_csv(out / "accuracy.csv", result);
+            const bench::PlotOutcome plot = bench::write_plot(out, result);
+            bench::write_markdown(out / "accuracy.md", result, plot.message);
+            std::printf("%s\n", plot.message.c_str());
+        }
         bench::write_lod_csv(out / "lod.csv", lod_rows);
         const bench::PlotOutcome lod_plot = bench::write_lod_plot(out, lod_rows);
         std::ofstream md(out / "accuracy.md", std::ios::app);
@@ -168,7 +174,8 @@ int run_accuracy(const AccuracyArgs& args) {
         std::printf("cheapest within 1 LSB interior, %s %ux%u: %s\n", first.scene.c_str(), first.size.width,
                     first.size.height, best ? (bench::label(best->config) + ", " + std::to_string(best->frame_ms) + " ms").c_str() : "none");
     }
-    std::printf("wrote %s, %s\n", (out / "accuracy.csv").c_str(), (out / "accuracy.md").c_str());
+    std::printf("wrote %s%s, %s\n", args.lod_only ? "" : (out / "accuracy.csv").string().append(", ").c_str(),
+                (out / "lod.csv").c_str(), (out / "accuracy.md").c_str());
     if (ctx.message_count() != 0) {
         std::fprintf(stderr, "lambert: %u validation message(s)\n", ctx.message_count());
         return kExitVulkan;
@@ -195,6 +202,9 @@ Action add_bench_command(CLI::App& app) {
     cmd->add_option("--out", acc->out, "Output folder for accuracy.csv, accuracy.md, accuracy.png")->capture_default_str();
     cmd->add_flag("--validation", acc->validation, "Enable the Khronos validation layer; any message fails the run");
     cmd->add_option("--device", acc->device, "Use the first device whose name contains this text");
+    cmd->add_flag("--lod-only", acc->lod_only,
+                  "Only the level-of-detail rows (--lod-error at several bounds against the full mesh): lod.csv, lod.png "
+                  "and their table in accuracy.md");
     cmd->add_option("--images", acc->images, "Also write each reference and each rendered frame as a PNG to this folder");
     cmd->add_option("--plot-from", acc->plot_from,
                     "Only redraw accuracy.png (and its data and script) into --out from the accuracy.csv of an "
