@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
@@ -168,6 +169,35 @@ TEST(BenchAccuracy, QuickRunWritesAnHonestReport) {
         want_rows += want;
     }
     EXPECT_EQ(got_rows, want_rows);
+
+    // The level-of-detail rows: the full sphere and two bounds, fewer triangles for the larger
+    // bound, no error for the full mesh against itself, some for the simplified ones, and their
+    // table in accuracy.md.
+    std::ifstream lod(dir / "lod.csv");
+    ASSERT_TRUE(lod) << "no lod.csv";
+    ASSERT_TRUE(std::getline(lod, line));
+    const std::vector<std::string> lod_header = split(line);
+    std::vector<CsvRow> lod_rows;
+    for (std::string l; std::getline(lod, l);) {
+        const std::vector<std::string> cells = split(l);
+        ASSERT_EQ(cells.size(), lod_header.size()) << l;
+        CsvRow row;
+        for (std::size_t i = 0; i < cells.size(); ++i) row[lod_header[i]] = cells[i];
+        for (const char* c : {"triangles", "frame_ms", "frame_lo_ms", "frame_hi_ms", "mean_error", "share_over_1"})
+            EXPECT_TRUE(std::isfinite(number(row, c))) << c << " in " << l;
+        lod_rows.push_back(row);
+    }
+    ASSERT_EQ(lod_rows.size(), 3u);
+    EXPECT_EQ(number(lod_rows[0], "bound_px"), 0.0);
+    EXPECT_EQ(number(lod_rows[0], "max_error"), 0.0);
+    EXPECT_EQ(number(lod_rows[0], "triangles"), number(lod_rows[0], "full_triangles"));
+    EXPECT_LT(number(lod_rows[1], "triangles"), 0.5 * number(lod_rows[0], "triangles"));
+    EXPECT_LT(number(lod_rows[2], "triangles"), number(lod_rows[1], "triangles"));
+    EXPECT_GT(number(lod_rows[1], "mean_error"), 0.0);
+    EXPECT_LE(number(lod_rows[0], "frame_lo_ms"), number(lod_rows[0], "frame_ms"));
+    std::ifstream md(dir / "accuracy.md");
+    const std::string report((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+    EXPECT_NE(report.find("## Level of detail"), std::string::npos);
     fs::remove_all(dir);
 }
 
