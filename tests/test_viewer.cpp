@@ -69,6 +69,24 @@ TEST_F(Viewer, MsaaScreenshotMatchesHeadlessMsaaRender) {
     EXPECT_GT(max_difference(read_png(dir_ / "v.png"), read_png(dir_ / "r1.png")), 20);
 }
 
+// --lod-error reaches the viewer: its first frame is the simplified one `render` draws with the
+// same bound at the same size (which differs from the exact frame), and a bad value is exit 2.
+TEST_F(Viewer, LodErrorGivesTheHeadlessLodRender) {
+    const std::string scene = std::string(LAMBERT_SOURCE_DIR) + "/assets/models/metal-rough-spheres-notex/MetalRoughSpheresNoTextures.glb";
+    const Result v = run("view " + scene + " --lod-error 2 --validation --frames 3 --size 320x240 --screenshot " + (dir_ / "v.png").string());
+    ASSERT_EQ(v.exit_code, 0) << v.output;
+    EXPECT_NE(v.output.find("level of detail (--lod-error 2 px"), std::string::npos) << v.output;
+    const Result r = run("render " + scene + " --lod-error 2 --size 320x240 -o " + (dir_ / "r.png").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const Result plain = run("render " + scene + " --size 320x240 -o " + (dir_ / "plain.png").string());
+    ASSERT_EQ(plain.exit_code, 0) << plain.output;
+    EXPECT_LE(max_difference(read_png(dir_ / "v.png"), read_png(dir_ / "r.png")), 1);
+    EXPECT_GT(max_difference(read_png(dir_ / "r.png"), read_png(dir_ / "plain.png")), 20);
+    const Result bad = run("view --lod-error -1 --frames 1");
+    EXPECT_EQ(bad.exit_code, 2) << bad.output;
+    EXPECT_NE(bad.output.find("--lod-error: -1 is outside 0 to 10000"), std::string::npos) << bad.output;
+}
+
 // The camera options reach the viewer: its first frame is the camera `render` uses.
 TEST_F(Viewer, CameraOptionsGiveTheHeadlessRendersCamera) {
     const std::string scene = std::string(LAMBERT_SOURCE_DIR) + "/assets/scenes/shapes.json";
