@@ -10,9 +10,9 @@
 // object-space error e_obj becomes at most stretch(model) · e_obj in world space. The allowed
 // object-space error of a draw is PX / (pixels_per_world_unit · stretch); a mesh drawn several
 // times takes the smallest any of its draws allows. What meshoptimizer then keeps to that error
-// is its own quadric estimate of the deviation (the area-weighted mean squared distance of each
-// collapsed vertex to the planes of the original triangles around it), not a maximum over the
-// surface: the deviation that reaches the image is measured by `bench accuracy` and bounded on a
+// is its own quadric estimate of the deviation (the root of a weighted mean, over the planes of
+// the original triangles a kept vertex stands for, weighted by the triangles' size, of its squared
+// distance to them), not a maximum over the surface: the deviation that reaches the image is measured by `bench accuracy` and bounded on a
 // sphere by tests/test_lod.cpp. Colour error is not bounded at all.
 #pragma once
 
