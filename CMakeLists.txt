@@ -200,6 +200,7 @@ add_library(lambert_core STATIC
   src/image/exr_io.cpp
   src/image/image_compare.cpp
   src/image/image_read.cpp
+  src/image/png_decode.cpp
   src/image/texture_decode.cpp
   src/image/image_write.cpp
   src/image/output_format.cpp

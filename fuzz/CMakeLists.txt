@@ -40,6 +40,7 @@ add_library(lambert_loaders STATIC
   ${PROJECT_SOURCE_DIR}/src/scene/gltf_textures.cpp
   ${PROJECT_SOURCE_DIR}/src/image/image.cpp
   ${PROJECT_SOURCE_DIR}/src/image/texture_decode.cpp
+  ${PROJECT_SOURCE_DIR}/src/image/png_decode.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/gltf_prescan.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/obj_import.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/obj_parse_compare.cpp
@@ -83,6 +84,7 @@ find_package(OpenEXR CONFIG REQUIRED)
 add_library(lambert_image_readers STATIC
   ${PROJECT_SOURCE_DIR}/src/image/image.cpp
   ${PROJECT_SOURCE_DIR}/src/image/image_read.cpp
+  ${PROJECT_SOURCE_DIR}/src/image/png_decode.cpp
   ${PROJECT_SOURCE_DIR}/src/image/texture_decode.cpp
   ${PROJECT_SOURCE_DIR}/src/image/exr_check.cpp
   ${PROJECT_SOURCE_DIR}/src/image/exr_io.cpp

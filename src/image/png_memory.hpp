@@ -1,5 +1,5 @@
-// Reading a PNG held in memory with libpng: the source and the read callback both decoders use
-// (image/image_read.cpp for reference images, image/texture_decode.cpp for textures).
+// Reading a PNG held in memory with libpng: the source and the read callback of
+// image/png_decode.cpp.
 #pragma once
 
 #include <cstddef>

@@ -6,9 +6,8 @@
 #include <memory>
 
 #include <jpeglib.h>
-#include <png.h>
 
-#include "image/png_memory.hpp"
+#include "image/png_decode.hpp"
 
 namespace lambert {
 namespace {
@@ -29,66 +28,10 @@ bool within(const TextureLimits& limits, uint32_t w, uint32_t h, char (&why)[160
     return true;
 }
 
-// ---- PNG (libpng) ----
+// ---- PNG: image/png_decode.hpp ----
 
-
-[[noreturn]] void png_on_error(png_structp png, png_const_charp message) {
-    auto* text = static_cast<char*>(png_get_error_ptr(png));
-    std::snprintf(text, 160, "%s", message);
-    png_longjmp(png, 1);
-}
-
-void png_on_warning(png_structp, png_const_charp) {}
-
-// libpng apart, so that nothing with a destructor lives across its setjmp. `pixels` receives a
-// new[] block of 4 * w * h bytes on success.
-bool decode_png(std::span<const uint8_t> bytes, const TextureLimits& limits, uint8_t*& pixels_out, uint32_t& w_out,
-                uint32_t& h_out, char (&error)[160]) {
-    PngMemorySource reader{bytes};
-    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, error, png_on_error, png_on_warning);
-    if (!png) {
-        std::snprintf(error, sizeof error, "out of memory");
-        return false;
-    }
-    png_infop info = png_create_info_struct(png);
-    uint8_t* volatile pixels = nullptr;  // volatile: assigned after setjmp (see image_read.cpp)
-    png_bytep* volatile rows = nullptr;
-    if (setjmp(png_jmpbuf(png))) {
-        delete[] pixels;
-        delete[] rows;
-        png_destroy_read_struct(&png, &info, nullptr);
-        return false;
-    }
-    if (!info) png_error(png, "out of memory");
-    png_set_read_fn(png, &reader, png_read_from_memory);
-    // libpng's own limit is set above lambert's so that lambert's check, with its message, decides.
-    png_set_user_limits(png, 0x7fffffff, 0x7fffffff);
-    png_set_chunk_cache_max(png, 1000);
-    png_set_chunk_malloc_max(png, 16u << 20);
-    png_read_info(png, info);
-    const uint32_t w = png_get_image_width(png, info), h = png_get_image_height(png, info);
-    char why[160];
-    if (!within(limits, w, h, why)) png_error(png, why);
-    const int colour = png_get_color_type(png, info);
-    const bool has_alpha = (colour & PNG_COLOR_MASK_ALPHA) != 0 || png_get_valid(png, info, PNG_INFO_tRNS) != 0;
-    png_set_expand(png);
-    png_set_scale_16(png);  // 16-bit to 8 with rounding: v * 255 / 65535
-    if ((colour & PNG_COLOR_MASK_COLOR) == 0) png_set_gray_to_rgb(png);
-    if (!has_alpha) png_set_add_alpha(png, 0xff, PNG_FILLER_AFTER);
-    png_set_interlace_handling(png);
-    png_read_update_info(png, info);
-    if (png_get_rowbytes(png, info) != 4 * std::size_t(w)) png_error(png, "unexpected row layout after expansion");
-    pixels = new uint8_t[4 * std::size_t(w) * h];
-    rows = new png_bytep[h];
-    for (uint32_t y = 0; y < h; ++y) rows[y] = pixels + 4 * std::size_t(w) * y;
-    png_read_image(png, rows);
-    png_read_end(png, nullptr);
-    png_destroy_read_struct(&png, &info, nullptr);
-    delete[] rows;
-    pixels_out = pixels;
-    w_out = w;
-    h_out = h;
-    return true;
+bool within_texture_limits(const void* context, uint32_t w, uint32_t h, char (&why)[160]) {
+    return within(*static_cast<const TextureLimits*>(context), w, h, why);
 }
 
 // ---- JPEG (libjpeg-turbo) ----
@@ -213,10 +156,19 @@ RgbaImage decode_texture(std::span<const uint8_t> bytes, const std::string& name
     uint8_t* pixels = nullptr;
     uint32_t w = 0, h = 0;
     char error[160] = "unspecified error";
-    const bool ok = codec == TextureCodec::Png ? decode_png(bytes, limits, pixels, w, h, error)
-                                               : decode_jpeg(bytes, limits, pixels, w, h, error);
-    if (!ok) throw ImageReadError(name + ": not a readable " + (codec == TextureCodec::Png ? "PNG" : "JPEG") + ": " + error);
-    std::unique_ptr<uint8_t[]> owned(pixels);
+    std::unique_ptr<uint8_t[]> owned;
+    if (codec == TextureCodec::Png) {
+        PngPixels png;
+        if (!decode_png(bytes, false, within_texture_limits, &limits, png, error))
+            throw ImageReadError(name + ": not a readable PNG: " + error);
+        owned = std::move(png.data);
+        pixels = owned.get();
+        w = png.width;
+        h = png.height;
+    } else {
+        if (!decode_jpeg(bytes, limits, pixels, w, h, error)) throw ImageReadError(name + ": not a readable JPEG: " + error);
+        owned.reset(pixels);
+    }
     RgbaImage out;
     out.width = w;
     out.height = h;
