@@ -199,6 +199,52 @@ TEST(TextureDecode, PngAndJpegGiveTheirTexels) {
     EXPECT_LE(worst, 12);  // quality 100 without subsampling: a few codes at the checker's edges
 }
 
+// A 16-bit PNG (colour type 2 RGB or 4 grey + alpha) of the given samples, unfiltered rows.
+std::string png16(uint32_t w, uint32_t h, int colour_type, const std::vector<uint16_t>& samples) {
+    auto be = [](uint32_t v) { return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)}; };
+    auto chunk = [&](const std::string& type, const std::string& data) {
+        const std::string td = type + data;
+        return be(uint32_t(data.size())) + td + be(uint32_t(crc32(0, reinterpret_cast<const Bytef*>(td.data()), uInt(td.size()))));
+    };
+    const std::size_t per_row = samples.size() / h;
+    std::string raw;
+    for (uint32_t y = 0; y < h; ++y) {
+        raw += '\0';
+        for (std::size_t i = 0; i < per_row; ++i) raw += {char(samples[y * per_row + i] >> 8), char(samples[y * per_row + i] & 0xff)};
+    }
+    uLongf size = compressBound(uLong(raw.size()));
+    std::string z(size, '\0');
+    EXPECT_EQ(compress(reinterpret_cast<Bytef*>(z.data()), &size, reinterpret_cast<const Bytef*>(raw.data()), uLong(raw.size())), Z_OK);
+    z.resize(size);
+    const std::string ihdr = be(w) + be(h) + std::string{16, char(colour_type), 0, 0, 0};
+    return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("IDAT", z) + chunk("IEND", "");
+}
+
+// 16-bit samples become round(v * 255 / 65535), grey is copied to R, G and B, a missing alpha
+// is 255.
+TEST(TextureDecode, SixteenBitPngIsScaledToEightBitsWithRounding) {
+    const std::vector<uint16_t> rgb = {0, 128, 129, 257, 32767, 32896, 65278, 65279, 65535, 1000, 50000, 65407};
+    const std::string a = png16(2, 2, 2, rgb);
+    const RgbaImage p = decode_texture({reinterpret_cast<const uint8_t*>(a.data()), a.size()}, "rgb16.png");
+    ASSERT_EQ(p.width, 2u);
+    ASSERT_EQ(p.height, 2u);
+    for (std::size_t i = 0; i < 4; ++i) {
+        for (int c = 0; c < 3; ++c)
+            EXPECT_EQ(int(p.pixels[4 * i + c]), int(std::lround(rgb[3 * i + c] * 255.0 / 65535.0))) << "sample " << 3 * i + c;
+        EXPECT_EQ(p.pixels[4 * i + 3], 255);
+    }
+    const std::vector<uint16_t> grey_alpha = {65535, 0, 32768, 65535, 257, 514, 100, 40000};
+    const std::string b = png16(2, 2, 4, grey_alpha);
+    const RgbaImage g = decode_texture({reinterpret_cast<const uint8_t*>(b.data()), b.size()}, "ga16.png");
+    for (std::size_t i = 0; i < 4; ++i) {
+        const int grey = int(std::lround(grey_alpha[2 * i] * 255.0 / 65535.0));
+        EXPECT_EQ(int(g.pixels[4 * i]), grey);
+        EXPECT_EQ(int(g.pixels[4 * i + 1]), grey);
+        EXPECT_EQ(int(g.pixels[4 * i + 2]), grey);
+        EXPECT_EQ(int(g.pixels[4 * i + 3]), int(std::lround(grey_alpha[2 * i + 1] * 255.0 / 65535.0)));
+    }
+}
+
 // A PNG of signature and IHDR claiming w x h (8-bit RGBA), then one tiny IDAT and IEND.
 std::string png_claiming(uint32_t w, uint32_t h) {
     auto be = [](uint32_t v) { return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)}; };
