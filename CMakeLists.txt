@@ -254,6 +254,8 @@ endif()
 # ---- bench: `lambert bench accuracy` (scenes, analytic reference, comparison, timing, report) ----
 add_library(lambert_bench STATIC
   src/bench/accuracy_scenes.cpp
+  src/bench/accuracy_texture.cpp
+  src/bench/accuracy_footprint.cpp
   src/bench/accuracy_reference.cpp
   src/bench/accuracy_compare.cpp
   src/bench/accuracy_configs.cpp

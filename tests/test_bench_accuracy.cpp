@@ -59,9 +59,9 @@ TEST(BenchAccuracy, QuickRunWritesAnHonestReport) {
         "scene", "width", "height", "config", "shading", "normals", "segments", "rings", "msaa", "triangles", "frames",
         "frame_ms", "wall_ms", "interior_pixels", "interior_max", "interior_rms", "edge_pixels", "edge_max", "edge_rms",
         "background_max", "share_over_1", "pareto_interior", "pareto_edge", "interior_max_linear", "interior_rms_linear",
-        "edge_rms_linear", "float_vs_8bit"};
+        "edge_rms_linear", "float_vs_8bit", "interior_mean", "filter"};
     ASSERT_EQ(header, expected_header);
-    const std::set<std::string> text_columns = {"scene", "config", "shading", "normals"};
+    const std::set<std::string> text_columns = {"scene", "config", "shading", "normals", "filter"};
 
     std::map<std::string, CsvRow> rows;  // by "scene/config"
     while (std::getline(csv, line)) {
@@ -75,11 +75,19 @@ TEST(BenchAccuracy, QuickRunWritesAnHonestReport) {
             const double v = std::strtod(cells[i].c_str(), &end);
             EXPECT_TRUE(!cells[i].empty() && *end == '\0' && std::isfinite(v) && v >= 0) << header[i] << " in " << line;
         }
-        EXPECT_EQ(row["width"], "160");
-        EXPECT_EQ(row["height"], "90");
+        // The textured floor renders at 64x64 with --quick, fills the frame and has no edges.
+        const bool floor = row["filter"] != "none";
+        EXPECT_EQ(row["width"], floor ? "64" : "160");
+        EXPECT_EQ(row["height"], floor ? "64" : "90");
         EXPECT_GT(number(row, "triangles"), 0) << line;
         EXPECT_GT(number(row, "interior_pixels"), 0) << line;
-        EXPECT_GT(number(row, "edge_pixels"), 0) << line;
+        if (floor) {
+            EXPECT_EQ(number(row, "interior_pixels"), 64 * 64) << line;
+            EXPECT_EQ(number(row, "edge_pixels"), 0) << line;
+        } else {
+            EXPECT_GT(number(row, "edge_pixels"), 0) << line;
+        }
+        EXPECT_LE(number(row, "interior_mean"), number(row, "interior_rms") + 1e-4) << line;  // mean <= RMS
         // The float target holds the values the 8-bit one rounds: within half a step at 1x; with
         // MSAA the 8-bit resolve averages rounded samples, so within a step.
         EXPECT_LE(number(row, "float_vs_8bit"), row["msaa"] == "1" ? 0.5 + 1e-3 : 1.0 + 1e-3) << line;
@@ -101,9 +109,39 @@ TEST(BenchAccuracy, QuickRunWritesAnHonestReport) {
     for (const char* scene : {"specular-8", "specular-32", "specular-128"})  // the tessellation sweep only
         for (const char* config : {"frag-d-s16-1x", "vert-d-s16-1x", "frag-d-s64-1x", "vert-d-s64-1x"})
             expected.insert(std::string(scene) + "/" + config);
+    // The textured floor: one row per filter; the anisotropic ones where the device offers
+    // samplerAnisotropy (lavapipe does), both or neither.
+    for (const char* scene : {"floor-60", "floor-80", "floor-85"}) {
+        for (const char* config : {"tex-nearest", "tex-linear", "tex-bilinear", "tex-trilinear"})
+            expected.insert(std::string(scene) + "/" + config);
+        EXPECT_EQ(rows.count(std::string(scene) + "/tex-aniso2x"), rows.count(std::string(scene) + "/tex-aniso16x"));
+        for (const char* config : {"tex-aniso2x", "tex-aniso16x"})
+            if (rows.count(std::string(scene) + "/" + config)) expected.insert(std::string(scene) + "/" + config);
+    }
     std::set<std::string> got;
     for (const auto& [key, row] : rows) got.insert(key);
     ASSERT_EQ(got, expected);
+
+    // Mipmaps are what removes the aliasing of a minified checker: against the footprint
+    // reference, nearest and linear filtering without mipmaps are several times further off than
+    // trilinear at every angle (measured at 64x64: interior RMS 55 / 43 / 5.1 at 60 degrees,
+    // 59 / 49 / 2.1 at 85), and linear is closer than nearest. Between levels, trilinear blends
+    // where bilinear with the nearest mip jumps: closer at 60 degrees (5.1 against 6.2).
+    for (const char* scene : {"floor-60", "floor-80", "floor-85"}) {
+        const auto rms = [&](const char* config) { return number(rows.at(std::string(scene) + "/" + config), "interior_rms"); };
+        std::printf("[bench] %s interior rms: nearest %.2f, linear %.2f, bilinear %.2f, trilinear %.2f\n", scene,
+                    rms("tex-nearest"), rms("tex-linear"), rms("tex-bilinear"), rms("tex-trilinear"));
+        EXPECT_GT(rms("tex-nearest"), 5 * rms("tex-trilinear")) << scene;
+        EXPECT_GT(rms("tex-linear"), 5 * rms("tex-trilinear")) << scene;
+        EXPECT_LT(rms("tex-linear"), rms("tex-nearest")) << scene;
+        EXPECT_GT(number(rows.at(std::string(scene) + "/tex-nearest"), "interior_max"), 50) << scene;
+    }
+    EXPECT_GT(number(rows.at("floor-60/tex-bilinear"), "interior_rms"), 1.1 * number(rows.at("floor-60/tex-trilinear"), "interior_rms"));
+    // Anisotropic filtering, where the device offers it, changes the pixels at 60 degrees (on
+    // lavapipe for the worse: RMS 10.2 against trilinear's 5.1 at 64x64; docs/accuracy-guide.md).
+    if (rows.count("floor-60/tex-aniso16x")) {
+        EXPECT_NE(rows.at("floor-60/tex-aniso16x").at("interior_rms"), rows.at("floor-60/tex-trilinear").at("interior_rms"));
+    }
 
     // (a) mat3(model) is wrong on the non-uniformly scaled ellipsoid; (d) is right.
     const CsvRow& a = rows.at("ellipsoid/frag-a-s64-1x");

@@ -107,6 +107,7 @@ int run_accuracy(const AccuracyArgs& args) {
     if (!args.plot_from.empty()) return replot(args);
     bench::BenchOptions options;
     options.quick = args.quick;
+    if (args.quick) options.floor_size = {64, 64};
     std::vector<std::string> sizes = args.sizes;
     if (sizes.empty()) sizes = args.quick ? std::vector<std::string>{"160x90"} : std::vector<std::string>{"1920x1080", "320x180"};
     for (const std::string& text : sizes) {

@@ -11,18 +11,19 @@ PixelErrors compare(const ReferenceImage& reference, const ImageView8& frame) {
     if (frame.width != reference.extent.width || frame.height != reference.extent.height)
         throw std::invalid_argument("compare: the frame and the reference differ in size");
     PixelErrors e;
-    double sum2_interior = 0.0, sum2_edge = 0.0;
+    double sum2_interior = 0.0, sum2_edge = 0.0, sum_interior = 0.0;
     uint32_t over_1 = 0;
     for (uint32_t y = 0; y < frame.height; ++y)
         for (uint32_t x = 0; x < frame.width; ++x) {
             const std::size_t i = reference.index(x, y);
             const uint8_t* got = frame.pixel(x, y);
             int worst = 0;
-            double sum2 = 0.0;
+            double sum2 = 0.0, sum = 0.0;
             for (std::size_t c = 0; c < 3; ++c) {
                 const int err = std::abs(int(got[c]) - int(reference.rgb[3 * i + c]));
                 worst = std::max(worst, err);
                 sum2 += double(err) * err;
+                sum += err;
             }
             switch (reference.cls[i]) {
                 case PixelClass::Background: e.background_max = std::max(e.background_max, worst); continue;
@@ -30,6 +31,7 @@ PixelErrors compare(const ReferenceImage& reference, const ImageView8& frame) {
                     ++e.interior_pixels;
                     e.interior_max = std::max(e.interior_max, worst);
                     sum2_interior += sum2;
+                    sum_interior += sum;
                     break;
                 case PixelClass::Edge:
                     ++e.edge_pixels;
@@ -40,6 +42,7 @@ PixelErrors compare(const ReferenceImage& reference, const ImageView8& frame) {
             if (worst > 1) ++over_1;
         }
     e.interior_rms = e.interior_pixels ? std::sqrt(sum2_interior / (3.0 * e.interior_pixels)) : 0.0;
+    e.interior_mean = e.interior_pixels ? sum_interior / (3.0 * e.interior_pixels) : 0.0;
     e.edge_rms = e.edge_pixels ? std::sqrt(sum2_edge / (3.0 * e.edge_pixels)) : 0.0;
     const uint32_t covered = e.interior_pixels + e.edge_pixels;
     e.share_over_1 = covered ? double(over_1) / covered : 0.0;

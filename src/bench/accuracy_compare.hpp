@@ -14,6 +14,7 @@ struct PixelErrors {
     uint32_t edge_pixels = 0;
     int interior_max = 0;       // largest channel error over interior pixels
     double interior_rms = 0.0;  // over the 3 channels of every interior pixel
+    double interior_mean = 0.0; // mean |error| over the 3 channels of every interior pixel
     int edge_max = 0;
     double edge_rms = 0.0;
     int background_max = 0;     // over background pixels (something drawn where nothing is)

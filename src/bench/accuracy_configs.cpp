@@ -16,11 +16,13 @@ const char* Config::method() const {
 }
 
 std::string Config::id() const {
+    if (filter != Filter::None) return std::string("tex-") + filter_key(filter);
     return std::string(variant == Variant::Gouraud ? "vert" : "frag") + "-" + method() + "-s" + std::to_string(segments) +
            "-" + std::to_string(samples) + "x";
 }
 
 std::string Config::family() const {
+    if (filter != Filter::None) return id();
     return std::string(variant == Variant::Gouraud ? "vert" : "frag") + "-" + method() + "-" + std::to_string(samples) +
            "x";
 }
@@ -45,6 +47,13 @@ std::vector<Config> config_grid(bool quick, bool normal_methods) {
     if (!normal_methods) return grid;
     grid.push_back({mid, Variant::Gouraud, 4});
     for (Variant v : {Variant::Rigid, Variant::FloatInverse, Variant::ShaderInverse}) grid.push_back({mid, v, 1});
+    return grid;
+}
+
+std::vector<Config> filter_grid(bool anisotropy) {
+    std::vector<Config> grid;
+    for (Filter f : {Filter::Nearest, Filter::Linear, Filter::Bilinear, Filter::Trilinear, Filter::Aniso2, Filter::Aniso16})
+        if (anisotropy || (f != Filter::Aniso2 && f != Filter::Aniso16)) grid.push_back({0, Variant::Full, 1, f});
     return grid;
 }
 

@@ -1,5 +1,6 @@
 // The configurations `lambert bench accuracy` renders: sphere tessellation, where the formula
-// is evaluated (per fragment or per vertex), how normals are transformed, and MSAA.
+// is evaluated (per fragment or per vertex), how normals are transformed, and MSAA; on the
+// textured floor, the texture filter.
 //
 // The grid is reduced where a full cross product would only repeat itself: tessellation is
 // swept for per-fragment (d) at 1x and 4x and per-vertex (d) at 1x; the other normal methods,
@@ -10,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/accuracy_texture.hpp"
 #include "render/variant.hpp"
 
 namespace lambert::bench {
@@ -18,15 +20,17 @@ struct Config {
     uint32_t segments = 128;  // UV sphere segments; rings = segments / 2
     Variant variant = Variant::Full;  // carries the normal method and the shading
     uint32_t samples = 1;     // MSAA samples: 1 or 4
+    Filter filter = Filter::None;  // the textured floor's filter (then segments is 0); None elsewhere
 
     uint32_t rings() const { return segments / 2; }
     // "fragment" or "vertex".
     const char* shading() const;
     // "a", "b", "c" or "d" (see method_name).
     const char* method() const;
-    // Unique key, e.g. "frag-d-s128-4x".
+    // Unique key, e.g. "frag-d-s128-4x"; on the textured floor "tex-" and the filter's key.
     std::string id() const;
-    // The curve it belongs to in the plot, e.g. "frag-d-4x" (all but the tessellation).
+    // The curve it belongs to in the plot, e.g. "frag-d-4x" (all but the tessellation); a
+    // filter's id on the textured floor (one point each).
     std::string family() const;
 };
 
@@ -39,5 +43,9 @@ const char* method_name(const std::string& method);
 // `normal_methods` (the specular scenes) only the tessellation sweep of per-fragment and
 // per-vertex shading at 1x, in the same order, is left.
 std::vector<Config> config_grid(bool quick, bool normal_methods = true);
+
+// The textured floor's configurations: one per filter, per-fragment (d) at 1x, in Filter order
+// (the anisotropic ones where `anisotropy`, the device's samplerAnisotropy).
+std::vector<Config> filter_grid(bool anisotropy);
 
 }  // namespace lambert::bench

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -104,6 +105,12 @@ BenchResult read_csv(const std::filesystem::path& path) {
             r.linear.interior_rms = number("interior_rms_linear");
             r.linear.edge_rms = number("edge_rms_linear");
             r.float_vs_8bit = number("float_vs_8bit");
+        }
+        if (column.count("interior_mean") != 0) r.errors.interior_mean = number("interior_mean");
+        if (column.count("filter") != 0 && text("filter") != "none") {  // the textured floor's rows
+            const std::optional<Filter> f = filter_from_key(text("filter"));
+            if (!f) throw fail("filter", "'" + text("filter") + "' is not none or a filter of the bench");
+            r.config.filter = *f;
         }
         r.pareto_interior = count("pareto_interior") != 0;
         r.pareto_edge = count("pareto_edge") != 0;

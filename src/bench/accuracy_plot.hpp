@@ -10,6 +10,8 @@
 // same colour and point in every panel, so one key (under the title) serves all; the panel's
 // Pareto front as a dashed line through open circles, labelled at its first and last point and
 // wherever it improves on the last label by 15 % (no row of labels along a flat stretch).
+// The textured floor's scenes follow, packed into rows: an interior panel each, one point per
+// texture filter, with x and y ranges of their own, shared by the floor's panels.
 #pragma once
 
 #include <filesystem>

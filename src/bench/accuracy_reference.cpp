@@ -7,6 +7,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "bench/accuracy_footprint.hpp"
 #include "math/raycast.hpp"
 #include "math/reference.hpp"
 #include "math/reference_camera.hpp"
@@ -53,6 +54,7 @@ double jitter(uint64_t p, uint64_t k) {
 
 ReferenceImage make_reference(const BenchScene& scene, Extent extent, int supersampling) {
     if (supersampling < 4) throw std::invalid_argument("make_reference: supersampling must be at least 4");
+    if (scene.plane) return make_floor_reference(scene, extent);
     const uint32_t w = extent.width, h = extent.height;
     const std::size_t n = std::size_t(w) * h;
     ReferenceImage ref{extent, std::vector<uint8_t>(3 * n), std::vector<double>(3 * n),

@@ -35,7 +35,8 @@ struct ReferenceImage {
     std::size_t index(uint32_t x, uint32_t y) const { return std::size_t(y) * extent.width + x; }
 };
 
-// `supersampling` >= 4: samples per axis of an edge pixel (so supersampling^2 per pixel).
+// `supersampling` >= 4: samples per axis of an edge pixel (so supersampling^2 per pixel). A
+// textured-floor scene gets make_floor_reference instead (accuracy_footprint.hpp).
 ReferenceImage make_reference(const BenchScene& scene, Extent extent, int supersampling = 8);
 
 }  // namespace lambert::bench

@@ -1,13 +1,17 @@
 #include "bench/accuracy_report.hpp"
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
 #include <vector>
+
+#include "bench/accuracy_scenes.hpp"
 
 namespace lambert::bench {
 namespace {
@@ -40,26 +44,71 @@ std::string today_utc() {
     return buf;
 }
 
-// The distinct sizes and scenes of the result, in order of first appearance.
+bool is_floor(const Row& r) { return r.config.filter != Filter::None; }
+
+// The distinct sizes of the untextured scenes, in order of first appearance.
 std::vector<Extent> sizes_of(const BenchResult& r) {
     std::vector<Extent> out;
     for (const Row& row : r.rows) {
+        if (is_floor(row)) continue;
         bool seen = false;
         for (const Extent& e : out) seen = seen || (e.width == row.size.width && e.height == row.size.height);
         if (!seen) out.push_back(row.size);
     }
     return out;
 }
-std::vector<std::string> scenes_of(const BenchResult& r) {
+// The scenes of the result (the textured floor's, or the others), in order of first appearance.
+std::vector<std::string> scenes_of(const BenchResult& r, bool floor) {
     std::vector<std::string> out;
     for (const Row& row : r.rows)
-        if (out.empty() || out.back() != row.scene) out.push_back(row.scene);
+        if (is_floor(row) == floor && (out.empty() || out.back() != row.scene)) out.push_back(row.scene);
     return out;
+}
+
+// The textured floor's rows: one table, a row per scene and filter.
+void write_floor_section(std::ostringstream& md, const BenchResult& result) {
+    if (scenes_of(result, true).empty()) return;
+    std::string scenes;
+    std::optional<TexturedPlane> plane;
+    for (const BenchScene& s : bench_scenes())
+        if (s.plane) {
+            scenes += (scenes.empty() ? "" : ", ") + s.name;
+            plane = s.plane;
+        }
+    const auto codes = [&](int i) {
+        const std::array<uint8_t, 3>& c = plane->codes[std::size_t(i)];
+        return std::to_string(c[0]) + "," + std::to_string(c[1]) + "," + std::to_string(c[2]);
+    };
+    md << "\n## Texture filtering on the textured floor\n\n"
+       << "A " << plane->texels << "x" << plane->texels << " checker of " << plane->square << "x" << plane->square
+       << "-texel squares (sRGB codes " << codes(0) << " and " << codes(1)
+       << "), repeated over a plane that fills the frame, seen with the view axis at the angle from the normal that "
+          "the scene's name gives (" << scenes << "; one texel per pixel across the centre at 256x256). *Reference*: per pixel, the exact average of the "
+          "texture over the pixel's footprint on the plane (the box filter of the pixel square, integrated "
+          "analytically in double, in linear light), then the same lighting and 8-bit rounding as the renderer. "
+          "Nearest and linear without mipmaps alias (one or four texels stand for a footprint of many); mipmaps "
+          "remove the aliasing but blur at grazing angles, where the level is chosen by the long axis of the "
+          "footprint; anisotropic filtering takes several samples along that axis. No filter is expected within "
+          "1 LSB of a box-filtered reference. Anisotropic filtering on this device: "
+       << (result.anisotropy.empty() ? "unknown" : result.anisotropy) << ".\n\n"
+       << "| scene | size | filter | frame ms | interior max | interior mean | interior RMS | >1 | linear interior max "
+          "| linear interior RMS | Pareto |\n"
+       << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
+    for (const Row& r : result.rows) {
+        if (!is_floor(r)) continue;
+        const PixelErrors& e = r.errors;
+        md << "| " << r.scene << " | " << size_text(r.size) << " | " << filter_name(r.config.filter) << " | "
+           << format("%.3f", r.frame_ms) << " | " << e.interior_max << " | " << format("%.2f", e.interior_mean) << " | "
+           << format("%.2f", e.interior_rms) << " | " << format("%.1f%%", 100.0 * e.share_over_1) << " | "
+           << format("%.2e", r.linear.interior_max) << " | " << format("%.2e", r.linear.interior_rms) << " | "
+           << (r.pareto_interior ? "I" : "") << " |\n";
+    }
 }
 
 }  // namespace
 
 std::string label(const Config& c) {
+    if (c.filter != Filter::None) return filter_name(c.filter);
     return std::string(c.variant == Variant::Gouraud ? "vertex" : "fragment") + " (" + c.method() + ") " +
            std::to_string(c.segments) + " seg " + std::to_string(c.samples) + "x";
 }
@@ -67,7 +116,8 @@ std::string label(const Config& c) {
 std::string csv_header() {
     return "scene,width,height,config,shading,normals,segments,rings,msaa,triangles,frames,frame_ms,wall_ms,"
            "interior_pixels,interior_max,interior_rms,edge_pixels,edge_max,edge_rms,background_max,share_over_1,"
-           "pareto_interior,pareto_edge,interior_max_linear,interior_rms_linear,edge_rms_linear,float_vs_8bit";
+           "pareto_interior,pareto_edge,interior_max_linear,interior_rms_linear,edge_rms_linear,float_vs_8bit,interior_mean,"
+           "filter";
 }
 
 void write_csv(const std::filesystem::path& path, const BenchResult& result) {
@@ -83,7 +133,8 @@ void write_csv(const std::filesystem::path& path, const BenchResult& result) {
             << ',' << format("%.4f", e.edge_rms) << ',' << e.background_max << ',' << format("%.5f", e.share_over_1)
             << ',' << int(r.pareto_interior) << ',' << int(r.pareto_edge) << ',' << format("%.4e", r.linear.interior_max)
             << ',' << format("%.4e", r.linear.interior_rms) << ',' << format("%.4e", r.linear.edge_rms) << ','
-            << format("%.4f", r.float_vs_8bit) << '\n';
+            << format("%.4f", r.float_vs_8bit) << ',' << format("%.4f", e.interior_mean) << ','
+            << (is_floor(r) ? filter_key(r.config.filter) : "none") << '\n';
     }
     finish(out, path);
 }
@@ -130,7 +181,7 @@ void write_markdown(const std::filesystem::path& path, const BenchResult& result
           "are within the timing noise of a shared machine.\n\n"
        << "| scene | size | configuration | frame ms | triangles | interior max / RMS | edge RMS | also within 5% |\n"
        << "|---|---|---|---:|---:|---|---:|---|\n";
-    for (const std::string& scene : scenes_of(result))
+    for (const std::string& scene : scenes_of(result, false))
         for (const Extent& size : sizes_of(result)) {
             const std::optional<Row> best = cheapest_within_1_lsb(result, scene, size);
             md << "| " << scene << " | " << size_text(size) << " | ";
@@ -154,6 +205,7 @@ void write_markdown(const std::filesystem::path& path, const BenchResult& result
           "| Pareto |\n"
        << "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
     for (const Row& r : result.rows) {
+        if (is_floor(r)) continue;
         const PixelErrors& e = r.errors;
         md << "| " << r.scene << " | " << size_text(r.size) << " | " << r.config.shading() << " | "
            << method_name(r.config.method()) << " | " << r.config.segments << " | " << r.config.samples << "x | "
@@ -164,6 +216,7 @@ void write_markdown(const std::filesystem::path& path, const BenchResult& result
            << format("%.2f", r.float_vs_8bit) << " | " << (r.pareto_interior ? "I" : "")
            << (r.pareto_edge ? "E" : "") << " |\n";
     }
+    write_floor_section(md, result);
     md << "\n" << plot_note << "\n";
 
     std::ofstream out = open_for_writing(path);

@@ -87,10 +87,16 @@ BenchResult run_accuracy_bench(const vk::Context& ctx, const BenchOptions& optio
     result.load_before = load_average();
     FrameTimer timer(ctx);
     result.time_source = timer.has_timestamps() ? "Vulkan timestamps" : "fence wall time";
+    const float max_aniso = ctx.properties().limits.maxSamplerAnisotropy;
+    result.anisotropy = ctx.sampler_anisotropy() ? "offered, maxSamplerAnisotropy " + std::to_string(int(max_aniso))
+                                                 : "not offered: no anisotropic rows";
     for (const BenchScene& scene : bench_scenes()) {
-        const std::vector<Config> grid = config_grid(options.quick, scene.normal_methods);
-        std::map<uint32_t, Scene> meshes;  // tessellations of this scene, by segments
-        for (const Extent& size : options.sizes) {
+        const std::vector<Config> grid =
+            scene.plane ? filter_grid(ctx.sampler_anisotropy()) : config_grid(options.quick, scene.normal_methods);
+        // What the renderer draws: tessellations by segments, or the textured floor by filter.
+        std::map<std::string, Scene> meshes;
+        const std::vector<Extent> sizes = scene.plane ? std::vector<Extent>{options.floor_size} : options.sizes;
+        for (const Extent& size : sizes) {
             const ReferenceImage reference = make_reference(scene, size);
             const std::string stem = scene.name + "-" + std::to_string(size.width) + "x" + std::to_string(size.height);
             if (!options.image_dir.empty())
@@ -103,8 +109,11 @@ BenchResult run_accuracy_bench(const vk::Context& ctx, const BenchOptions& optio
             std::map<uint32_t, std::unique_ptr<HeadlessFrames>> float_images;  // float colour, by sample count
             std::vector<Pending> pending;
             for (const Config& config : grid) {
-                auto it = meshes.find(config.segments);
-                if (it == meshes.end()) it = meshes.emplace(config.segments, tessellate(scene, config.segments)).first;
+                const std::string key = scene.plane ? config.id() : std::to_string(config.segments);
+                auto it = meshes.find(key);
+                if (it == meshes.end())
+                    it = meshes.emplace(key, scene.plane ? textured_scene(scene, config.filter) : tessellate(scene, config.segments))
+                             .first;
                 std::unique_ptr<HeadlessFrames>& target = images[config.samples];
                 if (!target) target = std::make_unique<HeadlessFrames>(ctx, size, sample_bits(config.samples));
                 Pending p{config, &it->second, target.get(),
@@ -171,6 +180,7 @@ void mark_pareto(std::vector<Row>& rows) {
             if (dominates(o.frame_ms, o.linear.interior_rms, r.frame_ms, r.linear.interior_rms)) r.pareto_interior = false;
             if (dominates(o.frame_ms, o.errors.edge_rms, r.frame_ms, r.errors.edge_rms)) r.pareto_edge = false;
         }
+        if (r.errors.edge_pixels == 0) r.pareto_edge = false;  // no edges (the textured floor): no edge front
     }
 }
 

@@ -21,6 +21,9 @@ struct BenchOptions {
     int frames = 10;            // timed frames per configuration (>= 1)
     int warmup = 2;             // untimed frames before them (pipeline compilation, caches)
     bool quick = false;         // config_grid(true)
+    // The textured floor's scenes render at this size alone (not `sizes`): their reference is a
+    // footprint integral per pixel, and one size shows the filters.
+    Extent floor_size{256, 256};
     // When not empty: write each reference (reference-SCENE-WxH.png) and each rendered frame
     // (SCENE-WxH-CONFIG.png) there, for inspection.
     std::filesystem::path image_dir;
@@ -51,6 +54,9 @@ struct BenchResult {
     // /proc/loadavg's 1, 5 and 15 minute load averages before and after the run (empty where
     // there is no /proc): how much else was running on the CPUs that lavapipe renders with.
     std::string load_before, load_after;
+    // Whether the device offers samplerAnisotropy, and its maxSamplerAnisotropy: without it the
+    // floor has no anisotropic rows. Empty for a CSV.
+    std::string anisotropy;
 };
 
 // Prints one line per configuration to `progress` (nullptr: silent). Throws what the renderer
@@ -60,7 +66,7 @@ BenchResult run_accuracy_bench(const vk::Context& ctx, const BenchOptions& optio
 // Marks the Pareto fronts: a row is on a front when no row of the same scene and size is at
 // least as fast and at least as accurate, and strictly better in one of the two. Interior
 // accuracy is the linear (float target) RMS, which has no rounding floor; edge accuracy the
-// 8-bit edge RMS.
+// 8-bit edge RMS; a row without edge pixels is on no edge front.
 void mark_pareto(std::vector<Row>& rows);
 
 }  // namespace lambert::bench

@@ -1,8 +1,12 @@
 #include "bench/accuracy_scenes.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
+#include <glm/trigonometric.hpp>
+
 #include "math/model_stack.hpp"
+#include "math/reference_camera.hpp"
 #include "scene/procedural.hpp"
 
 namespace lambert::bench {
@@ -101,7 +105,65 @@ BenchScene specular_scene(double shininess) {
 }  // namespace
 
 std::vector<BenchScene> bench_scenes() {
-    return {ellipsoid_scene(), mixed_scene(), specular_scene(8.0), specular_scene(32.0), specular_scene(128.0)};
+    // The field of view narrows with the angle so that the top of the frame stays on the floor
+    // (2 degrees short of the horizon); one texel per pixel across the centre at 256 x 256.
+    return {ellipsoid_scene(),
+            mixed_scene(),
+            specular_scene(8.0),
+            specular_scene(32.0),
+            specular_scene(128.0),
+            textured_floor("floor-60", 60.0, 30.0, 1.0, 256),
+            textured_floor("floor-80", 80.0, 16.0, 1.0, 256),
+            textured_floor("floor-85", 85.0, 6.0, 1.0, 256)};
+}
+
+BenchScene textured_floor(const std::string& name, double angle_degrees, double fov_y_degrees, double texels_per_pixel,
+                          uint32_t nominal_height) {
+    if (!(angle_degrees >= 0.0 && angle_degrees + 0.5 * fov_y_degrees < 90.0))
+        throw std::invalid_argument("textured_floor: the angle plus half the field of view must be below 90 degrees");
+    BenchScene s;
+    s.name = name;
+    s.normal_methods = false;
+    const double a = glm::radians(angle_degrees);
+    s.camera.eye = {0.0, std::cos(a), std::sin(a)};
+    s.camera.target = {0.0, 0.0, 0.0};
+    s.camera.up = {0.0, 0.0, -1.0};  // right = +x at every angle, head on included
+    s.camera.fov_y_degrees = fov_y_degrees;
+    s.camera.z_near = 0.01;
+    TexturedPlane p;
+    p.texels = 64;
+    p.square = 4;
+    p.codes = {{{235, 190, 60}, {30, 60, 140}}};  // a warm yellow and a dark blue, far apart in every channel
+    const double pixel = 2.0 * std::tan(0.5 * glm::radians(fov_y_degrees)) / nominal_height;  // at distance 1
+    p.tile = p.texels / texels_per_pixel * pixel;
+    // The rectangle under the frame's corners at aspect 2, with a margin.
+    const Extent wide{2, 1};
+    double x_max = 0.0, z_lo = 1e300, z_hi = -1e300;
+    for (double px : {0.0, 2.0})
+        for (double py : {0.0, 1.0}) {
+            const Ray r = reference_ray(s.camera, wide, px, py);
+            const glm::dvec3 at = r.origin - r.origin.y / r.direction.y * r.direction;
+            x_max = std::max(x_max, std::abs(at.x));
+            z_lo = std::min(z_lo, at.z);
+            z_hi = std::max(z_hi, at.z);
+        }
+    p.half_width = 1.25 * x_max;
+    p.z_min = z_lo - 0.25 * (z_hi - z_lo);
+    p.z_max = z_hi + 0.25 * (z_hi - z_lo);
+    s.plane = p;
+    s.lighting.ambient = {0.2, 0.2, 0.2};
+    s.lighting.lights.push_back(Light::directional(glm::dvec3(0.3, 0.9, 0.3), {0.7, 0.7, 0.7}));
+    return s;
+}
+
+Scene textured_scene(const BenchScene& scene, Filter filter) {
+    if (!scene.plane) throw std::invalid_argument("textured_scene: the scene has no textured floor");
+    Scene s = floor_scene(*scene.plane, sampler_for(filter));
+    s.name = scene.name;
+    s.lighting = scene.lighting;
+    s.camera = scene.camera;
+    s.background = scene.background;
+    return s;
 }
 
 Scene tessellate(const BenchScene& scene, uint32_t segments) {

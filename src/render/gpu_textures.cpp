@@ -47,10 +47,16 @@ bool device_anisotropy(const vk::Context& ctx) {
     return ctx.sampler_anisotropy() && ctx.properties().deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU;
 }
 
-// Anisotropic filtering goes with trilinear minification only: a sampler that asks for nearest
-// texels or no mipmaps gets exactly that.
-bool anisotropic(const vk::Context& ctx, const TextureSampler& s) {
-    return device_anisotropy(ctx) && s.mipmaps && s.min == TextureFilter::Linear && s.mip == TextureFilter::Linear;
+// The sampler's maxAnisotropy, 0 for none. lambert's choice (TextureSampler::anisotropy 0) goes
+// with trilinear minification only: a sampler that asks for nearest texels or no mipmaps gets
+// exactly that. An explicit value above 1 (the accuracy bench) is used wherever the device
+// offers samplerAnisotropy, CPU devices included.
+float anisotropy(const vk::Context& ctx, const TextureSampler& s) {
+    const float limit = ctx.properties().limits.maxSamplerAnisotropy;
+    if (!ctx.sampler_anisotropy() || s.anisotropy == 1.0f) return 0.0f;
+    if (s.anisotropy > 1.0f) return std::min(s.anisotropy, limit);
+    const bool trilinear = s.mipmaps && s.min == TextureFilter::Linear && s.mip == TextureFilter::Linear;
+    return device_anisotropy(ctx) && trilinear ? std::min(16.0f, limit) : 0.0f;
 }
 
 vk::UniqueSampler make_sampler(const vk::Context& ctx, const TextureSampler& s) {
@@ -65,9 +71,9 @@ vk::UniqueSampler make_sampler(const vk::Context& ctx, const TextureSampler& s) 
     // Without mipmaps, GL's NEAREST / LINEAR minification: maxLod 0.25 keeps level 0 and leaves
     // the magnification / minification choice to the unclamped level of detail (Vulkan's note).
     si.maxLod = s.mipmaps ? VK_LOD_CLAMP_NONE : 0.25f;
-    if (anisotropic(ctx, s)) {
+    if (const float a = anisotropy(ctx, s); a > 1.0f) {
         si.anisotropyEnable = VK_TRUE;
-        si.maxAnisotropy = std::min(16.0f, ctx.properties().limits.maxSamplerAnisotropy);
+        si.maxAnisotropy = a;
     }
     VkSampler sampler = VK_NULL_HANDLE;
     VK_CHECK(vkCreateSampler(ctx.device(), &si, nullptr, &sampler));
@@ -198,15 +204,16 @@ GpuTextures::GpuTextures(const vk::Context& ctx, const Scene& scene, VkDescripto
     }
     vkUpdateDescriptorSets(dev, n, writes.data(), 0, nullptr);
 
-    bool any_aniso = false;
-    for (const TextureSampler& k : kinds) any_aniso = any_aniso || anisotropic(ctx, k);
+    float most_aniso = 0.0f;
+    for (const TextureSampler& k : kinds) most_aniso = std::max(most_aniso, anisotropy(ctx, k));
+    const bool any_aniso = most_aniso > 1.0f;
     explain_.push_back("  textures: " + std::to_string(scene.textures.size()) + " using " + std::to_string(sources.size() - 1) +
                        " images, R8G8B8A8_SRGB, " + std::to_string(image_bytes_) + " bytes with mipmaps");
     explain_.push_back(std::string("  mipmaps: ") + (mipmaps ? "generated on upload by linear blits (up to " +
                                                                    std::to_string(max_levels) + " levels)"
                                                              : "none: the device cannot blit-filter R8G8B8A8_SRGB"));
     explain_.push_back(std::string("  anisotropic filtering: ") +
-                       (any_aniso ? "on, up to " + std::to_string(int(std::min(16.0f, ctx.properties().limits.maxSamplerAnisotropy))) + "x, for trilinear samplers"
+                       (any_aniso ? "on, up to " + std::to_string(int(most_aniso)) + "x, for trilinear samplers"
                         : device_anisotropy(ctx)   ? "off: no trilinear sampler"
                         : ctx.sampler_anisotropy() ? "off: a CPU device's (lavapipe's) anisotropic filter is wrong under magnification"
                                                    : "off: the device does not offer it"));

@@ -26,6 +26,12 @@ struct TextureSampler {
     TextureFilter mip = TextureFilter::Linear;
     TextureWrap wrap_u = TextureWrap::Repeat;
     TextureWrap wrap_v = TextureWrap::Repeat;
+    // Anisotropic filtering. 0 (what every importer leaves): lambert's choice, up to 16x for
+    // trilinear samplers where the device offers samplerAnisotropy, except on a CPU device
+    // (render/gpu_textures.cpp says why). 1: off. Above 1: exactly this maxAnisotropy (clamped to
+    // the device's limit) wherever the device offers samplerAnisotropy, CPU devices included:
+    // what `lambert bench accuracy` measures the filter with.
+    float anisotropy = 0.0f;
     bool operator==(const TextureSampler&) const = default;
 };
 
