@@ -59,7 +59,7 @@ TEST(BenchAccuracy, QuickRunWritesAnHonestReport) {
         "scene", "width", "height", "config", "shading", "normals", "segments", "rings", "msaa", "triangles", "frames",
         "frame_ms", "wall_ms", "interior_pixels", "interior_max", "interior_rms", "edge_pixels", "edge_max", "edge_rms",
         "background_max", "share_over_1", "pareto_interior", "pareto_edge", "interior_max_linear", "interior_rms_linear",
-        "edge_rms_linear", "float_vs_8bit", "interior_mean", "filter"};
+        "edge_rms_linear", "float_vs_8bit", "interior_mean", "filter", "frame_ms_min", "frame_ms_max"};
     ASSERT_EQ(header, expected_header);
     const std::set<std::string> text_columns = {"scene", "config", "shading", "normals", "filter"};
 
@@ -88,6 +88,8 @@ TEST(BenchAccuracy, QuickRunWritesAnHonestReport) {
             EXPECT_GT(number(row, "edge_pixels"), 0) << line;
         }
         EXPECT_LE(number(row, "interior_mean"), number(row, "interior_rms") + 1e-4) << line;  // mean <= RMS
+        EXPECT_LE(number(row, "frame_ms_min"), number(row, "frame_ms")) << line;
+        EXPECT_GE(number(row, "frame_ms_max"), number(row, "frame_ms")) << line;
         // The float target holds the values the 8-bit one rounds: within half a step at 1x; with
         // MSAA the 8-bit resolve averages rounded samples, so within a step.
         EXPECT_LE(number(row, "float_vs_8bit"), row["msaa"] == "1" ? 0.5 + 1e-3 : 1.0 + 1e-3) << line;

@@ -92,6 +92,8 @@ BenchResult read_csv(const std::filesystem::path& path) {
         result.frames = int(count("frames"));
         r.frame_ms = number("frame_ms");
         r.wall_ms = number("wall_ms");
+        r.frame_ms_min = column.count("frame_ms_min") != 0 ? number("frame_ms_min") : r.frame_ms;
+        r.frame_ms_max = column.count("frame_ms_max") != 0 ? number("frame_ms_max") : r.frame_ms;
         r.errors.interior_pixels = count("interior_pixels");
         r.errors.interior_max = int(count("interior_max"));
         r.errors.interior_rms = number("interior_rms");

@@ -91,14 +91,15 @@ void write_floor_section(std::ostringstream& md, const BenchResult& result) {
           "footprint; anisotropic filtering takes several samples along that axis. No filter is expected within "
           "1 LSB of a box-filtered reference. Anisotropic filtering on this device: "
        << (result.anisotropy.empty() ? "unknown" : result.anisotropy) << ".\n\n"
-       << "| scene | size | filter | frame ms | interior max | interior mean | interior RMS | >1 | linear interior max "
+       << "| scene | size | filter | frame ms | range | interior max | interior mean | interior RMS | >1 | linear interior max "
           "| linear interior RMS | Pareto |\n"
-       << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
+       << "|---|---|---|---:|---|---:|---:|---:|---:|---:|---:|---|\n";
     for (const Row& r : result.rows) {
         if (!is_floor(r)) continue;
         const PixelErrors& e = r.errors;
         md << "| " << r.scene << " | " << size_text(r.size) << " | " << filter_name(r.config.filter) << " | "
-           << format("%.3f", r.frame_ms) << " | " << e.interior_max << " | " << format("%.2f", e.interior_mean) << " | "
+           << format("%.3f", r.frame_ms) << " | " << format("%.3f", r.frame_ms_min) << "–" << format("%.3f", r.frame_ms_max)
+           << " | " << e.interior_max << " | " << format("%.2f", e.interior_mean) << " | "
            << format("%.2f", e.interior_rms) << " | " << format("%.1f%%", 100.0 * e.share_over_1) << " | "
            << format("%.2e", r.linear.interior_max) << " | " << format("%.2e", r.linear.interior_rms) << " | "
            << (r.pareto_interior ? "I" : "") << " |\n";
@@ -117,7 +118,7 @@ std::string csv_header() {
     return "scene,width,height,config,shading,normals,segments,rings,msaa,triangles,frames,frame_ms,wall_ms,"
            "interior_pixels,interior_max,interior_rms,edge_pixels,edge_max,edge_rms,background_max,share_over_1,"
            "pareto_interior,pareto_edge,interior_max_linear,interior_rms_linear,edge_rms_linear,float_vs_8bit,interior_mean,"
-           "filter";
+           "filter,frame_ms_min,frame_ms_max";
 }
 
 void write_csv(const std::filesystem::path& path, const BenchResult& result) {
@@ -134,7 +135,8 @@ void write_csv(const std::filesystem::path& path, const BenchResult& result) {
             << ',' << int(r.pareto_interior) << ',' << int(r.pareto_edge) << ',' << format("%.4e", r.linear.interior_max)
             << ',' << format("%.4e", r.linear.interior_rms) << ',' << format("%.4e", r.linear.edge_rms) << ','
             << format("%.4f", r.float_vs_8bit) << ',' << format("%.4f", e.interior_mean) << ','
-            << (is_floor(r) ? filter_key(r.config.filter) : "none") << '\n';
+            << (is_floor(r) ? filter_key(r.config.filter) : "none") << ',' << format("%.4f", r.frame_ms_min) << ','
+            << format("%.4f", r.frame_ms_max) << '\n';
     }
     finish(out, path);
 }

@@ -151,7 +151,10 @@ BenchResult run_accuracy_bench(const vk::Context& ctx, const BenchOptions& optio
                 row.config = p.config;
                 row.triangles = triangle_count(*p.drawn);
                 row.wall_ms = median(p.wall_ms);
-                row.frame_ms = timer.has_timestamps() ? median(p.gpu_ms) : row.wall_ms;
+                const std::vector<double>& times = timer.has_timestamps() ? p.gpu_ms : p.wall_ms;
+                row.frame_ms = median(times);
+                row.frame_ms_min = *std::min_element(times.begin(), times.end());
+                row.frame_ms_max = *std::max_element(times.begin(), times.end());
                 row.errors = p.errors;
                 row.linear = p.linear;
                 row.float_vs_8bit = p.float_vs_8bit;

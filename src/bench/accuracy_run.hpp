@@ -35,6 +35,7 @@ struct Row {
     Config config;
     uint64_t triangles = 0;
     double frame_ms = 0.0;  // median over the timed frames: GPU timestamps, or wall time without them
+    double frame_ms_min = 0.0, frame_ms_max = 0.0;  // the fastest and slowest of those frames
     double wall_ms = 0.0;   // median fence wall time (submit to the end of the wait)
     PixelErrors errors;
     LinearErrors linear;          // the same frame from a float colour target, in linear units
