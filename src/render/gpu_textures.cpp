@@ -42,7 +42,11 @@ VkSamplerAddressMode address(TextureWrap w) {
 // Whether the device's anisotropic filter is used: where it offers samplerAnisotropy, except on a
 // CPU device. lavapipe (Mesa 22.3) offers it, but its anisotropic path is wrong even where the
 // texture is magnified and every filter must reduce to bilinear: measured up to 191 of 255 off the
-// bilinear texel lookup on a repeated texture (tests/test_textures.cpp's quad, docs/models.md).
+// bilinear texel lookup on a repeated texture (tests/test_textures.cpp's quad, docs/models.md);
+// head on at one texel per pixel, where every filter must return the texel, 59 off
+// (tests/test_texture_filters.cpp, which fails once the driver is fixed); and on bench accuracy's
+// grazing floors further from the footprint reference than trilinear at every angle, with the
+// same pixels at 2x and 16x, at several times trilinear's frame time (docs/accuracy-guide.md).
 bool device_anisotropy(const vk::Context& ctx) {
     return ctx.sampler_anisotropy() && ctx.properties().deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU;
 }
