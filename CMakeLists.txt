@@ -193,6 +193,7 @@ add_library(lambert_core STATIC
   src/farm/cpu_budget.cpp
   src/farm/task_summary.cpp
   src/render/frustum.cpp
+  src/render/render_area.cpp
   src/render/empty_frame.cpp
   src/render/vertex_order.cpp
   src/image/image.cpp

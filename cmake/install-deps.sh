@@ -6,6 +6,7 @@
 #   bash cmake/install-deps.sh fuzz     also clang and libFuzzer, for the fuzz/ build (.ci/run)
 #   bash cmake/install-deps.sh valgrind also valgrind, for the leak check of .ci/run
 #   bash cmake/install-deps.sh mutation also ccache, for the scratch builds of tests/mutation/run.py
+#   bash cmake/install-deps.sh peers    also glmark2 and f3d, the peers of `lambert bench perf`
 set -euo pipefail
 
 packages=(
@@ -31,7 +32,8 @@ for group in "$@"; do
     fuzz) packages+=(clang-14 libclang-rt-14-dev) ;;  # libFuzzer + ASan/UBSan runtimes for clang
     valgrind) packages+=(valgrind) ;;
     mutation) packages+=(ccache) ;;
-    *) echo "install-deps: unknown group '$group' (known: fuzz, valgrind, mutation)" >&2; exit 2 ;;
+    peers) packages+=(glmark2-x11 f3d) ;;
+    *) echo "install-deps: unknown group '$group' (known: fuzz, valgrind, mutation, peers)" >&2; exit 2 ;;
   esac
 done
 

@@ -76,9 +76,10 @@ TEST(BenchPerf, QuickRunWritesFiniteResults) {
     }
     EXPECT_GE(rows, 8) << output;
     EXPECT_EQ(sizes, 8) << output;  // two sizes x frame, readback, encode, floor
-    // capture / CPU bound, capture / render-only, one-shot / f3d, first frame / floor, and the
-    // prep rows' ns per triangle (its memory and bunny goals need sizes and files --quick skips)
-    EXPECT_EQ(goals, 5) << output;
+    // the bunny / glmark2 (not measured: --quick runs no peer), capture / CPU bound, capture /
+    // render-only, one-shot / f3d, first frame / floor, and the prep rows' ns per triangle (its
+    // memory and bunny goals need sizes and files --quick skips)
+    EXPECT_EQ(goals, 6) << output;
     for (bool g : groups) EXPECT_TRUE(g) << output;
     fs::remove_all(dir);
 }

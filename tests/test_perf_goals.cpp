@@ -39,6 +39,14 @@ PerfResult measured(double capture_fps, double bound_ratio, double render_fps, d
     return r;
 }
 
+// The peer row of run_peer_rows: lambert's bunny frame against glmark2's.
+void add_bunny(PerfResult& r, double ours_ms, double glmark2_ms) {
+    r.rows.push_back({"peer",
+                      "glmark2's bunny.obj 70k tris (69666) at 1920x1080, no readback vs glmark2 phong bunny (the same "
+                      "69,666 tris)",
+                      ours_ms, "glmark2", glmark2_ms, ours_ms / glmark2_ms, "ms", ""});
+}
+
 TEST(PerfGoals, MetAndNotMetInTheRightDirection) {
     PerfResult r = measured(/*capture*/ 50.0, /*bound*/ 0.96, /*render-only*/ 60.0, /*one-shot*/ 0.10, /*first*/ 10.0,
                             /*floor*/ 4.0);
@@ -69,6 +77,22 @@ TEST(PerfGoals, AboveTheLimitIsNotMetForUpperBounds) {
     std::fclose(log);
 }
 
+TEST(PerfGoals, TheBunnyAgainstGlmark2IsMetAtMostSevenTenths) {
+    for (const auto& [ours, met] : {std::pair{13.9, true}, std::pair{14.0, true}, std::pair{14.1, false}}) {
+        PerfResult r;
+        add_bunny(r, ours, 20.0);
+        std::FILE* log = std::tmpfile();
+        PerfOptions o = options();
+        o.bunny_only = true;  // the goal alone, as bench perf --bunny-only adds it
+        add_goal_rows(o, r, log);
+        ASSERT_EQ(r.rows.size(), 2u);
+        const PerfRow& g = goal_row(r, "glmark2's bunny.obj frame / glmark2 phong bunny");
+        EXPECT_DOUBLE_EQ(g.value, ours / 20.0);
+        EXPECT_EQ(g.note.find(": not met") == std::string::npos && g.note.find(": met") != std::string::npos, met) << g.note;
+        std::fclose(log);
+    }
+}
+
 TEST(PerfGoals, MissingRowsAreNotMeasured) {
     PerfResult r;
     std::FILE* log = std::tmpfile();
@@ -80,7 +104,7 @@ TEST(PerfGoals, MissingRowsAreNotMeasured) {
         EXPECT_FALSE(std::isfinite(row.value));
         ++goals;
     }
-    EXPECT_EQ(goals, 4);
+    EXPECT_EQ(goals, 5);  // the bunny, the two capture goals, the one-shot and its first frame
     std::fclose(log);
 }
 

@@ -32,6 +32,7 @@ struct PerfArgs {
     bool batch_only = false;
     bool sizes_only = false;
     bool capture_only = false;
+    bool bunny_only = false;
     bool prep_only = false;
     bool prep_big = false;
     std::string model;  // empty: the 1M-triangle glb (--quick: Box.glb) of the assets folder
@@ -65,6 +66,7 @@ int run_perf(const PerfArgs& a) {
     o.batch_only = a.batch_only;
     o.sizes_only = a.sizes_only;
     o.capture_only = a.capture_only;
+    o.bunny_only = a.bunny_only;
     o.prep_only = a.prep_only;
     if (a.prep_big) o.prep_max_triangles = 9000000;
     o.validation = a.validation;
@@ -152,6 +154,16 @@ Action add_bench_perf_command(CLI::App& bench, CLI::App** command) {
         ->excludes("--encode-only")
         ->excludes("--batch-only")
         ->excludes("--sizes-only");
+    cmd->add_flag("--bunny-only", a->bunny_only,
+                  "Only the rows of glmark2's bunny: the frame, the render area restricted against the whole image, "
+                  "glmark2's phong bunny, and the goal")
+        ->excludes("--terms-only")
+        ->excludes("--msaa-only")
+        ->excludes("--encode-only")
+        ->excludes("--batch-only")
+        ->excludes("--sizes-only")
+        ->excludes("--prep-only")
+        ->excludes("--capture-only");
     cmd->add_flag("--prep-big", a->prep_big,
                   "Take the prep rows up to the 8.4M-triangle sphere (default: up to 1M triangles; about a minute more)");
     cmd->add_flag("--no-culling", a->no_culling, "Turn frustum culling off in every case (for before/after rows)");

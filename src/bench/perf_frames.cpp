@@ -8,6 +8,7 @@
 #include <numbers>
 #include <string>
 #include <thread>
+#include <tuple>
 
 #include <sys/resource.h>
 
@@ -144,11 +145,14 @@ void run_load_rows(const PerfOptions& o, PerfResult& result, std::FILE* log) {
 }
 
 void run_frame_rows(const vk::Context& ctx, const PerfOptions& o, PerfResult& result, std::FILE* log) {
+    // The floor clears and reads back the whole image: its render area is not restricted.
     Case floor(ctx, clear_scene(), o);
+    floor.renderer.set_render_area_restriction(false);
     const std::string at = " at " + size_text(o.size);
     std::vector<uint32_t> counts = o.quick ? std::vector<uint32_t>{10000} : std::vector<uint32_t>{10000, 100000, 1000000};
+    if (o.bunny_only) counts.clear();
     double floor_gpu = NAN, floor_wall = NAN;
-    {
+    if (!o.bunny_only) {
         Case zero(ctx, clear_scene(), o);
         const auto [f, z] = paired(ctx, floor, zero, o);
         floor_gpu = f.gpu;
@@ -196,7 +200,30 @@ void run_frame_rows(const vk::Context& ctx, const PerfOptions& o, PerfResult& re
                                ratio_of(with_readback.wall, f.wall), "ms", "GPU " + std::to_string(with_readback.gpu) + " ms"});
         std::fprintf(log, "bunny frame (%s): %.2f ms without readback, %.2f ms with\n", name.c_str(), m.wall,
                      with_readback.wall);
+        // The render area restricted to the rectangle the bunny can cover (the default) against
+        // the whole image cleared and rendered, both without readback, over `rounds` pairings.
+        Case whole(ctx, c.scene, o);
+        whole.renderer.set_render_area_restriction(false);
+        whole.frames.target().set_readback(false);
+        std::vector<double> ratios;
+        Medians on{}, off{};
+        for (int round = 0; round < (o.quick ? 1 : 3); ++round) {
+            std::tie(on, off) = paired(ctx, c, whole, o);
+            ratios.push_back(ratio_of(on.wall, off.wall));
+        }
+        const PixelRect r = c.renderer.render_area();
+        const double share = double(r.x1 - r.x0) * (r.y1 - r.y0) / (double(o.size.width) * o.size.height);
+        const auto [lo, hi] = std::minmax_element(ratios.begin(), ratios.end());
+        result.rows.push_back({"area", name + ", render area restricted", on.wall, "whole image", off.wall,
+                               ratio_of(on.wall, off.wall), "ms",
+                               "area " + std::to_string(r.x1 - r.x0) + "x" + std::to_string(r.y1 - r.y0) + " (" +
+                                   std::to_string(int(std::lround(share * 100))) + " % of the image); per round " +
+                                   std::to_string(*lo).substr(0, 4) + " to " + std::to_string(*hi).substr(0, 4) +
+                                   "; GPU " + std::to_string(on.gpu) + " vs " + std::to_string(off.gpu) + " ms"});
+        std::fprintf(log, "bunny render area: %.2f ms (restricted, %.0f %% of the image) vs %.2f ms (whole), per round %.2f to %.2f\n",
+                     on.wall, share * 100, off.wall, *lo, *hi);
     }
+    if (o.bunny_only) return;
     // Frustum culling: a grid of spheres, most outside the view.
     {
         const uint32_t side = o.quick ? 3 : 8;

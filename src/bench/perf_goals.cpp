@@ -36,6 +36,14 @@ void goal(PerfResult& result, std::FILE* log, const std::string& name, double va
 }  // namespace
 
 void add_goal_rows(const PerfOptions& o, PerfResult& result, std::FILE* log) {
+    // glmark2's phong bunny against lambert's frame of the same bunny.obj (run_peer_rows).
+    const bool capture_only = o.capture_only, bunny_only = o.bunny_only;
+    if (!capture_only) {
+        const PerfRow* peer = find_row(result, "peer", "vs glmark2 phong bunny (the same 69,666 tris)");
+        goal(result, log, "glmark2's bunny.obj frame / glmark2 phong bunny", peer ? peer->ratio : NAN,
+             "glmark2 shading=phong model=bunny FrameTime", 0.7, true, "no glmark2 row (see skipped)");
+    }
+    if (bunny_only) return;
     // Capture (render --frames N): the capture rows of run_capture_rows.
     const PerfRow* bound = find_row(result, "capture", ": render --frames N vs CPU bound");
     const PerfRow* capture = find_row(result, "capture", ": render --frames N");
@@ -44,6 +52,7 @@ void add_goal_rows(const PerfOptions& o, PerfResult& result, std::FILE* log) {
          "cores available / (render + encode CPU ms a frame)", 0.95, false, "no capture rows");
     goal(result, log, "capture: render --frames N / render-only", capture && render_only ? capture->value / render_only->value : NAN,
          "render-only frames/s", 0.9, false, "no capture rows");
+    if (capture_only) return;
 
     // One-shot Box.glb against f3d, and its first frame against the clear + readback floor.
     const std::string at = " at " + size_text(o.size);

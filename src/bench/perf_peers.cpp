@@ -135,11 +135,12 @@ void run_peer_rows(const PerfOptions& o, PerfResult& result, std::FILE* log) {
             result.rows.push_back({"peer", bunny->name + " vs glmark2 phong bunny (the same 69,666 tris)", ours,
                                    "glmark2 shading=phong model=bunny FrameTime", ms, ratio_of(ours, ms), "ms",
                                    "neither frame reads back; glmark2 median of " + std::to_string(frames.size()) +
-                                       " runs (" + std::to_string(*lo) + " to " + std::to_string(*hi) + " ms); goal <= 1"});
+                                       " runs (" + std::to_string(*lo) + " to " + std::to_string(*hi) + " ms); goal <= 0.7"});
             std::fprintf(log, "glmark2 phong bunny: %.2f ms a frame (%.2f to %.2f); lambert %.2f ms\n", ms, *lo, *hi, ours);
         }
     }
 
+    if (o.bunny_only) return;
     // One-shot renders: the small Box.glb and the model file (whose absence run_load_rows reports).
     if (o.box.empty())
         result.skipped.push_back("one-shot Box.glb: no model (" + o.missing_data + ")");

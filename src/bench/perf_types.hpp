@@ -32,6 +32,7 @@ struct PerfOptions {
     bool batch_only = false;          // only the "batch" rows (what a batch of inputs saves)
     bool sizes_only = false;          // only the "size" rows (frame, readback, encode by image size)
     bool capture_only = false;        // only the "capture" rows and their goals
+    bool bunny_only = false;          // only the bunny rows, the glmark2 peer row and the bunny goal
     int term_rounds = 5;              // paired rounds per lighting term (median and range reported)
     bool prep_only = false;           // only the "prep" rows (cost growth of preparing a mesh)
     uint64_t prep_max_triangles = 1u << 20;  // the largest mesh of the prep rows (--prep-big: 8M)

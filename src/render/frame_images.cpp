@@ -131,29 +131,39 @@ void FrameImages::make_readback_buffers() {
 
 void FrameImages::record_render(VkCommandBuffer cmd, Renderer& renderer, uint32_t slot, const Camera& camera) {
     populated_.wait();  // the pages are there before the device writes them
-    // Old contents are discarded (cleared on load). The source scopes cover the previous frame's
-    // use of the same images (copy/blit out of colour, depth tests), which fences already
-    // ordered; stating them keeps the layout transitions hazard-free for synchronization
-    // validation too.
+    // The stored images keep their contents from the previous frame (the renderer clears and
+    // renders only the rectangle that can change, render/render_area.hpp): after the first
+    // frame they leave the layouts that frame left them in. The images that are not stored
+    // (multisampled colour and normals, depth that is not read) are discarded. The source scopes
+    // cover the previous frame's use of the same images (copy/blit out of colour, depth tests),
+    // which fences already ordered; stating them keeps the layout transitions hazard-free for
+    // synchronization validation too.
+    const bool again = kept_.known;
+    const VkImageLayout read_layout = again ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED;
+    const VkAccessFlags2 read_access = again ? VK_ACCESS_2_TRANSFER_READ_BIT : 0;
     vk::image_barrier(cmd, color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT,
-                  0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                  VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+                  read_access, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                  VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, read_layout,
+                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
     const VkPipelineStageFlags2 depth_src =
         VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT | (read_depth_ ? VK_PIPELINE_STAGE_2_COPY_BIT : VkPipelineStageFlags2(0));
-    vk::image_barrier(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, depth_src, 0,
+    // Depth is stored only when it is read back: the single-sample depth itself, or its resolve.
+    const bool depth_kept = read_depth_ && !depth_resolve_.handle();
+    vk::image_barrier(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, depth_src, depth_kept ? read_access : 0,
                   VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                  VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+                  depth_kept ? read_layout : VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
     if (depth_resolve_.handle())  // written by the resolve (late fragment tests), read by the previous copy
-        vk::image_barrier(cmd, depth_resolve_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, depth_src, 0,
+        vk::image_barrier(cmd, depth_resolve_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, depth_src, read_access,
                       VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                      VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+                      read_layout, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
     depth_camera_ = camera;
     if (read_normals_) {  // as the colour images: read by the previous frame's copy, or its resolve
-        vk::image_barrier(cmd, normal_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, 0,
-                          VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                          VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+        vk::image_barrier(cmd, normal_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, read_access,
+                          VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                          VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, read_layout,
+                          VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
         if (msaa_normal_.handle())
             vk::image_barrier(cmd, msaa_normal_.handle(), VK_IMAGE_ASPECT_COLOR_BIT,
                               VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
@@ -166,6 +176,7 @@ void FrameImages::record_render(VkCommandBuffer cmd, Renderer& renderer, uint32_
     if (samples_ == VK_SAMPLE_COUNT_1_BIT) {
         Attachments a{color_.view(), depth_.view(), e, VK_NULL_HANDLE, samples_, read_depth_};
         a.normal = normal_.view();
+        a.kept = &kept_;
         renderer.record(cmd, slot, camera, a);
     } else {
         // The multisampled colour image: written by the previous frame's rendering and read by
@@ -177,6 +188,7 @@ void FrameImages::record_render(VkCommandBuffer cmd, Renderer& renderer, uint32_
         Attachments a{msaa_color_.view(), depth_.view(), e, color_.view(), samples_, read_depth_, depth_resolve_.view()};
         a.normal = msaa_normal_.view();
         a.normal_resolve = normal_.view();
+        a.kept = &kept_;
         renderer.record(cmd, slot, camera, a);
     }
 

@@ -64,9 +64,13 @@ public:
                 ColorPrecision color = ColorPrecision::Unorm8, bool read_depth = false, bool readback_now = false,
                 bool read_normals = false);
 
-    // Records the frame: attachments to their layouts (old contents discarded), the renderer's
-    // draws, then the colour image to TRANSFER_SRC_OPTIMAL for record_readback / blits.
+    // Records the frame: attachments to their layouts (the stored images keep their contents
+    // after the first frame, Attachments::kept), the renderer's draws, then the colour image to
+    // TRANSFER_SRC_OPTIMAL for record_readback / blits. Every recorded frame must be submitted,
+    // in the order recorded (KeptContents); forget_contents() is for one that was not.
     void record_render(VkCommandBuffer cmd, Renderer& renderer, uint32_t slot, const Camera& camera);
+    // The next record_render clears and renders the whole image.
+    void forget_contents() { kept_.known = false; }
     // After record_render in the same command buffer: copy the colour image to the host buffer
     // and make it visible to host reads.
     void record_readback(VkCommandBuffer cmd);
@@ -114,6 +118,7 @@ private:
     vk::Image msaa_color_;     // only with samples_ > 1
     vk::Image depth_;          // samples_ samples
     vk::Image depth_resolve_;  // read_depth_ with samples_ > 1: sample 0 of depth_
+    KeptContents kept_;        // what the stored images hold between frames (Renderer::record)
     vk::Buffer readback_;  // created on the first record_readback, or with readback_now at construction
     bool recorded_readback_ = false;  // pixels() before any readback is a logic error
     bool read_depth_ = false;

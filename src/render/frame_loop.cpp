@@ -52,30 +52,36 @@ bool FrameLoop::submit(Renderer& renderer, const Camera& camera, FrameHook* hook
     bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     VK_CHECK(vkBeginCommandBuffer(s.cmd, &bi));
     if (hook) hook->begin_commands(s.cmd);
-    images->record_render(s.cmd, renderer, index, camera);
-    target_.record_output(s.cmd, index);
-    if (hook) hook->end_commands(s.cmd);
-    VK_CHECK(vkEndCommandBuffer(s.cmd));
+    // A frame recorded but not submitted must not count as the images' contents (KeptContents).
+    try {
+        images->record_render(s.cmd, renderer, index, camera);
+        target_.record_output(s.cmd, index);
+        if (hook) hook->end_commands(s.cmd);
+        VK_CHECK(vkEndCommandBuffer(s.cmd));
 
-    VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
-    wait.semaphore = sync.wait;
-    wait.stageMask = sync.wait_stage;
-    VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
-    signal.semaphore = sync.signal;
-    signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-    VkCommandBufferSubmitInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-    cbi.commandBuffer = s.cmd;
-    VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-    si.waitSemaphoreInfoCount = sync.wait ? 1 : 0;
-    si.pWaitSemaphoreInfos = &wait;
-    si.commandBufferInfoCount = 1;
-    si.pCommandBufferInfos = &cbi;
-    si.signalSemaphoreInfoCount = sync.signal ? 1 : 0;
-    si.pSignalSemaphoreInfos = &signal;
-    const VkFence fence = s.fence.get();
-    VK_CHECK(vkResetFences(ctx_.device(), 1, &fence));  // reset only now that a submit follows
-    if (hook) hook->submitting(submitted_);
-    VK_CHECK(vkQueueSubmit2(ctx_.queue(), 1, &si, fence));
+        VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+        wait.semaphore = sync.wait;
+        wait.stageMask = sync.wait_stage;
+        VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+        signal.semaphore = sync.signal;
+        signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+        VkCommandBufferSubmitInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+        cbi.commandBuffer = s.cmd;
+        VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+        si.waitSemaphoreInfoCount = sync.wait ? 1 : 0;
+        si.pWaitSemaphoreInfos = &wait;
+        si.commandBufferInfoCount = 1;
+        si.pCommandBufferInfos = &cbi;
+        si.signalSemaphoreInfoCount = sync.signal ? 1 : 0;
+        si.pSignalSemaphoreInfos = &signal;
+        const VkFence fence = s.fence.get();
+        VK_CHECK(vkResetFences(ctx_.device(), 1, &fence));  // reset only now that a submit follows
+        if (hook) hook->submitting(submitted_);
+        VK_CHECK(vkQueueSubmit2(ctx_.queue(), 1, &si, fence));
+    } catch (...) {
+        images->forget_contents();
+        throw;
+    }
     s.frame = submitted_++;
     s.in_flight = s.undelivered = true;
     s.hook = hook;

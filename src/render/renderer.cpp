@@ -251,6 +251,29 @@ Renderer::BuiltPipeline Renderer::build_pipeline(const ShaderFeatures& f) {
     return {f, std::move(pipeline), std::move(layout)};
 }
 
+PixelRect Renderer::area_of_frame(const Attachments& target, const std::optional<PixelRect>& covered,
+                                  const float (&color)[4], float depth) const {
+    const PixelRect full = full_rect(target.extent);
+    KeptContents* kept = target.kept;
+    if (!kept) return full;
+    const PixelRect drawn = covered ? *covered : full;
+    PixelRect area = full;
+    if (restrict_area_ && kept->known && kept->extent.width == target.extent.width &&
+        kept->extent.height == target.extent.height && std::memcmp(kept->color, color, sizeof kept->color) == 0 &&
+        kept->depth == depth)
+        area = join(drawn, kept->drawn);
+    // Vulkan wants a render area of at least one pixel: one pixel cleared to what it holds.
+    if (area.empty()) area = {0, 0, 1, 1};
+    // Outside `drawn` (and inside `area`) this frame clears and draws nothing else; outside `area`
+    // the pixels held the same clear values already.
+    kept->known = true;
+    kept->extent = target.extent;
+    kept->drawn = drawn;
+    std::memcpy(kept->color, color, sizeof kept->color);
+    kept->depth = depth;
+    return area;
+}
+
 void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, const Attachments& target) {
     if (!pipeline_) throw std::logic_error("Renderer::record before set_scene");
     if (!(choice_.features == pipeline_features_)) create_pipeline();  // set_lighting changed the terms or light kinds
@@ -321,8 +344,26 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
             normal.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
         }
     }
+    // Which draws are drawn (frustum culling), and the rectangle they can cover.
+    drawn_.assign(draws_.draws.size(), 0);
+    culled_ = 0;
+    std::optional<PixelRect> covered = PixelRect{};
+    for (std::size_t i = 0; i < draws_.draws.size(); ++i) {
+        const Draw& d = draws_.draws[i].draw;
+        const glm::dmat4 clip_from_model = clip_from_world * camera_relative(camera, d.model);
+        if (culling_ && outside_frustum(boxes_[d.mesh], clip_from_model)) {
+            ++culled_;
+            continue;
+        }
+        drawn_[i] = 1;
+        if (!covered) continue;
+        const std::optional<PixelRect> r = covered_rect(boxes_[d.mesh], clip_from_model, target.extent);
+        covered = r ? std::optional(join(*covered, *r)) : std::nullopt;
+    }
+    render_area_ = area_of_frame(target, covered, color.clearValue.color.float32, depth.clearValue.depthStencil.depth);
     VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    ri.renderArea = {{0, 0}, target.extent};
+    ri.renderArea = {{int32_t(render_area_.x0), int32_t(render_area_.y0)},
+                     {render_area_.x1 - render_area_.x0, render_area_.y1 - render_area_.y0}};
     ri.layerCount = 1;
     ri.colorAttachmentCount = normal_channels ? 2 : 1;
     ri.pColorAttachments = attachments;
@@ -335,7 +376,7 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
     }
 
     const VkViewport viewport{0.0f, 0.0f, float(target.extent.width), float(target.extent.height), 0.0f, 1.0f};
-    const VkRect2D scissor{{0, 0}, target.extent};
+    const VkRect2D scissor = ri.renderArea;
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     // GREATER, not GREATER_OR_EQUAL: at equal depth the first draw keeps the pixel, as with LESS before.
@@ -353,16 +394,12 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
         if (choice_.features.texture) vkCmdBindVertexBuffers(cmd, LAMBERT_ATTR_UV, 1, &uvs, &offset);
         vkCmdBindIndexBuffer(cmd, meshes_->indices(), 0, VK_INDEX_TYPE_UINT32);
     }
-    culled_ = 0;
     back_culled_ = 0;
     VkDescriptorSet bound_texture = VK_NULL_HANDLE;
     for (std::size_t i = 0; i < draws_.draws.size(); ++i) {
+        if (!drawn_[i]) continue;
         const PreparedDraw& d = draws_.draws[i];
         const glm::dmat4 clip_from_model = clip_from_world * camera_relative(camera, d.draw.model);
-        if (culling_ && outside_frustum(boxes_[d.draw.mesh], clip_from_model)) {
-            ++culled_;
-            continue;
-        }
         bool cull_back = !d.draw.double_sided;
         if (!cull_back && closed_back_culling_ && closed_[d.draw.mesh] && d.normal.cls != TransformClass::Singular &&
             beyond_near_plane(boxes_[d.draw.mesh], clip_from_model)) {

@@ -16,6 +16,7 @@
 #include "render/frustum.hpp"
 #include "render/gpu_mesh.hpp"
 #include "render/gpu_textures.hpp"
+#include "render/render_area.hpp"
 #include "render/shader_features.hpp"
 #include "render/variant.hpp"
 #include "scene/draw_list.hpp"
@@ -55,6 +56,10 @@ struct Attachments {
     // more than one sample, `normal_resolve` (single-sample) that receives sample 0 of each pixel.
     VkImageView normal = VK_NULL_HANDLE;
     VkImageView normal_resolve = VK_NULL_HANDLE;
+    // What the stored images hold outside the previous frame's drawn rectangle, for a target
+    // whose images keep their contents between frames (render/render_area.hpp); record() reads
+    // and updates it. Null: the whole image is cleared and rendered, as for new images.
+    KeptContents* kept = nullptr;
 };
 
 class Renderer {
@@ -118,6 +123,14 @@ public:
     // view frustum (render/frustum.hpp: conservative, never a visible one). culled_draws() is
     // how many draws the last record() skipped.
     void set_frustum_culling(bool on) { culling_ = on; }
+
+    // Render area restriction (on by default): with Attachments::kept, record() clears and
+    // renders only the join of the rectangle its drawn draws can cover (covered_rect of each
+    // one's bounds; the whole image when one reaches the near plane) and the previous frame's,
+    // the rest of the image holding the clear values already — the same pixels as a full-image
+    // frame. render_area() is the rectangle the last record() used.
+    void set_render_area_restriction(bool on) { restrict_area_ = on; }
+    PixelRect render_area() const { return render_area_; }
     uint32_t culled_draws() const { return culled_; }
 
     // Back faces of closed meshes (on by default): a double-sided draw of a mesh that
@@ -158,7 +171,11 @@ private:
         vk::UniquePipeline pipeline;
         vk::UniquePipelineLayout layout;
     };
-    void create_pipeline();  // the current features' pipeline: from the cache, or built into it
+    // The render area of a frame whose drawn draws can cover `covered` (nullopt: any pixel),
+    // from target.kept, which it updates (render/render_area.hpp); the whole image without one.
+    PixelRect area_of_frame(const Attachments& target, const std::optional<PixelRect>& covered, const float (&color)[4],
+                            float depth) const;
+        void create_pipeline();  // the current features' pipeline: from the cache, or built into it
     BuiltPipeline build_pipeline(const ShaderFeatures& f);
     void use(const BuiltPipeline& b);
     std::span<const uint32_t> spirv(const char* name) const;
@@ -196,6 +213,9 @@ private:
     double upload_ms_ = 0.0;
     bool culling_ = true;
     uint32_t culled_ = 0;
+    bool restrict_area_ = true;
+    PixelRect render_area_;
+    std::vector<uint8_t> drawn_;  // per draw of the current record(): not culled
     vk::Unique<VkQueryPool, vkDestroyQueryPool> coverage_;  // one occlusion query per frame slot
     std::vector<bool> coverage_recorded_;
     bool closed_back_culling_ = true;

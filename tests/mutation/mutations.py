@@ -137,6 +137,29 @@ MUTATIONS = [
          what="single-sided surfaces drawn from behind",
          tests=["test_lighting:*Cull*:*cull*:*Back*"]),
 
+    # ---- render area (render/render_area.hpp) ----
+    dict(id="area-one-pixel-short", file="src/render/render_area.cpp", ci=True,
+         find="hi = std::ceil(hi + kWiden);",
+         replace="hi = std::ceil(hi) - 1.0;",
+         what="covered rectangle one pixel too small on the right and bottom",
+         tests=["test_render_area:RenderAreaTest.*", "test_render_area:Targets/RenderAreaGpuTest.*"]),
+    dict(id="area-forgets-previous", file="src/render/renderer.cpp", ci=True,
+         find="area = join(drawn, kept->drawn);",
+         replace="area = drawn;",
+         what="render area leaves the previous frame's drawing uncleared",
+         tests=["test_render_area:Targets/RenderAreaGpuTest.*"]),
+    dict(id="area-ignores-clear-colour", file="src/render/renderer.cpp",
+         find="std::memcmp(kept->color, color, sizeof kept->color) == 0 &&",
+         replace="",
+         what="render area restricted across a change of clear colour",
+         tests=["test_render_area:Targets/RenderAreaGpuTest.*"]),
+
+    dict(id="bunny-goal-limit", file="src/bench/perf_goals.cpp",
+         find='"glmark2 shading=phong model=bunny FrameTime", 0.7, true,',
+         replace='"glmark2 shading=phong model=bunny FrameTime", 1.0, true,',
+         what="bunny goal judged against parity instead of 0.7",
+         tests=["test_perf_goals:*Bunny*"]),
+
     # ---- depth (chosen to hold under either depth convention) ----
     dict(id="depth-write", file="src/vk/pipeline.cpp",
          find="depth.depthWriteEnable = VK_TRUE;",
