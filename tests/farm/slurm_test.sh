@@ -105,7 +105,8 @@ after=$(cd "$work/cancel" && stat -c '%n %i %.9Y' $(echo "$before" | cut -d' ' -
 [[ $(frame_names "$work/cancel" | wc -l) == 160 ]] || fail "the set is not complete: $(frame_names "$work/cancel" | wc -l) of 160 frames"
 "$lambert" render --frames 160 --size 1280x720 --frame-range 40-79 -o "$work/cancel-ref/t-{frame:04}.png"
 for f in $(cd "$work/cancel-ref" && ls); do
-  cmp -s "$work/cancel-ref/$f" "$work/cancel/$f" || fail "task 1's $f differs from a single run of those frames"
+  cmp -s "$work/cancel-ref/$f" "$work/cancel/$f" ||
+    fail "task 1's $f differs from a single run of those frames ($(frame_difference "$work/cancel-ref/$f" "$work/cancel/$f"))"
 done
 echo "slurm: requeued ${job}_1 skipped its $written finished frames (same inode and mtime), wrote $((40 - written)); set complete, task 1's frames byte-identical"
 echo "slurm: passed in ${SECONDS} s"
