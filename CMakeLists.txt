@@ -172,6 +172,8 @@ add_library(lambert_core STATIC
   src/scene/obj_import.cpp
   src/scene/obj_parse_compare.cpp
   src/scene/obj_parse_fast.cpp
+  src/scene/mtl_maps.cpp
+  src/scene/obj_textures.cpp
   src/scene/obj_parse_reference.cpp
   src/scene/model_import.cpp
   src/scene/json_reader.cpp

@@ -45,6 +45,8 @@ add_library(lambert_loaders STATIC
   ${PROJECT_SOURCE_DIR}/src/scene/obj_import.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/obj_parse_compare.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/obj_parse_fast.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/mtl_maps.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/obj_textures.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/obj_parse_reference.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/model_import.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/json_reader.cpp

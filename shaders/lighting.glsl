@@ -88,11 +88,12 @@ struct SurfaceMaterial {
     vec3 specular;
     float shininess;
     vec3 emission;
+    bool ambient_textured;  // TEXTURE == 1: the base colour texture multiplies the ambient colour too
 };
 
 // The lecture's single colour: ambient = diffuse = c.
 SurfaceMaterial colour_material(vec3 c) {
-    return SurfaceMaterial(c, c, vec3(0.0), 0.0, vec3(0.0));
+    return SurfaceMaterial(c, c, vec3(0.0), 0.0, vec3(0.0), true);
 }
 
 // The surface's own colour `c` (a vertex colour) times the material's ambient and diffuse colours.
@@ -102,20 +103,37 @@ SurfaceMaterial tinted(SurfaceMaterial m, vec3 c) {
     return m;
 }
 
-// The material's ambient and diffuse part alone, and the rest alone (Gouraud with a texture).
-SurfaceMaterial ambient_diffuse_part(SurfaceMaterial m) {
-    return SurfaceMaterial(m.ambient, m.diffuse, vec3(0.0), m.shininess, vec3(0.0));
+// The colours the base colour texture multiplies: the diffuse one, and the ambient one unless the
+// material keeps it untextured (an OBJ Ka of its own).
+SurfaceMaterial texture_tinted(SurfaceMaterial m, vec3 t) {
+    if (m.ambient_textured) m.ambient *= t;
+    m.diffuse *= t;
+    return m;
 }
-SurfaceMaterial specular_emission_part(SurfaceMaterial m) {
-    return SurfaceMaterial(vec3(0.0), vec3(0.0), m.specular, m.shininess, m.emission);
+
+// The part of the material the texture multiplies alone, and the rest alone (Gouraud with a texture).
+SurfaceMaterial textured_part(SurfaceMaterial m) {
+    return SurfaceMaterial(m.ambient_textured ? m.ambient : vec3(0.0), m.diffuse, vec3(0.0), m.shininess, vec3(0.0), true);
+}
+SurfaceMaterial untextured_part(SurfaceMaterial m) {
+    return SurfaceMaterial(m.ambient_textured ? vec3(0.0) : m.ambient, vec3(0.0), m.specular, m.shininess, m.emission, true);
 }
 
 #if MATERIALS == 1
 // Record `index` of the Materials buffer; only the fields a live term reads are fetched.
 SurfaceMaterial buffer_material(uint index) {
-    SurfaceMaterial m = SurfaceMaterial(vec3(0.0), vec3(0.0), vec3(0.0), 0.0, vec3(0.0));
+    SurfaceMaterial m = SurfaceMaterial(vec3(0.0), vec3(0.0), vec3(0.0), 0.0, vec3(0.0), true);
     uint base = index * MAT_STRIDE;
+#if TEXTURE == 1
+    // w of the ambient colour's slot: 1 where the texture multiplies it (pack_materials).
+    if (TERM_AMBIENT || TERM_LIGHT_AMBIENT) {
+        vec4 a = materials.material[base + MAT_AMBIENT];
+        m.ambient = a.rgb;
+        m.ambient_textured = a.w > 0.5;
+    }
+#else
     if (TERM_AMBIENT || TERM_LIGHT_AMBIENT) m.ambient = materials.material[base + MAT_AMBIENT].rgb;
+#endif
     if (TERM_DIFFUSE) m.diffuse = materials.material[base + MAT_DIFFUSE].rgb;
     if (TERM_SPECULAR) {
         vec4 s = materials.material[base + MAT_SPECULAR];

@@ -66,7 +66,7 @@ void main() {
     m = tinted(m, in_color);
 #endif
 #if TEXTURE == 1
-    m = tinted(m, texture(base_texture, in_uv).rgb);
+    m = texture_tinted(m, texture(base_texture, in_uv).rgb);
 #endif
 #if LIGHTING != LAMBERT_LIGHTING_AMBIENT
     // Renormalize after interpolation; a back face (seen only on double-sided surfaces, the

@@ -85,7 +85,7 @@ void main() {
 #endif
     vec3 un = safe_normalize(n);
 #if TEXTURE == 1
-    SurfaceMaterial textured = ambient_diffuse_part(m), rest = specular_emission_part(m);
+    SurfaceMaterial textured = textured_part(m), rest = untextured_part(m);
     out_front_color = vertex_color(lambert_shade(textured, p.xyz, un));
     out_back_color = vertex_color(lambert_shade(textured, p.xyz, -un));
     out_front_rest = vertex_color(lambert_shade(rest, p.xyz, un));

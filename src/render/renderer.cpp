@@ -183,7 +183,7 @@ void Renderer::set_scene(const Scene& scene, std::optional<Variant> force) {
         if (two_sided[m]) closed[m] = analyse_shape(scene.meshes[m]).outward;
     upload_ms_ = mesh_ms + std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - analysis_start).count();
     MaterialTable table = material_table(draws);
-    const std::vector<glm::vec4> packed = pack_materials(table.materials, choice.features);
+    const std::vector<glm::vec4> packed = pack_materials(table, choice.features);
     vk::Buffer materials = storage_buffer(ctx_, packed.size());
     std::memcpy(materials.mapped(), packed.data(), packed.size() * sizeof(glm::vec4));
     materials.flush();

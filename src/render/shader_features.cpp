@@ -104,6 +104,7 @@ MaterialSummary summarize_materials(const DrawList& list) {
         m.specular = m.specular || any(mat.specular);
         m.emission = m.emission || any(mat.emission);
         m.shared_ambient = m.shared_ambient && mat.ambient == mat.diffuse;
+        m.untextured_ambient = m.untextured_ambient || (d.draw.base_texture >= 0 && !d.draw.texture_tints_ambient);
     }
     return m;
 }
@@ -190,18 +191,25 @@ FeatureChoice choose_features(const DrawList& list, const MaterialSummary& mater
                        vi.per_vertex ? "shaded per vertex" : f.world_position ? "positioned lights or a local viewer"
                                                                               : "no term needs the position"));
     const bool ambient = f.ambient || f.light_ambient;
-    f.material_buffer = f.specular || f.emission || (ambient && f.diffuse && !f.shared_ambient);
+    f.texture = list.features.textures && (ambient || f.diffuse);
+    const bool own_ambient = ambient && f.texture && materials.untextured_ambient;
+    f.material_buffer = f.specular || f.emission || (ambient && f.diffuse && !f.shared_ambient) || own_ambient;
     set_material_layout(f);
     e.push_back(on_off(f.material_buffer, "materials buffer",
-                       f.material_buffer ? "a live term needs more than one colour per draw" : "one pushed colour per draw is enough"));
+                       own_ambient       ? "a textured draw keeps its ambient colour untextured (an OBJ Ka without map_Ka)"
+                       : f.material_buffer ? "a live term needs more than one colour per draw"
+                                           : "one pushed colour per draw is enough"));
     f.vertex_color = list.features.vertex_colors && (ambient || f.diffuse);
     e.push_back(on_off(f.vertex_color, "vertex colours",
                        f.vertex_color                ? "a mesh has them (COLOR_0): they tint ambient and diffuse"
                        : list.features.vertex_colors ? "no ambient or diffuse term reads them"
                                                      : "no mesh has them"));
-    f.texture = list.features.textures && (ambient || f.diffuse);
     e.push_back(on_off(f.texture, "base colour texture",
-                       f.texture                ? "a draw has one and texture coordinates: it tints ambient and diffuse"
+                       f.texture && materials.untextured_ambient
+                           ? "a draw has one (glTF baseColorTexture, OBJ map_Kd) and texture coordinates: it tints "
+                             "diffuse, and ambient where that follows diffuse"
+                       : f.texture              ? "a draw has one (glTF baseColorTexture, OBJ map_Kd) and texture coordinates: "
+                                                  "it tints diffuse and ambient"
                        : list.features.textures ? "no ambient or diffuse term reads it"
                                                 : "no draw has a texture with texture coordinates"));
     return out;
@@ -370,27 +378,34 @@ std::vector<glm::vec4> pack_lights(const Lighting& lighting, const ShaderFeature
 
 MaterialTable material_table(const DrawList& draws) {
     MaterialTable t;
-    std::map<std::array<double, 13>, uint32_t> seen;
+    std::map<std::array<double, 14>, uint32_t> seen;
     for (const PreparedDraw& d : draws.draws) {
         const Material& m = d.draw.material;
-        const std::array<double, 13> key{m.ambient.r,  m.ambient.g,  m.ambient.b,  m.diffuse.r,  m.diffuse.g,
+        const bool tints = d.draw.base_texture < 0 || d.draw.texture_tints_ambient;
+        const std::array<double, 14> key{m.ambient.r,  m.ambient.g,  m.ambient.b,  m.diffuse.r,  m.diffuse.g,
                                          m.diffuse.b,  m.specular.r, m.specular.g, m.specular.b, m.emission.r,
-                                         m.emission.g, m.emission.b, m.shininess};
+                                         m.emission.g, m.emission.b, m.shininess,  tints ? 1.0 : 0.0};
         const auto [it, added] = seen.emplace(key, static_cast<uint32_t>(t.materials.size()));
-        if (added) t.materials.push_back(m);
+        if (added) {
+            t.materials.push_back(m);
+            t.ambient_textured.push_back(tints ? 1 : 0);
+        }
         t.draw_material.push_back(it->second);
     }
     return t;
 }
 
-std::vector<glm::vec4> pack_materials(const std::vector<Material>& materials, const ShaderFeatures& f) {
+std::vector<glm::vec4> pack_materials(const MaterialTable& table, const ShaderFeatures& f) {
+    const std::vector<Material>& materials = table.materials;
     std::vector<glm::vec4> out(std::max<std::size_t>(materials.size(), 1) * f.mat_stride, glm::vec4(0.0f));
     const bool ambient = f.ambient || f.light_ambient;
     for (std::size_t i = 0; i < materials.size(); ++i) {
         const Material& m = materials[i];
         const std::size_t rec = i * f.mat_stride;
-        if (f.diffuse || ambient) out[rec + f.mat_diffuse] = v4(f.diffuse ? m.diffuse : m.ambient);
-        if (ambient && !f.shared_ambient) out[rec + f.mat_ambient] = v4(m.ambient);
+        const double tints = f.texture && i < table.ambient_textured.size() && table.ambient_textured[i] ? 1.0 : 0.0;
+        if (f.diffuse || ambient)
+            out[rec + f.mat_diffuse] = v4(f.diffuse ? m.diffuse : m.ambient, f.mat_ambient == f.mat_diffuse ? tints : 0.0);
+        if (ambient && !f.shared_ambient) out[rec + f.mat_ambient] = v4(m.ambient, tints);
         if (f.specular) out[rec + f.mat_specular] = v4(m.specular, m.shininess);
         if (f.emission) out[rec + f.mat_emission] = v4(m.emission);
     }

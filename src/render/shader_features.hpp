@@ -48,6 +48,9 @@ struct FeatureChoice {
 struct MaterialSummary {
     bool ambient = false, diffuse = false, specular = false, emission = false;
     bool shared_ambient = true;  // every material has ambient == diffuse
+    // A textured draw keeps its ambient colour untextured (Draw::texture_tints_ambient false): the
+    // ambient colour then comes from the Materials buffer, whose ambient slot says it per record.
+    bool untextured_ambient = false;
 };
 MaterialSummary summarize_materials(const DrawList& draws);
 
@@ -105,13 +108,16 @@ std::vector<glm::vec4> pack_lights(const Lighting& lighting, const ShaderFeature
 // Upper bound of pack_lights' size for any lighting of at most `lights` lights.
 std::size_t max_light_vec4s(std::size_t lights);
 
-// The distinct materials of `draws` (in first-use order) and each draw's index into them.
+// The distinct materials of `draws` (in first-use order) and each draw's index into them. A
+// material counts as another when a textured draw leaves its ambient colour untextured.
 struct MaterialTable {
     std::vector<Material> materials;
+    std::vector<char> ambient_textured;   // per material: the texture multiplies its ambient colour
     std::vector<uint32_t> draw_material;  // per draw of the DrawList
 };
 MaterialTable material_table(const DrawList& draws);
-// Material records for the Materials buffer (only the fields a live term reads).
-std::vector<glm::vec4> pack_materials(const std::vector<Material>& materials, const ShaderFeatures& f);
+// Material records for the Materials buffer (only the fields a live term reads). With a texture,
+// w of the slot the ambient colour is read from is 1 where the texture multiplies it, else 0.
+std::vector<glm::vec4> pack_materials(const MaterialTable& table, const ShaderFeatures& f);
 
 }  // namespace lambert

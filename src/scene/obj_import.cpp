@@ -24,24 +24,40 @@
 #include "scene/mesh_tools.hpp"
 #include "scene/model_import.hpp"
 #include "scene/obj_parse.hpp"
+#include "scene/obj_textures.hpp"
 
 namespace lambert {
 
 namespace {
 
+// A vertex key of a textured bucket: the untextured key and the corner's texcoord index.
+struct UvKey {
+    uint64_t key;
+    int texcoord;
+    bool operator==(const UvKey&) const = default;
+};
+struct UvKeyHash {
+    std::size_t operator()(const UvKey& k) const { return std::hash<uint64_t>()(k.key * 0x9E3779B97F4A7C15ull ^ uint64_t(uint32_t(k.texcoord))); }
+};
+
 // One output mesh being filled: one (shape, material) pair.
 struct Bucket {
     Mesh mesh;
     int material = -1;
+    const ObjMaterialTexture* texture = nullptr;  // set when the material's map_Kd is drawn: the mesh gets uvs
+    std::size_t missing_uv_face = 0;              // 1-based: the first face of a textured bucket without vt
     std::unordered_map<uint64_t, uint32_t> vertex_of;  // dedup key -> vertex in mesh, unless in ObjBuilder::first_
+    std::unordered_map<UvKey, uint32_t, UvKeyHash> uv_vertex_of;  // textured buckets: (key, texcoord) -> vertex
     std::vector<std::pair<uint32_t, uint32_t>> smoothed;  // (vertex, welded smooth vertex)
     std::vector<std::pair<uint32_t, std::size_t>> creased;  // (vertex, corner of the welded triangles)
 };
 
 class ObjBuilder {
 public:
-    ObjBuilder(const std::string& file, const tinyobj::attrib_t& attrib, const ObjFacts& facts, const ImportOptions& o)
-        : file_(file), a_(attrib), facts_(facts), flat_(o.obj_flat_normals), crease_(o.obj_smooth_angle) {}
+    // `textures`: per material of the file, how its faces read their texture (texture -1: untextured).
+    ObjBuilder(const std::string& file, const tinyobj::attrib_t& attrib, const ObjFacts& facts, const ImportOptions& o,
+               const std::vector<ObjMaterialTexture>& textures)
+        : file_(file), a_(attrib), facts_(facts), flat_(o.obj_flat_normals), crease_(o.obj_smooth_angle), textures_(textures) {}
 
     void add_shape(const tinyobj::shape_t& shape, std::vector<Bucket>& out);
     // Per welded vertex (smooth groups), or per corner of the welded triangles (a crease angle).
@@ -57,6 +73,7 @@ private:
     }
     uint32_t emit(std::vector<Bucket>& out, std::size_t bucket, const tinyobj::index_t& idx, uint64_t key,
                   int64_t smooth, const glm::vec3& normal);
+    uint32_t emit_textured(Bucket& b, const tinyobj::index_t& idx, uint64_t key, int64_t smooth, const glm::vec3& normal);
     uint32_t weld(const tinyobj::index_t& idx, unsigned group);
 
     const std::string& file_;
@@ -64,6 +81,7 @@ private:
     const ObjFacts& facts_;
     bool flat_;
     std::optional<double> crease_;  // auto-smooth: one welded vertex per position, normals per corner
+    const std::vector<ObjMaterialTexture>& textures_;
     // Dedup without a hash lookup for the common case: per file vertex, the first (bucket, key)
     // that used it and the vertex it got; later keys of the same file vertex go to the maps.
     struct FirstUse {
@@ -88,6 +106,7 @@ private:
 uint32_t ObjBuilder::emit(std::vector<Bucket>& out, std::size_t bucket, const tinyobj::index_t& idx, uint64_t key,
                           int64_t smooth, const glm::vec3& normal) {
     Bucket& b = out[bucket];
+    if (b.texture) return emit_textured(b, idx, key, smooth, normal);
     FirstUse* first = nullptr;
     if (key != 0) {
         if (first_.empty()) first_.resize(a_.vertices.size() / 3);
@@ -102,6 +121,30 @@ uint32_t ObjBuilder::emit(std::vector<Bucket>& out, std::size_t bucket, const ti
     if (smooth >= 0) b.smoothed.emplace_back(v, static_cast<uint32_t>(smooth));
     if (first) *first = {key, bucket, v};
     else if (key != 0) b.vertex_of.emplace(key, v);
+    return v;
+}
+
+// emit for a textured bucket: vertices keyed by (key, texcoord index) too, each with its uv (a
+// corner without a usable vt gets (0, 0) and marks the bucket, which is then drawn untextured).
+uint32_t ObjBuilder::emit_textured(Bucket& b, const tinyobj::index_t& idx, uint64_t key, int64_t smooth,
+                                   const glm::vec3& normal) {
+    const int nt = static_cast<int>(a_.texcoords.size() / 2);
+    const int t = idx.texcoord_index >= 0 && idx.texcoord_index < nt ? idx.texcoord_index : -1;
+    if (key != 0)
+        if (const auto it = b.uv_vertex_of.find({key, t}); it != b.uv_vertex_of.end()) return it->second;
+    const auto v = static_cast<uint32_t>(b.mesh.positions.size());
+    b.mesh.positions.push_back(position(idx.vertex_index));
+    b.mesh.normals.push_back(normal);
+    glm::vec2 uv(0.0f);
+    if (t >= 0) {
+        const double u = a_.texcoords[2 * std::size_t(t)], w = a_.texcoords[2 * std::size_t(t) + 1];
+        if (!std::isfinite(u) || !std::isfinite(w))
+            fail("texture coordinate " + std::to_string(t + 1) + " is not finite (NaN or infinity)");
+        uv = obj_uv(u, w, *b.texture);
+    }
+    b.mesh.uvs.push_back(uv);
+    if (smooth >= 0) b.smoothed.emplace_back(v, static_cast<uint32_t>(smooth));
+    if (key != 0) b.uv_vertex_of.emplace(UvKey{key, t}, v);
     return v;
 }
 
@@ -162,15 +205,24 @@ void ObjBuilder::add_shape(const tinyobj::shape_t& shape, std::vector<Bucket>& o
             Bucket b;
             b.material = material;
             b.mesh.name = shape.name;
+            if (material >= 0 && static_cast<std::size_t>(material) < textures_.size() &&
+                textures_[static_cast<std::size_t>(material)].texture >= 0)
+                b.texture = &textures_[static_cast<std::size_t>(material)];
             if (one_material) {
                 reserve_huge(b.mesh.positions, corners);
                 reserve_huge(b.mesh.normals, corners);
                 reserve_huge(b.mesh.indices, corners);
+                if (b.texture) reserve_huge(b.mesh.uvs, corners);
             }
             out.push_back(std::move(b));
         }
         const std::size_t bi = slot->second;
         Bucket& b = out[bi];
+        if (b.texture && b.missing_uv_face == 0) {
+            const int nt = static_cast<int>(a_.texcoords.size() / 2);
+            for (std::size_t k = 0; k < count; ++k)
+                if (face[k].texcoord_index < 0 || face[k].texcoord_index >= nt) b.missing_uv_face = f + 1;
+        }
         // Computed normals: smooth within the face's smoothing group, flat for `s off`/`s 0` faces
         // and for every face of a file without `s`; flat everywhere with the flat option; with a
         // crease angle, one group for the whole file, normals per corner.
@@ -241,11 +293,14 @@ glm::dvec3 mtl_colour(const tinyobj::real_t* v, const char* key, double hi, cons
 //  - Ke is the emission.
 // Ka, Kd, Ks are clamped to [0, 1], Ke to [0, 1e6] (an intensity, as in scene files); every value
 // must be finite and Ns >= 0.
-Material mtl_material(const tinyobj::material_t& mat, const std::string& file) {
+//  - With its map_Kd drawn (`textured`), an absent or all-zero Kd is white: the texels are the
+//    colour.
+Material mtl_material(const tinyobj::material_t& mat, const std::string& file, bool has_kd, bool textured) {
     Material m;
     const bool textured_only = mat.diffuse[0] == 0 && mat.diffuse[1] == 0 && mat.diffuse[2] == 0 &&
                                !mat.diffuse_texname.empty();
-    if (!textured_only) m.diffuse = mtl_colour(mat.diffuse, "Kd", 1.0, mat, file);
+    if (textured && (!has_kd || textured_only)) m.diffuse = glm::dvec3(1.0);
+    else if (!textured_only) m.diffuse = mtl_colour(mat.diffuse, "Kd", 1.0, mat, file);
     m.ambient = mtl_colour(mat.ambient, "Ka", 1.0, mat, file);
     if (m.ambient == glm::dvec3(0.0)) m.ambient = m.diffuse;
     const glm::dvec3 ks = mtl_colour(mat.specular, "Ks", 1.0, mat, file);
@@ -285,8 +340,27 @@ void import_obj(InputFiles& files, const InputFile& obj, Scene& out, const glm::
         if (!std::isfinite(attrib.normals[i]))
             throw InputError(file + ": normal " + std::to_string(i / 3 + 1) + " is not finite (NaN or infinity)");
 
+    // The texture maps of the materials that faces use (and the scene file's material replaces
+    // none), resolved before the faces are built: a textured material's vertices get uvs.
+    std::vector<ObjMaterialTexture> textures(materials.size());
+    if (!material) {
+        std::vector<char> used(materials.size(), 0);
+        for (const tinyobj::shape_t& shape : shapes)
+            for (const int id : shape.mesh.material_ids)
+                if (id >= 0 && static_cast<std::size_t>(id) < used.size()) used[static_cast<std::size_t>(id)] = 1;
+        ObjTextures maps(files, out);
+        for (std::size_t i = 0; i < materials.size(); ++i)
+            if (used[i] && i < parsed.material_maps.size()) {
+                try {
+                    textures[i] = maps.resolve(parsed.material_maps[i]);
+                } catch (const InputError& e) {  // named by the .mtl and line: say which model it is for
+                    throw InputError(file + ": material '" + quote_input(materials[i].name) + "': " + e.what());
+                }
+            }
+    }
+
     std::vector<Bucket> buckets;
-    ObjBuilder builder(file, attrib, facts, options);
+    ObjBuilder builder(file, attrib, facts, options, textures);
     for (const tinyobj::shape_t& shape : shapes) builder.add_shape(shape, buckets);
     if (buckets.size() > options.max_draws)
         throw InputError(file + ": " + std::to_string(buckets.size()) + " (object, material) pairs; at most " +
@@ -304,10 +378,25 @@ void import_obj(InputFiles& files, const InputFile& obj, Scene& out, const glm::
         if (b.mesh.indices.empty()) continue;
         Draw d;
         d.model = model;
+        if (b.texture && b.missing_uv_face > 0) {
+            out.warnings.push_back(file + ": object '" + quote_input(b.mesh.name) + "' face " + std::to_string(b.missing_uv_face) +
+                                   " has no texture coordinates (vt) for its material's map_Kd; drawn untextured");
+            b.texture = nullptr;
+            b.mesh.uvs.clear();
+            b.mesh.uvs.shrink_to_fit();
+        }
         if (b.material >= 0 && static_cast<std::size_t>(b.material) < materials.size()) {
             const tinyobj::material_t& mat = materials[static_cast<std::size_t>(b.material)];
+            const auto mi = static_cast<std::size_t>(b.material);
             b.mesh.name += (b.mesh.name.empty() ? "" : "/") + mat.name;
-            d.material = mtl_material(mat, file);
+            const bool has_kd = mi < parsed.material_maps.size() && parsed.material_maps[mi].has_kd;
+            d.material = mtl_material(mat, file, has_kd, b.texture != nullptr);
+            if (b.texture) {
+                d.base_texture = b.texture->texture;
+                // The ambient colour follows the diffuse one (Ka absent or 0 0 0), or map_Ka is map_Kd.
+                const bool follows = mat.ambient[0] == 0 && mat.ambient[1] == 0 && mat.ambient[2] == 0;
+                d.texture_tints_ambient = follows || b.texture->ambient_map;
+            }
         }
         if (material) d.material = *material;
         if (b.mesh.name.empty()) b.mesh.name = std::filesystem::path(file).stem().string();

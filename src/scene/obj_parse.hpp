@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "scene/input_files.hpp"
+#include "scene/mtl_maps.hpp"
 #include "scene/tinyobj.hpp"
 
 namespace lambert {
@@ -33,9 +34,10 @@ struct ObjFacts {
 };
 
 struct ObjText {
-    tinyobj::attrib_t attrib;  // vertices and normals (the fast parser leaves texcoords and colours empty)
+    tinyobj::attrib_t attrib;  // vertices, normals, texcoords (u, v) (the fast parser leaves colours empty)
     std::vector<tinyobj::shape_t> shapes;
     std::vector<tinyobj::material_t> materials;
+    std::vector<MtlMaps> material_maps;  // per material: its texture maps (scene/mtl_maps.hpp)
     ObjFacts facts;
 };
 
@@ -48,16 +50,18 @@ bool huge_exponent(std::string_view w);
 // an error: the faces that use its materials get the default colour. One that resolves outside
 // the folder, is not a regular file or is too large is an InputError, as is a number that
 // tinyobjloader cannot read safely (huge_exponent), named by the .mtl file and line. A file
-// named twice (under any spelling) is parsed once.
+// named twice (under any spelling) is parsed once. Each material's texture maps go to `maps`, at
+// the material's index (scan_mtl_maps).
 class MtlReader : public tinyobj::MaterialReader {
 public:
-    MtlReader(InputFiles& files, const InputFile& obj) : files_(files), obj_(obj) {}
+    MtlReader(InputFiles& files, const InputFile& obj, std::vector<MtlMaps>& maps) : files_(files), obj_(obj), maps_(maps) {}
     bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
                     std::map<std::string, int>* names, std::string* warn, std::string* err) override;
 
 private:
     InputFiles& files_;
     const InputFile& obj_;
+    std::vector<MtlMaps>& maps_;
     std::set<std::pair<uint64_t, uint64_t>> parsed_;
 };
 

@@ -15,12 +15,19 @@ bool same_floats(const std::vector<tinyobj::real_t>& a, const std::vector<tinyob
 std::string obj_text_difference(const ObjText& a, const ObjText& b) {
     if (!same_floats(a.attrib.vertices, b.attrib.vertices)) return "vertices";
     if (!same_floats(a.attrib.normals, b.attrib.normals)) return "normals";
+    if (!same_floats(a.attrib.texcoords, b.attrib.texcoords)) return "texcoords";
     if (a.facts.smoothing_groups != b.facts.smoothing_groups || a.facts.lines_or_points != b.facts.lines_or_points ||
         a.facts.objects != b.facts.objects)
         return "facts";
     if (a.materials.size() != b.materials.size()) return "material count";
     for (std::size_t i = 0; i < a.materials.size(); ++i)
         if (a.materials[i].name != b.materials[i].name) return "material " + std::to_string(i);
+    if (a.material_maps.size() != b.material_maps.size()) return "material maps count";
+    for (std::size_t i = 0; i < a.material_maps.size(); ++i) {
+        MtlMaps x = a.material_maps[i], y = b.material_maps[i];  // the .mtl by name: the parses may use two InputFiles
+        x.mtl = y.mtl = nullptr;
+        if (x != y) return "material maps " + std::to_string(i);
+    }
     if (a.shapes.size() != b.shapes.size())
         return "shape count " + std::to_string(a.shapes.size()) + " vs " + std::to_string(b.shapes.size());
     for (std::size_t s = 0; s < a.shapes.size(); ++s) {

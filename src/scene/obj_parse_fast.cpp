@@ -124,7 +124,7 @@ std::vector<std::string> split_mtllib(std::string_view s) {
 class FastParser {
 public:
     FastParser(InputFiles& files, const InputFile& obj, std::size_t max_draws)
-        : mtl_(files, obj), max_draws_(max_draws) {}
+        : mtl_(files, obj, out_.material_maps), max_draws_(max_draws) {}
     bool run(std::string_view text);
     ObjText result() { return std::move(out_); }
 
@@ -132,6 +132,7 @@ private:
     bool line(const char* p, const char* e);
     bool vector3(const char* p, const char* e, std::vector<tinyobj::real_t>& to);
     bool face(const char* p, const char* e);
+    bool texcoord(const char* p, const char* e);
     // tinyobjloader's exportGroupsToShape for faces appended to shape_ as they came.
     void export_faces() {
         if (pending_) shape_.name = name_;
@@ -139,9 +140,9 @@ private:
     }
     bool new_group();
 
+    ObjText out_;  // before mtl_, which writes its material_maps
     MtlReader mtl_;
     std::size_t max_draws_;
-    ObjText out_;
     tinyobj::shape_t shape_;
     std::string name_;
     bool pending_ = false;  // faces in shape_ not exported yet (tinyobjloader's prim_group)
@@ -167,6 +168,26 @@ bool FastParser::vector3(const char* p, const char* e, std::vector<tinyobj::real
     while (words.at < e && is_space(*words.at)) ++words.at;
     if (words.at != e) return false;  // a fourth word or a comment: vertex colours, or not
     for (const double x : v) to.push_back(static_cast<tinyobj::real_t>(x));
+    return true;
+}
+
+// tinyobjloader's `vt`: u and v (v is 0 when absent), a third number (w) read and dropped. Declines
+// unless the line is 1 to 3 numbers of parse_number's grammar within float's range.
+bool FastParser::texcoord(const char* p, const char* e) {
+    Words words{p, e};
+    std::string_view w;
+    double v[3] = {0.0, 0.0, 0.0};
+    int n = 0;
+    while (words.next(w)) {
+        if (n == 3 || !parse_number(w.data(), w.data() + w.size(), v[n])) return false;
+        if (!(std::abs(v[n]) <= 0.5 * double(std::numeric_limits<float>::max()))) return false;
+        ++n;
+    }
+    while (words.at < e && is_space(*words.at)) ++words.at;
+    if (n == 0 || words.at != e) return false;  // no number, or a comment: the reference decides
+    out_.attrib.texcoords.push_back(static_cast<tinyobj::real_t>(v[0]));
+    out_.attrib.texcoords.push_back(static_cast<tinyobj::real_t>(v[1]));
+    ++texcoords_;
     return true;
 }
 
@@ -235,11 +256,7 @@ bool FastParser::line(const char* p, const char* e) {
     if (head == "v") return spaced && vector3(head_end, e, out_.attrib.vertices);
     if (head == "f") return spaced && face(head_end, e);
     if (head == "vn") return spaced && vector3(head_end, e, out_.attrib.normals);
-    if (head == "vt") {
-        if (!spaced || any_huge_exponent(head_end, e)) return false;
-        ++texcoords_;  // their values are not used
-        return true;
-    }
+    if (head == "vt") return spaced && texcoord(head_end, e);
     if (head == "s") {
         out_.facts.smoothing_groups = true;
         Words words{head_end, e};
@@ -308,7 +325,7 @@ bool FastParser::line(const char* p, const char* e) {
 // Upper bounds on what the text holds, from the first characters of each line: so that every
 // array is allocated once, at its final size or a little more (io/huge_pages.hpp).
 struct Counts {
-    std::size_t v = 0, vn = 0, f = 0, f_bytes = 0;
+    std::size_t v = 0, vn = 0, vt = 0, f = 0, f_bytes = 0;
 };
 
 Counts count_lines(std::string_view text) {
@@ -323,6 +340,7 @@ Counts count_lines(std::string_view text) {
         if (e - p >= 2) {
             if (p[0] == 'v' && is_space(p[1])) ++n.v;
             else if (p[0] == 'v' && p[1] == 'n') ++n.vn;
+            else if (p[0] == 'v' && p[1] == 't') ++n.vt;
             else if (p[0] == 'f' && is_space(p[1])) {
                 ++n.f;
                 n.f_bytes += std::size_t(e - p);
@@ -339,6 +357,7 @@ bool FastParser::run(std::string_view text) {
     const Counts n = count_lines(text);
     reserve_huge(out_.attrib.vertices, 3 * n.v);
     reserve_huge(out_.attrib.normals, 3 * n.vn);
+    reserve_huge(out_.attrib.texcoords, 2 * n.vt);
     reserve_huge(shape_.mesh.indices, n.f_bytes / 2);  // a corner takes at least 2 bytes ("f 1 2 3")
     reserve_huge(shape_.mesh.num_face_vertices, n.f);
     reserve_huge(shape_.mesh.material_ids, n.f);
@@ -354,6 +373,7 @@ bool FastParser::run(std::string_view text) {
     if (faces_since_group_ && ++out_.facts.objects > max_draws_) return false;
     export_faces();
     if (!shape_.mesh.indices.empty()) out_.shapes.push_back(std::move(shape_));
+    out_.material_maps.resize(out_.materials.size());
     return true;
 }
 

@@ -42,7 +42,18 @@ bool MtlReader::operator()(const std::string& name, std::vector<tinyobj::materia
         at = end + 1;
     }
     std::istringstream in(text);
+    const std::size_t before = materials->size();
     tinyobj::LoadMtl(names, materials, &in, warn, err);
+    // The maps of the materials just appended, in their order; a count that disagrees (which the
+    // shared segmentation rules out) leaves those materials without maps.
+    std::vector<MtlMaps> scanned = scan_mtl_maps(text, *mtl);
+    maps_.resize(before);
+    if (scanned.size() == materials->size() - before) {
+        for (std::size_t i = 0; i < scanned.size(); ++i)
+            if (scanned[i].name != (*materials)[before + i].name) scanned[i] = MtlMaps();
+        maps_.insert(maps_.end(), scanned.begin(), scanned.end());
+    }
+    maps_.resize(materials->size());
     return true;
 }
 
@@ -148,10 +159,11 @@ ObjText parse_obj_reference(std::string_view text, const std::string& file, Inpu
                          std::to_string(max_draws) + " draws are allowed");
     std::string warn, err;
     std::istringstream in(prepared);
-    MtlReader mtl(files, obj);
+    MtlReader mtl(files, obj, out.material_maps);
     if (!tinyobj::LoadObj(&out.attrib, &out.shapes, &out.materials, &warn, &err, &in, &mtl, /*triangulate=*/false,
                           /*default_vcols_fallback=*/false))
         throw InputError(file + ": " + one_line(err, "tinyobjloader reported an unspecified error"));
+    out.material_maps.resize(out.materials.size());
     return out;
 }
 

@@ -39,6 +39,9 @@ struct Draw {
     Material material;                 // linear RGB; Material::colored(c) is the lecture's `color`
     bool double_sided = false;         // false: back faces are culled
     int32_t base_texture = -1;         // index into Scene::textures, or -1; read at the mesh's uvs
+    // The base colour texture multiplies the diffuse colour, and the ambient colour too unless this
+    // is false (an OBJ material whose Ka is its own colour, without map_Ka: Ka is drawn untextured).
+    bool texture_tints_ambient = true;
 };
 
 // A camera that a model file defines (a glTF camera, placed by the node that uses it), in world

@@ -36,6 +36,8 @@ inline const std::map<std::string, std::size_t>& usable_bad_files() {
         {"obj/trimesh_nancolor.obj", 12},  // NaN in vertex colours, which are ignored
         {"obj/trimesh_notenoughindices.obj", 1},  // the two-vertex face is dropped
         {"obj/trimesh_obj_with_no_face_in_chunk.obj", 1},
+        // A map_Kd whose image is not there: drawn untextured with a warning (models.md#obj-texture-maps).
+        {"obj/obj-map-missing.obj", 2},
     };
     return usable;
 }
