@@ -21,6 +21,7 @@
 #include "render/shader_features.hpp"
 #include "scene/draw_list.hpp"
 #include "scene/procedural.hpp"
+#include "support/import_util.hpp"
 
 namespace lambert {
 namespace {
@@ -323,6 +324,29 @@ TEST(TermElimination, TexturesOnlyWhenADrawHasOneWithTextureCoordinates) {
     Scene no_uvs = textured(plain);
     no_uvs.meshes[0].uvs.clear();
     EXPECT_FALSE(build(no_uvs).features.texture);
+}
+
+TEST(TermElimination, AnObjReadsTextureCoordinatesOnlyWithAMapKd) {
+    // The same quad with `vt` lines, its material without and with a map_Kd: only the second has a
+    // UV stream, a sampler, the texture set and a fetch (OBJ maps use the TEXTURE feature).
+    for (const bool map : {false, true}) {
+        SCOPED_TRACE(map ? "map_Kd" : "no map");
+        test::TempDir dir;
+        dir.write("texels.png", test::read_text(std::string(LAMBERT_SOURCE_DIR) + "/tests/data/obj-textures/texels.png"));
+        dir.write("q.mtl", std::string("newmtl m\nKd 0.8 0.7 0.6\n") + (map ? "map_Kd texels.png\n" : ""));
+        Scene s = test::load(dir.write("q.obj", "mtllib q.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\n"
+                                                "usemtl m\nf 1/1 2/2 3/3\n"));
+        s.lighting = directional();
+        const Specialized p = build(s);
+        EXPECT_EQ(p.features.texture, map);
+        const std::vector<uint32_t> vert = input_locations(p.vertex);
+        EXPECT_EQ(std::count(vert.begin(), vert.end(), uint32_t(LAMBERT_ATTR_UV)), map ? 1 : 0);
+        const TextureUse u = texture_use(p.fragment);
+        EXPECT_EQ(u.sampler_variables, map ? 1 : 0);
+        EXPECT_EQ(u.texture_set_decorations, map ? 1 : 0);
+        EXPECT_EQ(u.samples >= 1, map);
+        EXPECT_EQ(s.meshes[0].uvs.empty(), !map);
+    }
 }
 
 }  // namespace
