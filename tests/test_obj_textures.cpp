@@ -72,11 +72,17 @@ Scene load_quad(const fs::path& obj, bool lit) {
     return s;
 }
 
+// What the test's .mtl says, independent of the importer: the material's colours (as floats, as
+// the file's numbers are read), whether the texture multiplies the ambient colour, the options.
 struct MapOptions {
+    Material material;
+    bool tints_ambient = true;
     double offset[2] = {0.0, 0.0};
     double scale[2] = {1.0, 1.0};
     bool flip = true;  // false: the expectation of a lookup that forgets OBJ's v runs up
 };
+
+glm::dvec3 f3(float r, float g, float b) { return {r, g, b}; }
 
 // The expected colour at pixel position (px, py); nullopt off the quad or near a nearest edge.
 std::optional<glm::dvec3> expected_at(const Scene& s, double px, double py, const MapOptions& o) {
@@ -92,15 +98,15 @@ std::optional<glm::dvec3> expected_at(const Scene& s, double px, double py, cons
     const double tu = u * o.scale[0] + o.offset[0], tv = v * o.scale[1] + o.offset[1];
     const std::optional<glm::dvec3> t = test::texel_lookup<kW, kH>(tu, o.flip ? 1.0 - tv : tv, s.textures[0].sampler, kCodes);
     if (!t) return std::nullopt;
-    Material m = s.draws[0].material;
-    if (s.draws[0].texture_tints_ambient) m.ambient *= *t;
+    Material m = o.material;
+    if (o.tints_ambient) m.ambient *= *t;
     m.diffuse *= *t;
     return shade(m, s.lighting, p);
 }
 
 class ObjTextures : public GpuTest {
 protected:
-    int max_error(const RgbaImage& img, const Scene& s, int& compared, const MapOptions& o = {}) {
+    int max_error(const RgbaImage& img, const Scene& s, int& compared, const MapOptions& o) {
         int worst = 0;
         compared = 0;
         for (uint32_t y = 1; y + 1 < kSize.height; ++y)
@@ -131,16 +137,17 @@ TEST_F(ObjTextures, MapKdTimesKdMatchesTheTexelLookupLinearAndNearest) {
         if (f == TextureFilter::Nearest) s.textures[0].sampler.mag = s.textures[0].sampler.min = f;
         const char* name = f == TextureFilter::Nearest ? "nearest" : "linear";
         SCOPED_TRACE(name);
+        MapOptions o;
+        o.material.ambient = o.material.diffuse = f3(0.9f, 0.8f, 0.7f);
         int compared = 0;
         const RgbaImage img = render(s, kSize);
-        const int e = max_error(img, s, compared);
+        const int e = max_error(img, s, compared, o);
         std::printf("[obj-textures] map_Kd %s: %d pixels, max error %d\n", name, compared, e);
         EXPECT_GE(compared, 1200);
         EXPECT_LE(e, 1);
         // The same pixels against a lookup that keeps OBJ's v as the image's: the asymmetric image
         // tells them apart (the v flip is what makes the first check pass).
         int unflipped = 0;
-        MapOptions o;
         o.flip = false;
         EXPECT_GT(max_error(img, s, unflipped, o), 40);
     }
@@ -152,6 +159,7 @@ TEST_F(ObjTextures, OffsetScaleAndClampOptions) {
     ASSERT_EQ(s.draws.at(0).base_texture, 0);
     EXPECT_EQ(s.textures[0].sampler.wrap_u, TextureWrap::ClampToEdge);
     MapOptions o;
+    o.material.ambient = o.material.diffuse = f3(1.0f, 0.9f, 0.8f);
     o.offset[0] = 0.25;
     o.offset[1] = -0.5;
     o.scale[0] = 0.75;
@@ -174,8 +182,15 @@ std::string(own ? "Ka 0.5 0.9 0.6\n" : "Ka 0 0 0\n") +
             const FeatureChoice c = choose_features(prepare_draws(s), s.lighting, v);
             EXPECT_TRUE(c.features.texture);
             EXPECT_TRUE(c.features.material_buffer);
+            MapOptions o;
+            o.material.diffuse = f3(0.9f, 0.8f, 0.7f);
+            o.material.ambient = own ? f3(0.5f, 0.9f, 0.6f) : o.material.diffuse;
+            o.material.specular = f3(0.3f, 0.3f, 0.3f);
+            o.material.shininess = 4.0;
+            o.material.emission = f3(0.05f, 0.02f, 0.0f);
+            o.tints_ambient = !own;
             int compared = 0;
-            const int e = max_error(render(s, kSize, v), s, compared);
+            const int e = max_error(render(s, kSize, v), s, compared, o);
             std::printf("[obj-textures] %s %s: max error %d\n", own ? "own Ka" : "Ka follows", v ? "gouraud" : "fragment", e);
             EXPECT_LE(e, 1);
             EXPECT_GE(compared, 1200);
