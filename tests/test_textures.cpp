@@ -26,6 +26,7 @@
 #include "scene/procedural.hpp"
 #include "scene/scene_source.hpp"
 #include "support/gpu_fixture.hpp"
+#include "support/texel_lookup.hpp"
 
 namespace lambert {
 namespace {
@@ -75,36 +76,10 @@ Scene textured_quad(const TextureSampler& sampler, const Material& material, boo
     return s;
 }
 
-// The texel index after wrapping (Vulkan: repeat, clamp to edge, mirrored repeat).
-int wrap(int i, int size, TextureWrap w) {
-    switch (w) {
-        case TextureWrap::ClampToEdge: return std::clamp(i, 0, size - 1);
-        case TextureWrap::MirroredRepeat: {
-            const int m = ((i % (2 * size)) + 2 * size) % (2 * size) - size;
-            return (size - 1) - (m >= 0 ? m : -(1 + m));
-        }
-        default: return ((i % size) + size) % size;
-    }
-}
-
-glm::dvec3 texel(int x, int y, const TextureSampler& s) {
-    const uint8_t* c = kTexels[wrap(y, kH, s.wrap_v)][wrap(x, kW, s.wrap_u)];
-    return {srgb_to_linear(c[0] / 255.0), srgb_to_linear(c[1] / 255.0), srgb_to_linear(c[2] / 255.0)};
-}
-
-// The filtered linear colour at (u, v), or nullopt for a nearest lookup too close to a texel edge.
+// The filtered linear colour at (u, v) (support/texel_lookup.hpp), or nullopt for a nearest
+// lookup too close to a texel edge.
 std::optional<glm::dvec3> lookup(double u, double v, const TextureSampler& s) {
-    const double x = u * kW, y = v * kH;
-    if (s.mag == TextureFilter::Nearest) {
-        const double fx = x - std::floor(x), fy = y - std::floor(y);
-        if (fx < 0.05 || fx > 0.95 || fy < 0.05 || fy > 0.95) return std::nullopt;
-        return texel(int(std::floor(x)), int(std::floor(y)), s);
-    }
-    const double bx = x - 0.5, by = y - 0.5;
-    const int i = int(std::floor(bx)), j = int(std::floor(by));
-    const double a = bx - i, b = by - j;
-    return (1 - a) * (1 - b) * texel(i, j, s) + a * (1 - b) * texel(i + 1, j, s) + (1 - a) * b * texel(i, j + 1, s) +
-           a * b * texel(i + 1, j + 1, s);
+    return test::texel_lookup<kW, kH>(u, v, s, [](int x, int y) { return kTexels[y][x]; });
 }
 
 // The expected colour at pixel position (px, py); nullopt off the quad or near a nearest edge.

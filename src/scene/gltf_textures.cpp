@@ -257,13 +257,7 @@ std::optional<GltfTextureRef> GltfTextures::base_color(int material) {
     Texture t;
     t.image = *img;
     t.sampler = s;
-    int32_t id = -1;
-    for (std::size_t i = 0; i < out_.textures.size() && id < 0; ++i)
-        if (out_.textures[i] == t) id = static_cast<int32_t>(i);
-    if (id < 0) {
-        id = static_cast<int32_t>(out_.textures.size());
-        out_.textures.push_back(t);
-    }
+    const int32_t id = texture_index(out_.textures, t);
     ref.texture = id;
     slot = ref;
     return slot;

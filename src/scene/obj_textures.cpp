@@ -82,13 +82,7 @@ ObjMaterialTexture ObjTextures::resolve(const MtlMaps& maps) {
     Texture t;
     t.image = *img;
     if (kd.clamp) t.sampler.wrap_u = t.sampler.wrap_v = TextureWrap::ClampToEdge;
-    int32_t id = -1;
-    for (std::size_t i = 0; i < out_.textures.size() && id < 0; ++i)
-        if (out_.textures[i] == t) id = static_cast<int32_t>(i);
-    if (id < 0) {
-        id = static_cast<int32_t>(out_.textures.size());
-        out_.textures.push_back(t);
-    }
+    const int32_t id = texture_index(out_.textures, t);
     out.texture = id;
     out.offset[0] = kd.offset[0];
     out.offset[1] = kd.offset[1];

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "image/image.hpp"
 
@@ -45,6 +46,15 @@ struct Texture {
     TextureSampler sampler;
     bool operator==(const Texture&) const = default;
 };
+
+// The index of `t` in `textures`, appended when no equal one is there: materials that use the
+// same image with the same sampler share one texture (and one descriptor).
+inline int32_t texture_index(std::vector<Texture>& textures, const Texture& t) {
+    for (std::size_t i = 0; i < textures.size(); ++i)
+        if (textures[i] == t) return static_cast<int32_t>(i);
+    textures.push_back(t);
+    return static_cast<int32_t>(textures.size() - 1);
+}
 
 // sRGB's decoding function (IEC 61966-2-1), 8-bit code to linear [0, 1]: what an _SRGB format
 // applies before filtering. The shaders never evaluate it; the tests and references do.
