@@ -23,6 +23,7 @@
 #include "scene/draw_list.hpp"
 #include "support/gpu_fixture.hpp"
 #include "support/import_util.hpp"
+#include "support/quad_point.hpp"
 #include "support/texel_lookup.hpp"
 
 namespace lambert {
@@ -86,14 +87,9 @@ glm::dvec3 f3(float r, float g, float b) { return {r, g, b}; }
 
 // The expected colour at pixel position (px, py); nullopt off the quad or near a nearest edge.
 std::optional<glm::dvec3> expected_at(const Scene& s, double px, double py, const MapOptions& o) {
-    const Ray ray = reference_ray(s.camera, kSize, px, py);
-    const auto hit = intersect_quad(ray, s.draws[0].model);
+    const std::optional<SurfacePoint> hit = test::quad_point(s, kSize, px, py);
     if (!hit) return std::nullopt;
-    SurfacePoint p;
-    p.position = ray.origin + hit->t * ray.direction;
-    p.normal = hit->normal;
-    p.to_viewer = s.lighting.viewer == ViewerModel::Infinite ? glm::normalize(s.camera.eye - s.camera.target)
-                                                            : glm::normalize(s.camera.eye - p.position);
+    const SurfacePoint& p = *hit;
     const double u = kU0 + kSu * (p.position.x + 1.0) / 2.0, v = kV0 + kSv * (p.position.y + 1.0) / 2.0;
     const double tu = u * o.scale[0] + o.offset[0], tv = v * o.scale[1] + o.offset[1];
     const std::optional<glm::dvec3> t = test::texel_lookup<kW, kH>(tu, o.flip ? 1.0 - tv : tv, s.textures[0].sampler, kCodes);

@@ -26,6 +26,7 @@
 #include "scene/procedural.hpp"
 #include "scene/scene_source.hpp"
 #include "support/gpu_fixture.hpp"
+#include "support/quad_point.hpp"
 #include "support/texel_lookup.hpp"
 
 namespace lambert {
@@ -84,14 +85,9 @@ std::optional<glm::dvec3> lookup(double u, double v, const TextureSampler& s) {
 
 // The expected colour at pixel position (px, py); nullopt off the quad or near a nearest edge.
 std::optional<glm::dvec3> expected_at(const Scene& s, double px, double py) {
-    const Ray ray = reference_ray(s.camera, kSize, px, py);
-    const auto hit = intersect_quad(ray, s.draws[0].model);
+    const std::optional<SurfacePoint> hit = test::quad_point(s, kSize, px, py);
     if (!hit) return std::nullopt;
-    SurfacePoint p;
-    p.position = ray.origin + hit->t * ray.direction;
-    p.normal = hit->normal;
-    p.to_viewer = s.lighting.viewer == ViewerModel::Infinite ? glm::normalize(s.camera.eye - s.camera.target)
-                                                            : glm::normalize(s.camera.eye - p.position);
+    const SurfacePoint& p = *hit;
     const double u = kU0 + kSu * (p.position.x + 1.0) / 2.0, v = kV0 + kSv * (1.0 - p.position.y) / 2.0;
     const std::optional<glm::dvec3> t = lookup(u, v, s.textures[0].sampler);
     if (!t) return std::nullopt;

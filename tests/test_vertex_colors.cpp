@@ -25,6 +25,7 @@
 #include "support/base64.hpp"
 #include "support/gpu_fixture.hpp"
 #include "support/import_util.hpp"
+#include "support/quad_point.hpp"
 
 namespace lambert {
 namespace {
@@ -59,13 +60,9 @@ Scene coloured_quad(const Material& material, double yaw) {
 // The reference at pixel position (px, py), or nullopt off the quad.
 std::optional<glm::dvec3> reference_at(const Scene& s, double px, double py) {
     const Draw& d = s.draws.at(0);
-    const Ray ray = reference_ray(s.camera, kSize, px, py);
-    const auto hit = intersect_quad(ray, d.model);
+    const std::optional<SurfacePoint> hit = test::quad_point(s, kSize, px, py);
     if (!hit) return std::nullopt;
-    SurfacePoint p;
-    p.position = ray.origin + hit->t * ray.direction;
-    p.normal = hit->normal;
-    p.to_viewer = glm::normalize(s.camera.eye - p.position);
+    const SurfacePoint& p = *hit;
     const glm::dvec3 local = glm::dvec3(glm::inverse(d.model) * glm::dvec4(p.position, 1.0));
     const glm::dvec3 c = affine_colour(local);
     Material m = d.material;
