@@ -276,7 +276,14 @@ TEST(LavapipeThreads, FollowLpNumThreads) {
         options.validation = true;
         vk::Context ctx(options);
         if (std::string(ctx.properties().deviceName).find("llvmpipe") == std::string::npos) GTEST_SKIP() << "not lavapipe";
-        EXPECT_EQ(llvmpipe_threads(), cpus) << cpus << " CPUs";
+        // Each thread names itself once it runs, which on a loaded machine can come after the
+        // device exists: wait up to 10 s for the count to settle on the expected one.
+        std::size_t seen = llvmpipe_threads();
+        for (int i = 0; i < 1000 && seen != cpus; ++i) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+            seen = llvmpipe_threads();
+        }
+        EXPECT_EQ(seen, cpus) << cpus << " CPUs";
         EXPECT_EQ(ctx.message_counter()->total(), 0u);
     }
     ::unsetenv("LP_NUM_THREADS");
