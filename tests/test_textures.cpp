@@ -100,21 +100,7 @@ std::optional<glm::dvec3> expected_at(const Scene& s, double px, double py) {
 class Textures : public GpuTest {
 protected:
     int max_error(const RgbaImage& img, const Scene& s, int& compared) {
-        int worst = 0;
-        compared = 0;
-        for (uint32_t y = 1; y + 1 < kSize.height; ++y)
-            for (uint32_t x = 1; x + 1 < kSize.width; ++x) {
-                bool inside = true;
-                for (int dy = -1; dy <= 1 && inside; ++dy)
-                    for (int dx = -1; dx <= 1 && inside; ++dx)
-                        inside = intersect_quad(reference_ray(s.camera, kSize, x + dx + 0.5, y + dy + 0.5), s.draws[0].model).has_value();
-                const std::optional<glm::dvec3> want = inside ? expected_at(s, x + 0.5, y + 0.5) : std::nullopt;
-                if (!want) continue;
-                for (int ch = 0; ch < 3; ++ch)
-                    worst = std::max(worst, std::abs(int(img.pixel(x, y)[ch]) - int(to_unorm8((*want)[ch]))));
-                ++compared;
-            }
-        return worst;
+        return test::quad_max_error(img, s, kSize, 1, compared, [&](double px, double py) { return expected_at(s, px, py); });
     }
 };
 

@@ -75,20 +75,7 @@ class VertexColors : public GpuTest {
 protected:
     // Max error over the pixels whose 5x5 neighbourhood lies on the quad; counts them in `compared`.
     int max_error(const RgbaImage& img, const Scene& s, int& compared) {
-        int worst = 0;
-        compared = 0;
-        for (int y = 2; y < int(kSize.height) - 2; ++y)
-            for (int x = 2; x < int(kSize.width) - 2; ++x) {
-                bool inside = true;
-                for (int dy = -2; dy <= 2 && inside; ++dy)
-                    for (int dx = -2; dx <= 2 && inside; ++dx) inside = reference_at(s, x + dx + 0.5, y + dy + 0.5).has_value();
-                if (!inside) continue;
-                const glm::dvec3 v = *reference_at(s, x + 0.5, y + 0.5);
-                for (int ch = 0; ch < 3; ++ch)
-                    worst = std::max(worst, std::abs(int(img.pixel(x, y)[ch]) - int(to_unorm8(v[ch]))));
-                ++compared;
-            }
-        return worst;
+        return test::quad_max_error(img, s, kSize, 2, compared, [&](double px, double py) { return reference_at(s, px, py); });
     }
 };
 
