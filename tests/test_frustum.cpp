@@ -12,35 +12,22 @@
 #include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
 #include "scene/procedural.hpp"
+#include "support/clip_space.hpp"
 #include "support/gpu_fixture.hpp"
 
 namespace lambert {
 namespace {
 
-Camera test_camera() {
-    Camera c;
-    c.eye = glm::dvec3(0.0);
-    c.target = glm::dvec3(0.0, 0.0, -1.0);
-    c.fov_y_degrees = 45.0;
-    c.z_near = 0.1;
-    c.z_far = 50.0;
-    return c;
-}
+using test::at;
 
 constexpr Extent kExtent{128, 64};  // aspect 2: right edge at x = 2 tan(22.5 deg) * depth
 
-glm::dmat4 clip_of(const Camera& c, const glm::dmat4& model) {
-    return projection(c, kExtent.aspect()) * view_rotation(c) * camera_relative(c, model);
-}
-
-glm::dmat4 at(glm::dvec3 p, double scale = 1.0) {
-    return glm::scale(glm::translate(glm::dmat4(1.0), p), glm::dvec3(scale));
-}
+glm::dmat4 clip_of(const Camera& c, const glm::dmat4& model) { return test::clip_of(c, model, kExtent); }
 
 const double kRightSlope = 2.0 * std::tan(std::acos(-1.0) / 8.0);  // x / depth at the right edge
 
 TEST(FrustumTest, PlaneTestIsConservative) {
-    const Camera c = test_camera();
+    const Camera c = test::forward_camera();
     const MeshBox unit{glm::dvec3(-1.0), glm::dvec3(1.0)};
     EXPECT_FALSE(outside_frustum(unit, clip_of(c, at({0, 0, -10}))));
     // The box's worst corner (x - 1 at depth 11) decides: just past it is outside, just before is not.
@@ -63,7 +50,7 @@ TEST(FrustumTest, InfiniteFarPlaneAndTheNearPlaneUnderReverseZ) {
     const MeshBox unit{glm::dvec3(-1.0), glm::dvec3(1.0)};
     for (double far : {50.0, std::numeric_limits<double>::infinity()}) {
         SCOPED_TRACE(far);
-        Camera c = test_camera();
+        Camera c = test::forward_camera();
         c.z_far = far;
         EXPECT_EQ(outside_frustum(unit, clip_of(c, at({0, 0, -60}))), !std::isinf(far));
         EXPECT_EQ(outside_frustum(unit, clip_of(c, at({0, 0, -1e30}, 1e20))), !std::isinf(far));
@@ -105,7 +92,7 @@ protected:
 Scene culling_scene() {
     Scene s;
     s.name = "culling";
-    s.camera = test_camera();
+    s.camera = test::forward_camera();
     s.lighting.ambient = glm::dvec3(0.2);
     s.lighting.lights.push_back(Light::directional(glm::dvec3(0.3, 0.5, 1.0), glm::dvec3(0.8)));
     s.meshes.push_back(make_sphere(32, 16));

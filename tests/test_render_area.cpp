@@ -16,37 +16,24 @@
 #include "render/render_area.hpp"
 #include "render/renderer.hpp"
 #include "scene/procedural.hpp"
+#include "support/clip_space.hpp"
 #include "support/gpu_fixture.hpp"
 
 namespace lambert {
 namespace {
 
+using test::at;
+
 constexpr Extent kExtent{96, 64};
 
-Camera test_camera() {
-    Camera c;
-    c.eye = glm::dvec3(0.0);
-    c.target = glm::dvec3(0.0, 0.0, -1.0);
-    c.fov_y_degrees = 45.0;
-    c.z_near = 0.1;
-    c.z_far = 50.0;
-    return c;
-}
-
-glm::dmat4 clip_of(const Camera& c, const glm::dmat4& model, Extent e = kExtent) {
-    return projection(c, e.aspect()) * view_rotation(c) * camera_relative(c, model);
-}
-
-glm::dmat4 at(glm::dvec3 p, double scale = 1.0) {
-    return glm::scale(glm::translate(glm::dmat4(1.0), p), glm::dvec3(scale));
-}
+glm::dmat4 clip_of(const Camera& c, const glm::dmat4& model, Extent e = kExtent) { return test::clip_of(c, model, e); }
 
 VkExtent2D vk_extent(Extent e) { return {e.width, e.height}; }
 
 TEST(RenderAreaTest, EveryProjectedPointOfTheBoxIsInside) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
-    const Camera c = test_camera();
+    const Camera c = test::forward_camera();
     const VkExtent2D e = vk_extent(kExtent);
     int inside_image = 0;
     for (int trial = 0; trial < 400; ++trial) {
@@ -90,7 +77,7 @@ TEST(RenderAreaTest, EveryProjectedPointOfTheBoxIsInside) {
 }
 
 TEST(RenderAreaTest, NearPlaneNaNsAndBoxesBesideTheImage) {
-    const Camera c = test_camera();
+    const Camera c = test::forward_camera();
     const VkExtent2D e = vk_extent(kExtent);
     const MeshBox unit{glm::dvec3(-1.0), glm::dvec3(1.0)};
     EXPECT_FALSE(covered_rect(unit, clip_of(c, at({0, 0, -1.05})), e).has_value());  // the near plane cuts it
@@ -114,7 +101,7 @@ TEST(RenderAreaTest, NearPlaneNaNsAndBoxesBesideTheImage) {
 Scene moving_scene() {
     Scene s;
     s.name = "render-area";
-    s.camera = test_camera();
+    s.camera = test::forward_camera();
     s.background = glm::dvec3(0.25, 0.5, 0.75);
     s.lighting.ambient = glm::dvec3(0.2);
     s.lighting.lights.push_back(Light::directional(glm::dvec3(0.3, 0.5, 1.0), glm::dvec3(0.8)));
