@@ -212,6 +212,7 @@ add_library(lambert_core STATIC
   src/image/image_write.cpp
   src/image/output_format.cpp
   src/image/png_encode.cpp
+  src/image/zlib_deflate.cpp
   src/image/png_io.cpp
   src/image/png_queue.cpp
   src/lambert/headless.cpp  # the library API, src/lambert/lambert.hpp

@@ -49,6 +49,7 @@ target_link_libraries(test_term_elimination PRIVATE SPIRV-Tools-opt)
 lambert_add_gtest(test_procedural cpu test_procedural.cpp)
 lambert_add_gtest(test_vertex_order cpu test_vertex_order.cpp)
 lambert_add_gtest(test_png_encode cpu test_png_encode.cpp)
+lambert_add_gtest(test_zlib_deflate cpu test_zlib_deflate.cpp)
 lambert_add_gtest(test_output_name cpu test_output_name.cpp)
 # Render-farm tasks: frame ranges, shards and their environment, the CPU budget (docs/farm.md).
 lambert_add_gtest(test_frame_selection cpu test_frame_selection.cpp)

@@ -6,13 +6,13 @@
 #include <cstring>
 #include <functional>
 #include <limits>
-#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include <isa-l/igzip_lib.h>
 #include <zlib.h>
+
+#include "image/zlib_deflate.hpp"
 
 namespace lambert {
 namespace {
@@ -52,58 +52,6 @@ public:
 
 private:
     std::FILE* f_;
-};
-
-// igzip's stream state is large (tens of KiB), so it lives on the heap with its level buffer.
-class Deflater {
-public:
-    explicit Deflater(ChunkWriter& w) : writer_(w), level_buf_(ISAL_DEF_LVL1_DEFAULT), out_(kIdatBytes) {
-        stream_ = std::make_unique<isal_zstream>();
-        isal_deflate_init(stream_.get());
-        stream_->level = 1;
-        stream_->level_buf = level_buf_.data();
-        stream_->level_buf_size = static_cast<uint32_t>(level_buf_.size());
-        stream_->gzip_flag = IGZIP_ZLIB;  // zlib header and Adler-32 trailer, as PNG requires
-        stream_->flush = NO_FLUSH;
-        reset_output();
-    }
-    // Compresses `n` bytes; `last` ends the stream and flushes everything still buffered.
-    void feed(const uint8_t* data, std::size_t n, bool last) {
-        constexpr std::size_t kPiece = std::size_t(1) << 30;  // igzip counts input in 32 bits
-        while (n > kPiece) {
-            feed_piece(data, kPiece, false);
-            data += kPiece;
-            n -= kPiece;
-        }
-        feed_piece(data, n, last);
-    }
-
-private:
-    void feed_piece(const uint8_t* data, std::size_t n, bool last) {
-        stream_->next_in = const_cast<uint8_t*>(data);  // igzip's API is not const-correct; it only reads
-        stream_->avail_in = static_cast<uint32_t>(n);
-        stream_->end_of_stream = last ? 1 : 0;
-        do {
-            const int rc = isal_deflate(stream_.get());
-            if (rc != COMP_OK) throw PngEncodeError("igzip compression failed (isal_deflate returned " + std::to_string(rc) + ")");
-            if (stream_->avail_out == 0) emit();
-        } while (stream_->avail_in != 0 || (last && stream_->internal_state.state != ZSTATE_END));
-        if (last) emit();
-    }
-    void reset_output() {
-        stream_->next_out = out_.data();
-        stream_->avail_out = static_cast<uint32_t>(out_.size());
-    }
-    void emit() {
-        const std::size_t n = out_.size() - stream_->avail_out;
-        if (n != 0) writer_.chunk("IDAT", out_.data(), n);
-        reset_output();
-    }
-
-    ChunkWriter& writer_;
-    std::vector<uint8_t> level_buf_;
-    std::vector<uint8_t> out_;
-    std::unique_ptr<isal_zstream> stream_;
 };
 
 // Row y as filter byte 2 (Up) followed by its RGB differences to the row above (`up`, all
@@ -146,21 +94,21 @@ EncodeOutcome encode_filtered(std::FILE* out, uint32_t width, uint32_t height, u
     writer.chunk("IHDR", ihdr.data(), ihdr.size());
 
     const uint32_t rows_per_block = static_cast<uint32_t>(std::max<std::size_t>(1, kBlockBytes / row_bytes));
-    // Zero-padded, and the tail after a short last block zeroed: igzip's vector code may look at
-    // bytes past avail_in (they never reach the stream's content, but they can steer which match
-    // it picks), so every byte it can see is fixed by the image alone. Two encodings of one image
-    // were seen to differ in one compressed byte (same pixels) before this.
-    constexpr std::size_t kTailPad = 256;
-    std::vector<uint8_t> block(row_bytes * rows_per_block + kTailPad, 0);
-    Deflater deflater(writer);
+    // igzip reads nothing past the bytes it is given (checked with a guard page right after
+    // them), so the block needs no padding; its bytes are a function of the image.
+    std::vector<uint8_t> block(row_bytes * rows_per_block);
+    ZlibDeflater deflater([&](const uint8_t* data, std::size_t n) { writer.chunk("IDAT", data, n); }, kIdatBytes);
     uint32_t in_block = 0;
     for (uint32_t y = 0; y < height; ++y) {
         if (cancel && y % kCancelRows == 0 && cancel()) return EncodeOutcome::cancelled;
         filter(y, block.data() + in_block * row_bytes);
         const bool last = y + 1 == height;
         if (++in_block == rows_per_block || last) {
-            std::fill(block.begin() + static_cast<std::ptrdiff_t>(in_block * row_bytes), block.end(), uint8_t{0});
-            deflater.feed(block.data(), in_block * row_bytes, last);
+            try {
+                deflater.feed(block.data(), in_block * row_bytes, last);
+            } catch (const ZlibDeflateError& e) {
+                throw PngEncodeError(e.what());
+            }
             in_block = 0;
         }
     }

@@ -229,6 +229,11 @@ MUTATIONS = [
          replace="    out[0] = 1;\n",
          what="rows tagged Sub instead of Up",
          tests=["test_png_encode"]),
+    dict(id="zlib-head-flush", file="src/image/zlib_deflate.cpp", ci=True,
+         find="        feed_piece(head_.data(), head_n_, only, !only);\n",
+         replace="        feed_piece(head_.data(), head_n_, only, false);\n",
+         what="first bytes not sync-flushed: igzip hashes the state's address",
+         tests=["test_zlib_deflate"]),
     dict(id="exit-validation", file="src/app/cmd_render.cpp", ci=True,
          find="""        std::fprintf(stderr, "lambert: %u validation message(s)\\n", messages->total());
         return kExitVulkan;""",
