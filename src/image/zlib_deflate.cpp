@@ -4,11 +4,11 @@
 #include <cstring>
 #include <new>
 #include <string>
+#include <utility>
 
 #include <isa-l/igzip_lib.h>
 
 namespace lambert {
-namespace {
 
 // kHeadBytes: the bytes of a new stream that go through igzip's finish code, not its level-1 body.
 //
@@ -28,8 +28,6 @@ namespace {
 // block (a few dozen bytes a stream); the result is a valid stream whatever igzip's internals.
 // More than LAST_BYTES_COUNT (3) so that the finish code hashes, at most 16 (the margin).
 static_assert(ZlibDeflater::kHeadBytes > 3 && ZlibDeflater::kHeadBytes <= 16);
-
-}  // namespace
 
 std::size_t ZlibDeflater::state_bytes() { return sizeof(isal_zstream); }
 std::size_t ZlibDeflater::state_align() { return alignof(isal_zstream); }

@@ -229,7 +229,7 @@ MUTATIONS = [
          replace="    out[0] = 1;\n",
          what="rows tagged Sub instead of Up",
          tests=["test_png_encode"]),
-    dict(id="zlib-head-flush", file="src/image/zlib_deflate.cpp", ci=True,
+    dict(id="zlib-head-flush", file="src/image/zlib_deflate.cpp",
          find="        feed_piece(head_.data(), head_n_, only, !only);\n",
          replace="        feed_piece(head_.data(), head_n_, only, false);\n",
          what="first bytes not sync-flushed: igzip hashes the state's address",
