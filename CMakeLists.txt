@@ -165,6 +165,7 @@ add_library(lambert_core STATIC
   src/scene/mesh_shape.cpp
   src/scene/mesh_lod.cpp
   src/scene/gltf_import.cpp
+  src/scene/gltf_accessors.cpp
   src/scene/gltf_classic.cpp
   src/scene/gltf_fs.cpp
   src/scene/gltf_textures.cpp

@@ -35,6 +35,7 @@ add_library(lambert_loaders STATIC
   ${PROJECT_SOURCE_DIR}/src/scene/procedural.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/mesh_tools.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/gltf_import.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/gltf_accessors.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/gltf_classic.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/gltf_fs.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/gltf_textures.cpp

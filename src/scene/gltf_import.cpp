@@ -1,6 +1,7 @@
 // glTF import. tinygltf parses the JSON and loads the buffers; everything it does not check
 // (accessor and buffer view bounds, index ranges, finite values, the node graph) is checked here
-// before any byte is read, so a malformed file ends in an InputError, never in a bad read.
+// and in scene/gltf_accessors.hpp before any byte is read, so a malformed file ends in an
+// InputError, never in a bad read.
 //
 // Debian ships tinygltf as a compiled library (libtinygltf, built with stb_image), so this file
 // only includes the declarations, with the same configuration macros as that build; tinygltf
@@ -26,6 +27,7 @@
 
 #include "scene/tinygltf.hpp"
 
+#include "scene/gltf_accessors.hpp"
 #include "scene/gltf_classic.hpp"
 #include "scene/gltf_fs.hpp"
 #include "scene/gltf_prescan.hpp"
@@ -40,15 +42,6 @@ namespace lambert {
 namespace {
 
 constexpr int kMaxNodeDepth = 1000;                // deeper hierarchies are refused (no recursion blow-up)
-// Elements of accessors without a bufferView (zeros plus sparse values), summed over the file:
-// they cost no bytes of the file, so without a tight bound of their own a 12 KB file could ask
-// for tens of millions of zero vertices.
-constexpr std::size_t kMaxUnbackedElementsPerFile = std::size_t{1} << 20;
-// Components (count x VEC3/SCALAR size) read from accessors, summed over the whole file: a small
-// file can make many primitives read the same large or unbacked accessor, so the per-accessor
-// caps alone do not bound memory and time. 2^25 is e.g. 5 million triangles with normals.
-constexpr std::size_t kMaxComponentsPerFile = std::size_t{1} << 25;
-
 // ---- the reader ----
 
 class GltfReader {
@@ -56,17 +49,13 @@ public:
     GltfReader(const std::string& file, const tinygltf::Model& model, ModelStack& stack, Scene& out,
                std::optional<Material> material, std::size_t max_draws, GltfTextures& textures)
         : file_(file), m_(model), stack_(stack), out_(out), material_(std::move(material)), max_draws_(max_draws),
-          textures_(textures) {}
+          textures_(textures), accessors_(file, model) {}
 
     void run();
 
 private:
     [[noreturn]] void fail(const std::string& what) const { throw InputError(file_ + ": " + what); }
 
-    // Decoded once per accessor however many primitives read it (and counted once).
-    const std::vector<double>& read_accessor(int index, const std::string& role, int type);
-    const unsigned char* view_bytes(int view, std::size_t offset, std::size_t count, std::size_t elem,
-                                    std::size_t& stride, const std::string& ctx) const;
     // Index into out_.meshes of the converted primitive (built once per distinct geometry and
     // shared by every draw of it); nullopt when the primitive has no non-degenerate triangle.
     // `tex`: the texture whose TEXCOORD_n set is read as Mesh::uvs, with its transform (warned
@@ -92,9 +81,7 @@ private:
     // glTF mesh or several, share one Mesh.
     std::map<std::array<int, 7>, int64_t> geometry_;
     std::vector<std::array<double, 6>> uv_transforms_;  // the distinct KHR_texture_transforms
-    std::size_t components_read_ = 0;  // against kMaxComponentsPerFile
-    std::size_t unbacked_read_ = 0;    // against kMaxUnbackedElementsPerFile
-    std::map<int, std::vector<double>> decoded_;  // accessor index -> values
+    GltfAccessors accessors_;
 };
 
 // Pops, on destruction, every push counted in `pushes` that the walk has not popped yet: keeps
@@ -112,136 +99,6 @@ public:
 private:
     ModelStack& s_;
 };
-
-bool fits(std::size_t offset, std::size_t length, std::size_t size) { return offset <= size && length <= size - offset; }
-
-// Start of `count` elements of `elem` bytes at `offset` in buffer view `view`, all inside the
-// view and the view inside its buffer. `stride` in: 0 = use the view's byteStride (or packed).
-const unsigned char* GltfReader::view_bytes(int view, std::size_t offset, std::size_t count, std::size_t elem,
-                                            std::size_t& stride, const std::string& ctx) const {
-    if (view < 0 || static_cast<std::size_t>(view) >= m_.bufferViews.size())
-        fail(ctx + ": bufferView " + std::to_string(view) + " does not exist");
-    const tinygltf::BufferView& bv = m_.bufferViews[static_cast<std::size_t>(view)];
-    const std::string vctx = ctx + ": bufferView " + std::to_string(view);
-    if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= m_.buffers.size())
-        fail(vctx + ": buffer " + std::to_string(bv.buffer) + " does not exist");
-    const std::vector<unsigned char>& data = m_.buffers[static_cast<std::size_t>(bv.buffer)].data;
-    if (!fits(bv.byteOffset, bv.byteLength, data.size()))
-        fail(vctx + ": byteOffset " + std::to_string(bv.byteOffset) + " + byteLength " + std::to_string(bv.byteLength) +
-             " exceeds the " + std::to_string(data.size()) + " bytes of buffer " + std::to_string(bv.buffer));
-    if (stride == 0) stride = bv.byteStride == 0 ? elem : bv.byteStride;
-    if (stride < elem || stride > 252)
-        fail(vctx + ": byteStride " + std::to_string(stride) + " is not in " + std::to_string(elem) + "..252 bytes");
-    if (count > 0) {
-        // count < 2^32 (capped by the caller) and stride <= 252: no overflow.
-        const std::size_t span = (count - 1) * stride + elem;
-        if (!fits(offset, span, bv.byteLength))
-            fail(ctx + ": byteOffset " + std::to_string(offset) + " + " + std::to_string(count) + " elements (" +
-                 std::to_string(span) + " bytes) exceeds the byteLength " + std::to_string(bv.byteLength) +
-                 " of bufferView " + std::to_string(view));
-    }
-    return data.data() + bv.byteOffset + offset;
-}
-
-// One component of type `ct` at p, as a double (normalized integers mapped to [0, 1]/[-1, 1]).
-double component(const unsigned char* p, int ct, bool normalized) {
-    switch (ct) {
-        case TINYGLTF_COMPONENT_TYPE_BYTE: { int8_t v; std::memcpy(&v, p, 1); return normalized ? std::max(v / 127.0, -1.0) : v; }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: { uint8_t v; std::memcpy(&v, p, 1); return normalized ? v / 255.0 : v; }
-        case TINYGLTF_COMPONENT_TYPE_SHORT: { int16_t v; std::memcpy(&v, p, 2); return normalized ? std::max(v / 32767.0, -1.0) : v; }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t v; std::memcpy(&v, p, 2); return normalized ? v / 65535.0 : v; }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { uint32_t v; std::memcpy(&v, p, 4); return v; }
-        default: { float v; std::memcpy(&v, p, 4); return v; }  // FLOAT (the only other type let through)
-    }
-}
-
-std::size_t component_size(int ct) {
-    switch (ct) {
-        case TINYGLTF_COMPONENT_TYPE_BYTE: case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
-        case TINYGLTF_COMPONENT_TYPE_SHORT: case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-        default: return 0;  // INT and DOUBLE are not glTF 2.0 accessor types
-    }
-}
-
-const char* type_name(int type) {
-    switch (type) {
-        case TINYGLTF_TYPE_SCALAR: return "SCALAR";
-        case TINYGLTF_TYPE_VEC2: return "VEC2";
-        case TINYGLTF_TYPE_VEC3: return "VEC3";
-        default: return "VEC4";
-    }
-}
-
-// Accessor `index` read for `role` (e.g. "POSITION"), which needs element type `type` (SCALAR,
-// VEC2, VEC3 or VEC4): count * components values with the sparse substitution applied, all finite.
-const std::vector<double>& GltfReader::read_accessor(int index, const std::string& role, int type) {
-    const std::string ctx = "accessor " + std::to_string(index) + " (" + role + ")";
-    if (index < 0 || static_cast<std::size_t>(index) >= m_.accessors.size()) fail(ctx + " does not exist");
-    const tinygltf::Accessor& a = m_.accessors[static_cast<std::size_t>(index)];
-    const std::size_t csize = component_size(a.componentType);
-    if (csize == 0) fail(ctx + ": componentType " + std::to_string(a.componentType) + " is not valid");
-    if (a.type != type)
-        fail(ctx + ": type must be " + type_name(type) + ", got code " + std::to_string(a.type));
-    if (a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT || a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
-        fail(ctx + ": normalized is not allowed for this componentType");
-    const std::size_t ncomp = static_cast<std::size_t>(tinygltf::GetNumComponentsInType(static_cast<uint32_t>(type)));
-    const std::size_t elem = csize * ncomp;
-    // Every read counts against the file's component budget, a cached one too: each primitive
-    // that reads an accessor copies its values into a mesh of its own.
-    auto charge = [&] {
-        components_read_ += a.count * ncomp;  // count < 2^32 (checked before the first read): no overflow
-        if (components_read_ > kMaxComponentsPerFile)
-            fail(ctx + ": the file's primitives read more than " + std::to_string(kMaxComponentsPerFile) +
-                 " accessor components in total");
-    };
-    if (const auto hit = decoded_.find(index); hit != decoded_.end()) {  // checked above
-        charge();
-        return hit->second;
-    }
-    // A buffer-backed count is bounded by the buffer below; unbacked ones (zeros + sparse) by this cap.
-    if (a.count > std::size_t{std::numeric_limits<uint32_t>::max()}) fail(ctx + ": count " + std::to_string(a.count) + " is too large");
-    if (a.bufferView < 0 && (unbacked_read_ += a.count) > kMaxUnbackedElementsPerFile)
-        fail(ctx + ": count " + std::to_string(a.count) + " without a bufferView: the file's accessors without one hold more than " +
-             std::to_string(kMaxUnbackedElementsPerFile) + " elements in total");
-
-    // The buffer bounds first: a count that the file's bytes cannot back (e.g. "count": 4000000000
-    // on a small buffer) is refused before anything of that size is allocated.
-    std::size_t stride = 0;
-    const unsigned char* p = a.bufferView >= 0 ? view_bytes(a.bufferView, a.byteOffset, a.count, elem, stride, ctx) : nullptr;
-    charge();
-    std::vector<double> values(a.count * ncomp, 0.0);  // spec: no bufferView means zeros
-    if (a.bufferView >= 0) {
-        for (std::size_t i = 0; i < a.count; ++i)
-            for (std::size_t c = 0; c < ncomp; ++c) values[i * ncomp + c] = component(p + i * stride + c * csize, a.componentType, a.normalized);
-    }
-    if (a.sparse.isSparse) {  // tinygltf parses sparse accessors but does not apply them
-        const auto& s = a.sparse;
-        const std::string sctx = ctx + ": sparse";
-        if (s.count < 1 || static_cast<std::size_t>(s.count) > a.count)
-            fail(sctx + " count " + std::to_string(s.count) + " is not in 1.." + std::to_string(a.count));
-        const int ict = s.indices.componentType;
-        if (ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT && ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
-            fail(sctx + " indices componentType " + std::to_string(ict) + " is not an unsigned integer type");
-        if (s.indices.byteOffset < 0 || s.values.byteOffset < 0) fail(sctx + " byteOffset is negative");
-        const std::size_t n = static_cast<std::size_t>(s.count), isize = component_size(ict);
-        std::size_t istride = isize, vstride = elem;  // sparse data is tightly packed
-        const unsigned char* ip = view_bytes(s.indices.bufferView, static_cast<std::size_t>(s.indices.byteOffset), n, isize, istride, sctx + " indices");
-        const unsigned char* vp = view_bytes(s.values.bufferView, static_cast<std::size_t>(s.values.byteOffset), n, elem, vstride, sctx + " values");
-        for (std::size_t k = 0; k < n; ++k) {
-            const double target = component(ip + k * isize, ict, false);
-            if (!(target < static_cast<double>(a.count)))
-                fail(sctx + " index " + std::to_string(k) + " is out of range for count " + std::to_string(a.count));
-            // (the value itself is not quoted: it comes from a buffer, whose bytes stay private)
-            const std::size_t t = static_cast<std::size_t>(target);
-            for (std::size_t c = 0; c < ncomp; ++c) values[t * ncomp + c] = component(vp + k * elem + c * csize, a.componentType, a.normalized);
-        }
-    }
-    for (std::size_t i = 0; i < values.size(); ++i)
-        if (!std::isfinite(values[i]) || std::abs(values[i]) > std::numeric_limits<float>::max())
-            fail(ctx + ": element " + std::to_string(i / ncomp) + " component " + std::to_string(i % ncomp) + " is not finite");
-    return decoded_.emplace(index, std::move(values)).first->second;
-}
 
 const char* mode_name(int mode) {
     switch (mode) {
@@ -267,7 +124,7 @@ std::vector<glm::vec3> GltfReader::vertex_colors(int accessor, std::size_t verti
              "UNSIGNED_BYTE or UNSIGNED_SHORT");
     if (a.type != TINYGLTF_TYPE_VEC3 && a.type != TINYGLTF_TYPE_VEC4)
         fail("accessor " + std::to_string(accessor) + " (" + role + "): type must be VEC3 or VEC4");
-    const std::vector<double>& c = read_accessor(accessor, role, a.type);
+    const std::vector<double>& c = accessors_.values(accessor, role, a.type);
     const std::size_t n = a.type == TINYGLTF_TYPE_VEC3 ? 3 : 4;
     if (c.size() != vertices * n)
         fail(ctx + ": COLOR_0 has " + std::to_string(c.size() / n) + " elements, POSITION " + std::to_string(vertices));
@@ -306,15 +163,14 @@ std::optional<uint32_t> GltfReader::primitive_mesh(int mesh_index, std::size_t p
     Mesh mesh;
     mesh.name = gm.name.empty() ? "mesh " + std::to_string(mesh_index) : gm.name;
     if (gm.primitives.size() > 1) mesh.name += " #" + std::to_string(p);
-    const std::vector<double>& xyz = read_accessor(pos->second, "POSITION of " + ctx, TINYGLTF_TYPE_VEC3);
-    for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) mesh.positions.emplace_back(xyz[i], xyz[i + 1], xyz[i + 2]);
+    mesh.positions = accessors_.vec3s(pos->second, "POSITION of " + ctx);
 
     std::vector<uint32_t> order;  // vertex order before mode conversion
     if (prim.indices >= 0) {
         const int ct = prim.indices < static_cast<int>(m_.accessors.size()) ? m_.accessors[static_cast<std::size_t>(prim.indices)].componentType : 0;
         if (ct != 0 && ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT && ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
             fail(ctx + ": indices accessor " + std::to_string(prim.indices) + " componentType " + std::to_string(ct) + " is not UNSIGNED_BYTE/SHORT/INT");
-        for (const double v : read_accessor(prim.indices, "indices of " + ctx, TINYGLTF_TYPE_SCALAR)) order.push_back(static_cast<uint32_t>(v));
+        order = accessors_.indices(prim.indices, "indices of " + ctx);
     } else {
         order.reserve(mesh.positions.size());
         for (std::size_t i = 0; i < mesh.positions.size(); ++i) order.push_back(static_cast<uint32_t>(i));
@@ -326,14 +182,13 @@ std::optional<uint32_t> GltfReader::primitive_mesh(int mesh_index, std::size_t p
         mesh.indices = prim.mode == TINYGLTF_MODE_TRIANGLE_STRIP ? strip_to_list(order) : fan_to_list(order);
     }
     if (nrm != prim.attributes.end()) {
-        const std::vector<double>& n = read_accessor(nrm->second, "NORMAL of " + ctx, TINYGLTF_TYPE_VEC3);
-        if (n.size() != xyz.size())
-            fail(ctx + ": NORMAL has " + std::to_string(n.size() / 3) + " elements, POSITION " + std::to_string(xyz.size() / 3));
-        for (std::size_t i = 0; i + 2 < n.size(); i += 3) mesh.normals.emplace_back(n[i], n[i + 1], n[i + 2]);
+        mesh.normals = accessors_.vec3s(nrm->second, "NORMAL of " + ctx);
+        if (mesh.normals.size() != mesh.positions.size())
+            fail(ctx + ": NORMAL has " + std::to_string(mesh.normals.size()) + " elements, POSITION " + std::to_string(mesh.positions.size()));
     }
     if (col != prim.attributes.end()) mesh.colors = vertex_colors(col->second, mesh.positions.size(), ctx);
-    if (uv != prim.attributes.end()) {  // any component type read_accessor allows (KHR_mesh_quantization's too)
-        const std::vector<double>& t = read_accessor(uv->second, uv_name + " of " + ctx, TINYGLTF_TYPE_VEC2);
+    if (uv != prim.attributes.end()) {  // any component type GltfAccessors::values allows (KHR_mesh_quantization's too)
+        const std::vector<double>& t = accessors_.values(uv->second, uv_name + " of " + ctx, TINYGLTF_TYPE_VEC2);
         if (t.size() != 2 * mesh.positions.size())
             fail(ctx + ": " + uv_name + " has " + std::to_string(t.size() / 2) + " elements, POSITION " + std::to_string(mesh.positions.size()));
         const std::array<double, 6>& m = tex->transform;
