@@ -78,15 +78,28 @@ const fs::path& work_dir() {
 
 namespace {
 
-// The fast OBJ parser must agree with the reference wherever it answers (scene/obj_parse.hpp):
-// a disagreement, or a fast answer for a text the reference refuses, aborts (a finding).
+// The fast OBJ parser must agree with the reference wherever it answers (scene/obj_parse.hpp),
+// and its two-thread form, split in the middle or at a quarter, with its one-thread form: a
+// disagreement, or a fast answer for a text the reference refuses, aborts (a finding).
 void check_obj_parsers(const fs::path& file) {
     InputFiles fast_files, reference_files;
     const InputFile& a = fast_files.open(file, kMaxObjBytes);
     std::string_view text = *a.bytes;
     if (text.find('\0') != std::string_view::npos) return;  // import_obj refuses these before parsing
     if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
-    const std::optional<ObjText> fast = parse_obj_fast(text, fast_files, a, SceneLimits::kDefaultMaxDraws);
+    const std::optional<ObjText> fast = parse_obj_fast(text, fast_files, a, SceneLimits::kDefaultMaxDraws, text.size());
+    for (const std::size_t at : {text.size() / 2, text.size() / 4}) {
+        InputFiles split_files;
+        const std::optional<ObjText> split =
+            parse_obj_fast(text, split_files, split_files.open(file, kMaxObjBytes), SceneLimits::kDefaultMaxDraws, at);
+        const std::string difference = split.has_value() != fast.has_value() ? "one answers, the other declines"
+                                       : fast ? obj_text_difference(*fast, *split) : "";
+        if (!difference.empty()) {
+            std::fprintf(stderr, "fuzz_obj: the OBJ parser split at byte %zu differs from the unsplit one: %s\n", at,
+                         difference.c_str());
+            std::abort();
+        }
+    }
     if (!fast) return;
     const InputFile& b = reference_files.open(file, kMaxObjBytes);
     std::string difference;

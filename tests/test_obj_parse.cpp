@@ -56,6 +56,27 @@ bool expect_agree(const fs::path& path) {
     return true;
 }
 
+// The two-thread parse (split after the first line end at or after each `step`-th byte) gives
+// what the one-thread parse gives, answer or decline; returns how many splits were compared.
+std::size_t expect_splits_agree(const fs::path& path, std::size_t step) {
+    InputFiles files;
+    const InputFile& obj = files.open(path, uint64_t{1} << 30);
+    std::string_view text = *obj.bytes;
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+    const std::optional<ObjText> whole = parse_obj_fast(text, files, obj, 1000, text.size());
+    std::size_t compared = 0;
+    for (std::size_t at = 0; at < text.size(); at += step, ++compared) {
+        InputFiles split_files;
+        const std::optional<ObjText> split =
+            parse_obj_fast(text, split_files, split_files.open(path, uint64_t{1} << 30), 1000, at);
+        EXPECT_EQ(split.has_value(), whole.has_value()) << path << ": split from byte " << at;
+        if (split && whole) {
+            EXPECT_EQ(obj_text_difference(*whole, *split), "") << path << ": split from byte " << at;
+        }
+    }
+    return compared;
+}
+
 bool has_nul_or_utf16(const fs::path& p) {
     const std::string t = read_text(p);
     return t.find('\0') != std::string::npos || t.rfind("\xFE\xFF", 0) == 0 || t.rfind("\xFF\xFE", 0) == 0;
@@ -99,7 +120,42 @@ TEST(ObjParse, TheCommonFormsAreReadByTheFastParser) {
     for (std::size_t i = 0; i < texts.size(); ++i) {
         const fs::path p = dir.write("t" + std::to_string(i) + ".obj", texts[i]);
         EXPECT_TRUE(expect_agree(p)) << "text " << i << " was not read by the fast parser:\n" << texts[i];
+        expect_splits_agree(p, 1);
     }
+}
+
+// The two-thread parse split at every byte of texts made for its edges: a split inside a run of
+// faces whose negative indices reach back across it, into v/vt/vn triples, \r\n line ends, a last
+// line without a line end, a lone \r before the split (the first part's counts are then off, and
+// the tail must be dropped), statements that end the tail (usemtl, s, o, g, mtllib) and lines
+// that make either part decline.
+TEST(ObjParse, EverySplitGivesTheOneThreadResult) {
+    TempDir dir;
+    dir.write("m.mtl", "newmtl red\nKd 1 0 0\nnewmtl blue\nKd 0 0 1\n");
+    const std::string quad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";
+    const std::vector<std::string> texts = {
+        quad + "f 1 2 3\nf -4 -3 -2\nf -1 -2 -3\nv 2 2 2\nf -1 -2 -3\nf 1 2 -1\nf -5 -4 -1\n",
+        "v 1 2 3\r\nv 4 5 6\r\nvt 0 0\r\nvt 1 1\r\nvn 0 0 1\r\nv 7 8 9\r\nf 1/1/1 2/2/1 3/-1/-1\r\n"
+        "vt .5 .5\r\nvn 0 1 0\r\nf -1/-1/-1 -2/-2/-2 -3/-3/1\r\nf 1//1 2//-1 3//1\r\n",
+        quad + "f 1 2 3\nf 1 3 4\nf -1 -2 -3",  // no line end at the end
+        "v 0 0 0\rv 1 0 0\nv 0 1 0\nv 0 0 1\nf -3 -2 -1\nf 1 2 3\nf -1 -4 -2\n",  // a lone \r
+        "mtllib m.mtl\n" + quad + "usemtl red\nf 1 2 3\nf -1 -2 -3\ns 1\nf 1 3 4\nusemtl blue\nf 4 3 2\n"
+        "o second\nf -1 -2 -3\ns off\ng a b\nf 1 2 4\nv 5 5 5\nusemtl red\nf -1 -2 -3\n",
+        quad + "f 1 2 3\nf 2 3 4\nmtllib m.mtl\nusemtl blue\nf -1 -2 -3\n",
+        quad + "f 1 2 3\nf 2 3 4\nl 1 2\nf 1 3 4\n",  // the reference's line: either part declines
+        quad + "f 1 2 3\nv 1 x 2\nf 1 3 4\n",
+        "v 1 x 2\n" + quad + "f 1 2 3\nf 2 3 4\nf 1 3 4\n",
+        quad + "f 1 2 3\n\n  # a comment\n\t\nf 2 3 4 # tail\n\nf 1 3 4\n",
+    };
+    std::size_t compared = 0;
+    for (std::size_t i = 0; i < texts.size(); ++i) {
+        const fs::path p = dir.write("s" + std::to_string(i) + ".obj", texts[i]);
+        compared += expect_splits_agree(p, 1);
+        if (i < 6 || i == 9) {
+            EXPECT_TRUE(expect_agree(p)) << "text " << i << " was not read by the fast parser";
+        }
+    }
+    EXPECT_GT(compared, 800u);
 }
 
 TEST(ObjParse, DeclinesWhatItDoesNotReproduce) {
@@ -188,6 +244,7 @@ TEST(ObjParse, GeneratedFilesAgree) {
         }
         const fs::path p = dir.write("gen" + std::to_string(f) + ".obj", t.str());
         if (expect_agree(p)) ++answered;
+        expect_splits_agree(p, t.str().size() / 7 + 1);
     }
     EXPECT_GT(answered, 50u);
 }

@@ -2,7 +2,7 @@
 // attributes, shapes and materials. Two parsers give the same result:
 //  - parse_obj_reference: the text checked and rewritten line by line (prepare_text), then
 //    tinyobjloader's LoadObj. It handles every input, and it is the one that reports errors.
-//  - parse_obj_fast: one pass over the text, no copy of it, for the statements real files use
+//  - parse_obj_fast: one pass over the text (two threads on large ones), no copy of it, for the statements real files use
 //    (v, vn, vt, f, s, o, g, usemtl, mtllib, comments). It declines (nullopt) any line whose
 //    meaning it does not reproduce exactly — another statement, a number or index in a form
 //    outside its grammar, anything the reference would refuse — and the caller then runs the
@@ -73,8 +73,18 @@ ObjText parse_obj_reference(std::string_view text, const std::string& file, Inpu
 
 // nullopt when the text has a line it does not handle (see above), or more objects with faces
 // than `max_draws`, or when reading an mtllib file throws: the reference then decides.
+// Texts of kObjSplitBytes and more are read on two threads, split in the middle at a line end.
 std::optional<ObjText> parse_obj_fast(std::string_view text, InputFiles& files, const InputFile& obj,
                                       std::size_t max_draws);
+inline constexpr std::size_t kObjSplitBytes = std::size_t{1} << 18;
+
+// The same with the split chosen: after the first line end at or after byte `split_from` (none
+// there: one thread). The second thread reads from there the v, vn, vt and f lines (their
+// numbers continue those of the first part, counted beforehand) up to the first other statement,
+// where the first thread, done with its part, goes on. The result is the same wherever the split
+// is (test_obj_parse, fuzz_obj compare them).
+std::optional<ObjText> parse_obj_fast(std::string_view text, InputFiles& files, const InputFile& obj,
+                                      std::size_t max_draws, std::size_t split_from);
 
 }  // namespace lambert
 

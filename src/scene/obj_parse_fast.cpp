@@ -4,7 +4,10 @@
 // number arithmetic below is the same sequence of roundings as tinyobjloader's.
 #include <cmath>
 #include <cstring>
+#include <exception>
+#include <future>
 #include <limits>
+#include <thread>
 
 #include "io/huge_pages.hpp"
 #include "scene/input_error.hpp"
@@ -121,18 +124,30 @@ std::vector<std::string> split_mtllib(std::string_view s) {
     return out;
 }
 
+// Upper bounds on what the text holds, from the first characters of each line: so that every
+// array is allocated once, at its final size or a little more (io/huge_pages.hpp). Exact where
+// every line ends in \n (a line that ends in a lone \r is counted with the next one).
+struct Counts {
+    std::size_t v = 0, vn = 0, vt = 0, f = 0, f_bytes = 0;
+    Counts operator+(const Counts& o) const { return {v + o.v, vn + o.vn, vt + o.vt, f + o.f, f_bytes + o.f_bytes}; }
+};
+
 class FastParser {
 public:
     FastParser(InputFiles& files, const InputFile& obj, std::size_t max_draws)
-        : mtl_(files, obj, out_.material_maps), max_draws_(max_draws) {}
-    bool run(std::string_view text);
+        : files_(files), obj_(obj), mtl_(files, obj, out_.material_maps), max_draws_(max_draws) {}
+    bool run(std::string_view text, std::size_t split_from);
     ObjText result() { return std::move(out_); }
 
 private:
     bool line(const char* p, const char* e);
+    bool lines(const char*& at, const char* end);
     bool vector3(const char* p, const char* e, std::vector<tinyobj::real_t>& to);
     bool face(const char* p, const char* e);
     bool texcoord(const char* p, const char* e);
+    void reserve(const Counts& n);
+    bool run_split(std::string_view text, std::size_t split);
+    void append(const FastParser& tail);
     // tinyobjloader's exportGroupsToShape for faces appended to shape_ as they came.
     void export_faces() {
         if (pending_) shape_.name = name_;
@@ -140,6 +155,8 @@ private:
     }
     bool new_group();
 
+    InputFiles& files_;
+    const InputFile& obj_;
     ObjText out_;  // before mtl_, which writes its material_maps
     MtlReader mtl_;
     std::size_t max_draws_;
@@ -152,7 +169,13 @@ private:
     int texcoords_ = 0;
     std::map<std::string, int> material_map_;
     std::set<std::string> material_files_;
-    std::vector<tinyobj::index_t> corners_;
+    // A tail (run_split): the second part of a split text, read on another thread. Its vertex,
+    // normal and texcoord numbers continue those of the lines before it (`base`); it reads only
+    // the lines whose meaning depends on nothing else (v, vn, vt, f, comments, blank lines) and
+    // stops at the first other one (`stop`), where the parser of the first part takes over.
+    bool tail_ = false;
+    Counts base_;
+    const char* stop_ = nullptr;
 };
 
 bool FastParser::vector3(const char* p, const char* e, std::vector<tinyobj::real_t>& to) {
@@ -191,10 +214,13 @@ bool FastParser::texcoord(const char* p, const char* e) {
     return true;
 }
 
+// A face's corners go straight into the mesh: a line that declines ends the whole parse, so what
+// it wrote is never read.
 bool FastParser::face(const char* p, const char* e) {
-    const int nv = static_cast<int>(out_.attrib.vertices.size() / 3);
-    const int nn = static_cast<int>(out_.attrib.normals.size() / 3);
-    corners_.clear();
+    const int nv = static_cast<int>(base_.v + out_.attrib.vertices.size() / 3);
+    const int nn = static_cast<int>(base_.vn + out_.attrib.normals.size() / 3);
+    tinyobj::mesh_t& m = shape_.mesh;
+    const std::size_t first = m.indices.size();
     Words words{p, e};
     for (std::string_view w; words.next(w);) {
         while (!w.empty() && w.back() == '/') w.remove_suffix(1);  // "1//", "1/2/": prepare_text drops them
@@ -215,14 +241,15 @@ bool FastParser::face(const char* p, const char* e) {
             }
             if (c != end) return false;
         }
-        corners_.push_back(idx);
+        m.indices.push_back(idx);
     }
-    if (corners_.size() < 3 || corners_.size() > 255) return false;
-    tinyobj::mesh_t& m = shape_.mesh;
-    m.indices.insert(m.indices.end(), corners_.begin(), corners_.end());
-    m.num_face_vertices.push_back(static_cast<unsigned char>(corners_.size()));
-    m.material_ids.push_back(material_);
-    m.smoothing_group_ids.push_back(smoothing_);
+    const std::size_t corners = m.indices.size() - first;
+    if (corners < 3 || corners > 255) return false;
+    m.num_face_vertices.push_back(static_cast<unsigned char>(corners));
+    if (!tail_) {  // a tail's faces take the state of the lines before it (append)
+        m.material_ids.push_back(material_);
+        m.smoothing_group_ids.push_back(smoothing_);
+    }
     pending_ = true;
     faces_since_group_ = true;
     return true;
@@ -257,6 +284,10 @@ bool FastParser::line(const char* p, const char* e) {
     if (head == "f") return spaced && face(head_end, e);
     if (head == "vn") return spaced && vector3(head_end, e, out_.attrib.normals);
     if (head == "vt") return spaced && texcoord(head_end, e);
+    if (tail_) {  // the parser of the first part reads this line and the rest
+        stop_ = p;
+        return false;
+    }
     if (head == "s") {
         out_.facts.smoothing_groups = true;
         Words words{head_end, e};
@@ -322,12 +353,6 @@ bool FastParser::line(const char* p, const char* e) {
     return false;  // l, p and everything else: the reference
 }
 
-// Upper bounds on what the text holds, from the first characters of each line: so that every
-// array is allocated once, at its final size or a little more (io/huge_pages.hpp).
-struct Counts {
-    std::size_t v = 0, vn = 0, vt = 0, f = 0, f_bytes = 0;
-};
-
 Counts count_lines(std::string_view text) {
     Counts n;
     const char* at = text.data();
@@ -351,24 +376,104 @@ Counts count_lines(std::string_view text) {
     return n;
 }
 
-bool FastParser::run(std::string_view text) {
-    // Lines that end in a lone \r are counted as one here: the bounds are then too small, which
-    // only costs a reallocation.
-    const Counts n = count_lines(text);
+void FastParser::reserve(const Counts& n) {
     reserve_huge(out_.attrib.vertices, 3 * n.v);
     reserve_huge(out_.attrib.normals, 3 * n.vn);
     reserve_huge(out_.attrib.texcoords, 2 * n.vt);
     reserve_huge(shape_.mesh.indices, n.f_bytes / 2);  // a corner takes at least 2 bytes ("f 1 2 3")
     reserve_huge(shape_.mesh.num_face_vertices, n.f);
+    if (tail_) return;
     reserve_huge(shape_.mesh.material_ids, n.f);
     reserve_huge(shape_.mesh.smoothing_group_ids, n.f);
-    const char* at = text.data();
-    const char* const end = at + text.size();
+}
+
+// The lines of [at, end); `at` is left at the line that declined or stopped a tail.
+bool FastParser::lines(const char*& at, const char* end) {
     while (at < end) {
         const char* e = at;
         while (e < end && *e != '\n' && *e != '\r') ++e;
         if (!line(at, e)) return false;
         at = e < end && *e == '\r' && e + 1 < end && e[1] == '\n' ? e + 2 : e + 1;
+    }
+    return true;
+}
+
+// The tail's vertices and faces appended as if its lines had been read here.
+void FastParser::append(const FastParser& tail) {
+    tinyobj::attrib_t& a = out_.attrib;
+    const tinyobj::attrib_t& b = tail.out_.attrib;
+    a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
+    a.normals.insert(a.normals.end(), b.normals.begin(), b.normals.end());
+    a.texcoords.insert(a.texcoords.end(), b.texcoords.begin(), b.texcoords.end());
+    texcoords_ += static_cast<int>(b.texcoords.size() / 2);
+    const tinyobj::mesh_t& t = tail.shape_.mesh;
+    const std::size_t faces = t.num_face_vertices.size();
+    if (faces == 0) return;
+    tinyobj::mesh_t& m = shape_.mesh;
+    m.indices.insert(m.indices.end(), t.indices.begin(), t.indices.end());
+    m.num_face_vertices.insert(m.num_face_vertices.end(), t.num_face_vertices.begin(), t.num_face_vertices.end());
+    m.material_ids.insert(m.material_ids.end(), faces, material_);
+    m.smoothing_group_ids.insert(m.smoothing_group_ids.end(), faces, smoothing_);
+    pending_ = true;
+    faces_since_group_ = true;
+}
+
+// [0, split) here and [split, end) on a second thread as a tail, each counted by its own thread
+// first; then the tail appended and the lines from where it stopped read here. The tail's numbers
+// assume that the first part has as many v, vn and vt lines as count_lines found: where it has
+// not (a line ending in a lone \r), the tail is dropped and its lines are read here.
+bool FastParser::run_split(std::string_view text, std::size_t split) {
+    FastParser tail(files_, obj_, max_draws_);
+    tail.tail_ = true;
+    std::promise<Counts> head_counts, tail_counts;
+    std::future<Counts> head_future = head_counts.get_future(), tail_future = tail_counts.get_future();
+    bool tail_ok = false;
+    std::exception_ptr tail_error;
+    const char* const end = text.data() + text.size();
+    const char* tail_at = text.data() + split;
+    std::jthread worker([&] {
+        // Neither thread can throw before it has given the other its counts: no wait is endless.
+        const Counts own = count_lines(text.substr(split));
+        tail_counts.set_value(own);
+        try {
+            const Counts base = head_future.get();
+            tail.base_ = base;
+            tail.texcoords_ = static_cast<int>(base.vt);
+            tail.reserve(own);
+            tail_ok = tail.lines(tail_at, end) || tail.stop_;
+        } catch (...) {
+            tail_error = std::current_exception();
+        }
+    });
+    const Counts head = count_lines(text.substr(0, split));
+    head_counts.set_value(head);
+    reserve(head + tail_future.get());
+    const char* at = text.data();
+    const bool head_ok = lines(at, text.data() + split);
+    worker.join();
+    if (tail_error) std::rethrow_exception(tail_error);
+    if (!head_ok) return false;
+    if (out_.attrib.vertices.size() != 3 * head.v || out_.attrib.normals.size() != 3 * head.vn ||
+        out_.attrib.texcoords.size() != 2 * head.vt)
+        return lines(at, end);  // the counts were off: the tail's numbers are wrong
+    if (!tail_ok) return false;  // it declined a line, as this parser would have
+    append(tail);
+    at = tail.stop_ ? tail.stop_ : end;
+    return lines(at, end);
+}
+
+bool FastParser::run(std::string_view text, std::size_t split_from) {
+    const char* nl = split_from < text.size()
+                         ? static_cast<const char*>(std::memchr(text.data() + split_from, '\n', text.size() - split_from))
+                         : nullptr;
+    if (nl && nl + 1 < text.data() + text.size()) {
+        if (!run_split(text, std::size_t(nl + 1 - text.data()))) return false;
+    } else {
+        // Lines that end in a lone \r are counted as one here: the bounds are then too small, which
+        // only costs a reallocation.
+        reserve(count_lines(text));
+        const char* at = text.data();
+        if (!lines(at, text.data() + text.size())) return false;
     }
     if (faces_since_group_ && ++out_.facts.objects > max_draws_) return false;
     export_faces();
@@ -381,9 +486,14 @@ bool FastParser::run(std::string_view text) {
 
 std::optional<ObjText> parse_obj_fast(std::string_view text, InputFiles& files, const InputFile& obj,
                                       std::size_t max_draws) {
+    return parse_obj_fast(text, files, obj, max_draws, text.size() >= kObjSplitBytes ? text.size() / 2 : text.size());
+}
+
+std::optional<ObjText> parse_obj_fast(std::string_view text, InputFiles& files, const InputFile& obj,
+                                      std::size_t max_draws, std::size_t split_from) {
     FastParser parser(files, obj, max_draws);
     try {
-        if (!parser.run(text)) return std::nullopt;
+        if (!parser.run(text, split_from)) return std::nullopt;
     } catch (const InputError&) {
         return std::nullopt;  // an mtllib the reader refused: the reference reports what comes first
     }
