@@ -155,6 +155,7 @@ add_library(lambert_core STATIC
   src/io/standard_output.cpp
   src/io/open_beneath.cpp
   src/io/huge_pages.cpp
+  src/io/pages_ahead.cpp
   src/scene/input_error.cpp
   src/scene/input_files.cpp
   src/scene/limits.cpp

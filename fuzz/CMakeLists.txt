@@ -29,6 +29,7 @@ add_library(lambert_loaders STATIC
   ${PROJECT_SOURCE_DIR}/src/math/camera.cpp
   ${PROJECT_SOURCE_DIR}/src/io/open_beneath.cpp
   ${PROJECT_SOURCE_DIR}/src/io/huge_pages.cpp
+  ${PROJECT_SOURCE_DIR}/src/io/pages_ahead.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/input_error.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/input_files.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/limits.cpp

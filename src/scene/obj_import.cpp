@@ -20,6 +20,7 @@
 #include <glm/geometric.hpp>
 
 #include "io/huge_pages.hpp"
+#include "io/pages_ahead.hpp"
 #include "scene/input_error.hpp"
 #include "scene/mesh_tools.hpp"
 #include "scene/model_import.hpp"
@@ -183,6 +184,7 @@ void ObjBuilder::add_shape(const tinyobj::shape_t& shape, std::vector<Bucket>& o
     const bool one_material = std::adjacent_find(m.material_ids.begin(), m.material_ids.end(), std::not_equal_to<>()) ==
                               m.material_ids.end();
 
+    std::optional<PagesAhead> ahead;  // joined when the shape is done (or fails)
     std::size_t first = 0;
     for (std::size_t f = 0; f < m.num_face_vertices.size(); first += m.num_face_vertices[f], ++f) {
         const std::size_t count = m.num_face_vertices[f];
@@ -213,6 +215,16 @@ void ObjBuilder::add_shape(const tinyobj::shape_t& shape, std::vector<Bucket>& o
                 reserve_huge(b.mesh.normals, corners);
                 reserve_huge(b.mesh.indices, corners);
                 if (b.texture) reserve_huge(b.mesh.uvs, corners);
+                // The pages of what will be written for certain, cleared on another core meanwhile:
+                // the indices, and where every corner is a vertex of its own (no face has normals,
+                // every face is flat) the vertex streams too.
+                std::vector<PagesAhead::Range> fill = {{b.mesh.indices.data(), corners * sizeof(uint32_t)}};
+                if (a_.normals.empty() && !crease_ && (flat_ || !facts_.smoothing_groups)) {
+                    fill.push_back({b.mesh.positions.data(), corners * sizeof(glm::vec3)});
+                    fill.push_back({b.mesh.normals.data(), corners * sizeof(glm::vec3)});
+                    if (b.texture) fill.push_back({b.mesh.uvs.data(), corners * sizeof(glm::vec2)});
+                }
+                ahead.emplace(std::move(fill));
             }
             out.push_back(std::move(b));
         }

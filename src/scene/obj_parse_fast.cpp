@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "io/huge_pages.hpp"
+#include "io/pages_ahead.hpp"
 #include "scene/input_error.hpp"
 #include "scene/obj_parse.hpp"
 
@@ -447,7 +448,18 @@ bool FastParser::run_split(std::string_view text, std::size_t split) {
     });
     const Counts head = count_lines(text.substr(0, split));
     head_counts.set_value(head);
-    reserve(head + tail_future.get());
+    const Counts all = head + tail_future.get();
+    reserve(all);
+    // What the whole text puts into these arrays for certain (a face has 3 corners at least),
+    // cleared on another core from the end, where the tail's part is appended first.
+    const tinyobj::mesh_t& m = shape_.mesh;
+    const PagesAhead ahead({{out_.attrib.vertices.data(), 3 * all.v * sizeof(float)},
+                            {out_.attrib.normals.data(), 3 * all.vn * sizeof(float)},
+                            {out_.attrib.texcoords.data(), 2 * all.vt * sizeof(float)},
+                            {m.indices.data(), 3 * all.f * sizeof(tinyobj::index_t)},
+                            {m.num_face_vertices.data(), all.f},
+                            {m.material_ids.data(), all.f * sizeof(int)},
+                            {m.smoothing_group_ids.data(), all.f * sizeof(unsigned)}});
     const char* at = text.data();
     const bool head_ok = lines(at, text.data() + split);
     worker.join();
