@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -272,6 +273,52 @@ TEST(ObjParse, SharedVerticesStayApartPerMaterialAndNormal) {
             ASSERT_LT(i, mesh.positions.size());
             EXPECT_EQ(mesh.positions[i], v[corners[m][k]]) << "mesh " << m << " corner " << k;
             EXPECT_EQ(mesh.normals[i], glm::vec3(0, 0, nz[m][k / 3])) << "mesh " << m << " corner " << k;
+        }
+    }
+}
+
+// Large shapes of flat triangles in one untextured material are built on two threads (the
+// normals beside the positions and indices): the mesh is the one-thread builder's, vertex for
+// vertex, and so is the error for an index out of range. The one-thread builder is made to run on
+// the same faces by a `vn` line that no face uses (a file with normals is not all flat).
+TEST(ObjParse, FlatTrianglesOnTwoThreadsAreTheOneThreadMesh) {
+    TempDir dir;
+    std::mt19937 rng(7);
+    std::ostringstream v, f;
+    const int vertices = 3000, faces = 20000;  // over the two-thread threshold (2^14 faces)
+    for (int i = 0; i < vertices; ++i)
+        v << "v " << int(rng() % 2001) - 1000 << '.' << rng() % 1000 << ' ' << int(rng() % 201) - 100 << ' '
+          << (rng() % 7 == 0 ? 0 : int(rng() % 50)) << '\n';
+    for (int i = 0; i < faces; ++i) {
+        const int a = 1 + int(rng() % vertices), b = 1 + int(rng() % vertices);
+        const int c = rng() % 50 == 0 ? a : 1 + int(rng() % vertices);  // some degenerate
+        f << "f " << a << ' ' << (rng() % 3 == 0 ? -1 - int(rng() % vertices) : b) << ' ' << c << '\n';
+    }
+    for (const bool bad : {false, true}) {
+        const std::string faces_text = bad ? f.str() + "f 1 2 " + std::to_string(vertices + 1) + "\n" : f.str();
+        for (const std::string extra : {"", "s 1\n"}) {  // `s 1` with --flat-normals: flat all the same
+            ImportOptions o;
+            o.obj_flat_normals = !extra.empty();
+            const fs::path two = dir.write("two.obj", v.str() + extra + faces_text);
+            const fs::path one = dir.write("one.obj", v.str() + "vn 0 0 1\n" + extra + faces_text);
+            if (bad) {
+                std::string e1, e2;
+                try { load(two, {}, o); } catch (const InputError& e) { e1 = e.what(); }
+                try { load(one, {}, o); } catch (const InputError& e) { e2 = e.what(); }
+                EXPECT_NE(e1.find("face 20001: vertex index 3001 is out of range"), std::string::npos) << e1;
+                EXPECT_EQ(e1.substr(e1.find(": ")), e2.substr(e2.find(": ")));  // past the file name
+                continue;
+            }
+            const Scene a = load(two, {}, o), b = load(one, {}, o);
+            ASSERT_EQ(a.meshes.size(), 1u);
+            ASSERT_EQ(b.meshes.size(), 1u);
+            const Mesh &x = a.meshes[0], &y = b.meshes[0];
+            ASSERT_GT(x.indices.size(), 3u * 19000);
+            EXPECT_EQ(x.indices, y.indices);
+            ASSERT_EQ(x.positions.size(), y.positions.size());
+            ASSERT_EQ(x.normals.size(), y.normals.size());
+            EXPECT_EQ(std::memcmp(x.positions.data(), y.positions.data(), x.positions.size() * sizeof(glm::vec3)), 0);
+            EXPECT_EQ(std::memcmp(x.normals.data(), y.normals.data(), x.normals.size() * sizeof(glm::vec3)), 0);
         }
     }
 }

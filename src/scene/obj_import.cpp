@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
 #include <functional>
 #include <limits>
 #include <map>
@@ -14,6 +15,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <unordered_map>
 #include <vector>
 
@@ -53,6 +55,15 @@ struct Bucket {
     std::vector<std::pair<uint32_t, std::size_t>> creased;  // (vertex, corner of the welded triangles)
 };
 
+// The normal of a flat triangle: its area normal, normalized (0 0 1 where the area is 0).
+glm::vec3 flat_normal(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+    const glm::dvec3 n = area_normal(a, b, c);
+    return glm::length(n) > 0.0 ? glm::vec3(glm::normalize(n)) : glm::vec3(0, 0, 1);
+}
+
+// Shapes of at least this many faces, all flat triangles, are built on two threads.
+constexpr std::size_t kTwoThreadFaces = std::size_t{1} << 14;
+
 class ObjBuilder {
 public:
     // `textures`: per material of the file, how its faces read their texture (texture -1: untextured).
@@ -72,6 +83,7 @@ private:
         const auto i = static_cast<std::size_t>(v) * 3;
         return {a_.vertices[i], a_.vertices[i + 1], a_.vertices[i + 2]};
     }
+    void add_flat_triangles(const tinyobj::shape_t& shape, const std::string& ctx, std::vector<Bucket>& out);
     uint32_t emit(std::vector<Bucket>& out, std::size_t bucket, const tinyobj::index_t& idx, uint64_t key,
                   int64_t smooth, const glm::vec3& normal);
     uint32_t emit_textured(Bucket& b, const tinyobj::index_t& idx, uint64_t key, int64_t smooth, const glm::vec3& normal);
@@ -183,6 +195,16 @@ void ObjBuilder::add_shape(const tinyobj::shape_t& shape, std::vector<Bucket>& o
         if (n >= 3) corners += 3 * (std::size_t(n) - 2);
     const bool one_material = std::adjacent_find(m.material_ids.begin(), m.material_ids.end(), std::not_equal_to<>()) ==
                               m.material_ids.end();
+    // Every corner a vertex of its own with a computed flat normal: no face has normals, every face is flat.
+    const bool all_flat = a_.normals.empty() && !crease_ && (flat_ || !facts_.smoothing_groups);
+    const std::size_t faces = m.num_face_vertices.size();
+    if (one_material && all_flat && faces >= kTwoThreadFaces && corners == 3 * faces &&
+        std::all_of(m.num_face_vertices.begin(), m.num_face_vertices.end(), [](unsigned char n) { return n == 3; })) {
+        const int material = m.material_ids[0];
+        if (material < 0 || static_cast<std::size_t>(material) >= textures_.size() ||
+            textures_[static_cast<std::size_t>(material)].texture < 0)
+            return add_flat_triangles(shape, ctx, out);
+    }
 
     std::optional<PagesAhead> ahead;  // joined when the shape is done (or fails)
     std::size_t first = 0;
@@ -219,7 +241,7 @@ void ObjBuilder::add_shape(const tinyobj::shape_t& shape, std::vector<Bucket>& o
                 // the indices, and where every corner is a vertex of its own (no face has normals,
                 // every face is flat) the vertex streams too.
                 std::vector<PagesAhead::Range> fill = {{b.mesh.indices.data(), corners * sizeof(uint32_t)}};
-                if (a_.normals.empty() && !crease_ && (flat_ || !facts_.smoothing_groups)) {
+                if (all_flat) {
                     fill.push_back({b.mesh.positions.data(), corners * sizeof(glm::vec3)});
                     fill.push_back({b.mesh.normals.data(), corners * sizeof(glm::vec3)});
                     if (b.texture) fill.push_back({b.mesh.uvs.data(), corners * sizeof(glm::vec2)});
@@ -246,11 +268,8 @@ void ObjBuilder::add_shape(const tinyobj::shape_t& shape, std::vector<Bucket>& o
         const std::span<const uint32_t> tris = count > 3 ? std::span<const uint32_t>(clipped) : std::span<const uint32_t>(kTriangle);
         for (std::size_t t = 0; t < tris.size(); t += 3) {
             const tinyobj::index_t* c[3] = {&face[tris[t]], &face[tris[t + 1]], &face[tris[t + 2]]};
-            glm::vec3 face_normal(0, 0, 1);
-            if (flat) {
-                const glm::dvec3 n = area_normal(polygon[tris[t]], polygon[tris[t + 1]], polygon[tris[t + 2]]);
-                if (glm::length(n) > 0.0) face_normal = glm::vec3(glm::normalize(n));
-            }
+            const glm::vec3 face_normal =
+                flat ? flat_normal(polygon[tris[t]], polygon[tris[t + 1]], polygon[tris[t + 2]]) : glm::vec3(0, 0, 1);
             uint32_t welded[3] = {0, 0, 0};
             for (int k = 0; k < 3; ++k) {
                 const tinyobj::index_t& idx = *c[k];
@@ -280,6 +299,52 @@ void ObjBuilder::add_shape(const tinyobj::shape_t& shape, std::vector<Bucket>& o
             }
         }
     }
+}
+
+// add_shape for a shape of flat triangles in one untextured material: corner k of face f is
+// vertex 3f + k, so the streams do not depend on each other: the normals are computed on a second
+// thread while this one writes the positions and indices. The mesh is the one add_shape's loop
+// writes, vertex for vertex (test_obj_parse compares them), and so is the first error.
+void ObjBuilder::add_flat_triangles(const tinyobj::shape_t& shape, const std::string& ctx, std::vector<Bucket>& out) {
+    const tinyobj::mesh_t& m = shape.mesh;
+    const auto nv = static_cast<int64_t>(a_.vertices.size() / 3);
+    for (std::size_t c = 0; c < m.indices.size(); ++c)
+        if (m.indices[c].vertex_index < 0 || m.indices[c].vertex_index >= nv)
+            fail(ctx + " face " + std::to_string(c / 3 + 1) + ": vertex index " + std::to_string(m.indices[c].vertex_index + 1) +
+                 " is out of range (the file has " + std::to_string(nv) + " vertices)");
+    Bucket b;
+    b.material = m.material_ids[0];
+    b.mesh.name = shape.name;
+    const std::size_t corners = m.indices.size();
+    reserve_huge(b.mesh.positions, corners);
+    reserve_huge(b.mesh.normals, corners);
+    reserve_huge(b.mesh.indices, corners);
+    {
+        const PagesAhead ahead({{b.mesh.indices.data(), corners * sizeof(uint32_t)},
+                                {b.mesh.positions.data(), corners * sizeof(glm::vec3)},
+                                {b.mesh.normals.data(), corners * sizeof(glm::vec3)}});
+        std::vector<glm::vec3>& normals = b.mesh.normals;
+        std::exception_ptr error;
+        std::jthread second([&] {
+            try {
+                for (std::size_t c = 0; c < corners; c += 3) {
+                    const tinyobj::index_t* face = m.indices.data() + c;
+                    const glm::vec3 n = flat_normal(position(face[0].vertex_index), position(face[1].vertex_index),
+                                                    position(face[2].vertex_index));
+                    normals.insert(normals.end(), 3, n);
+                }
+            } catch (...) {
+                error = std::current_exception();
+            }
+        });
+        for (std::size_t c = 0; c < corners; ++c) {
+            b.mesh.positions.push_back(position(m.indices[c].vertex_index));
+            b.mesh.indices.push_back(static_cast<uint32_t>(c));
+        }
+        second.join();
+        if (error) std::rethrow_exception(error);
+    }
+    out.push_back(std::move(b));
 }
 
 // One .mtl colour statement: finite, each component clamped to [0, hi].
