@@ -10,7 +10,7 @@
 // sparse substitution or normalization, straight into the mesh's arrays (no doubles), and take
 // `values` for every other accessor. Both run the same checks in the same order, charge the same
 // budgets and throw the same errors, and the values are the same bit for bit (a float through a
-// double and back is itself; an integer below 2^32 too): test_import_gltf compares the two.
+// double and back is itself; an integer below 2^32 too): test_gltf_accessors compares the two.
 #pragma once
 
 #include <cstddef>

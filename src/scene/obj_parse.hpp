@@ -2,13 +2,14 @@
 // attributes, shapes and materials. Two parsers give the same result:
 //  - parse_obj_reference: the text checked and rewritten line by line (prepare_text), then
 //    tinyobjloader's LoadObj. It handles every input, and it is the one that reports errors.
-//  - parse_obj_fast: one pass over the text (two threads on large ones), no copy of it, for the statements real files use
-//    (v, vn, vt, f, s, o, g, usemtl, mtllib, comments). It declines (nullopt) any line whose
-//    meaning it does not reproduce exactly — another statement, a number or index in a form
-//    outside its grammar, anything the reference would refuse — and the caller then runs the
-//    reference on the whole text. Numbers are read with tinyobjloader's own arithmetic, so the
-//    floats are bit for bit those of LoadObj (test_obj_parse compares the two on every OBJ file
-//    of the repository and on generated ones; fuzz_obj compares them on every input).
+//  - parse_obj_fast: one pass over the text (on two threads for large ones), no copy of it, for
+//    the statements real files use (v, vn, vt, f, s, o, g, usemtl, mtllib, comments). It
+//    declines (nullopt) any line whose meaning it does not reproduce exactly — another
+//    statement, a number or index in a form outside its grammar, anything the reference would
+//    refuse — and the caller then runs the reference on the whole text. Numbers are read with
+//    tinyobjloader's own arithmetic, so the floats are bit for bit those of LoadObj
+//    (test_obj_parse compares the two on every OBJ file of the repository and on generated ones;
+//    fuzz_obj compares them on every input).
 #pragma once
 
 #include <cstddef>
