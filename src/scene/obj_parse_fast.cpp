@@ -2,6 +2,7 @@
 // prepare_text + tinyobjloader's LoadObj (triangulation off) give, for the statements it knows;
 // any other line makes it decline. Built with -ffp-contract=off (CMakeLists.txt), so that the
 // number arithmetic below is the same sequence of roundings as tinyobjloader's.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <exception>
@@ -450,16 +451,17 @@ bool FastParser::run_split(std::string_view text, std::size_t split) {
     head_counts.set_value(head);
     const Counts all = head + tail_future.get();
     reserve(all);
-    // What the whole text puts into these arrays for certain (a face has 3 corners at least),
-    // cleared on another core from the end, where the tail's part is appended first.
+    // What the whole text puts into these arrays for certain if it is read (a face has 3 corners
+    // at least), within what was reserved, cleared on another core from the end, where the
+    // tail's part is appended first.
+    const auto first = [](const auto& v, std::size_t n) {
+        return PagesAhead::Range{v.data(), std::min(n, v.capacity()) * sizeof(v[0])};
+    };
     const tinyobj::mesh_t& m = shape_.mesh;
-    const PagesAhead ahead({{out_.attrib.vertices.data(), 3 * all.v * sizeof(float)},
-                            {out_.attrib.normals.data(), 3 * all.vn * sizeof(float)},
-                            {out_.attrib.texcoords.data(), 2 * all.vt * sizeof(float)},
-                            {m.indices.data(), 3 * all.f * sizeof(tinyobj::index_t)},
-                            {m.num_face_vertices.data(), all.f},
-                            {m.material_ids.data(), all.f * sizeof(int)},
-                            {m.smoothing_group_ids.data(), all.f * sizeof(unsigned)}});
+    const PagesAhead ahead({first(out_.attrib.vertices, 3 * all.v), first(out_.attrib.normals, 3 * all.vn),
+                            first(out_.attrib.texcoords, 2 * all.vt), first(m.indices, 3 * all.f),
+                            first(m.num_face_vertices, all.f), first(m.material_ids, all.f),
+                            first(m.smoothing_group_ids, all.f)});
     const char* at = text.data();
     const bool head_ok = lines(at, text.data() + split);
     worker.join();
