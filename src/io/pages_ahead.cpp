@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <system_error>
 #include <utility>
 
 #include <sys/mman.h>
@@ -24,20 +25,24 @@ PagesAhead::PagesAhead(std::vector<Range> ranges) {
         const std::uintptr_t begin = (at + page - 1) & ~(page - 1), end = (at + r.bytes) & ~(page - 1);
         if (end > begin) spans.emplace_back(begin, end);
     }
-    thread_ = std::thread([this, spans = std::move(spans)]() mutable {
-        constexpr std::uintptr_t kStep = std::uintptr_t(2) << 20;
-        for (bool more = true; more && !stop_.load(std::memory_order_relaxed);) {
-            more = false;
-            for (auto& [begin, end] : spans) {
-                if (end <= begin) continue;
-                // The step starts on a 2 MiB boundary: one huge page per step where there are huge pages.
-                const std::uintptr_t from = end - begin > kStep ? std::max(begin, (end - 1) & ~(kStep - 1)) : begin;
-                if (::madvise(reinterpret_cast<void*>(from), end - from, MADV_POPULATE_WRITE) != 0) return;  // EINVAL: not supported
-                end = from;
-                more = more || end > begin;
+    // Only a hint: where no thread can be started (a process limit), the pages come at first touch.
+    try {
+        thread_ = std::thread([this, spans = std::move(spans)]() mutable {
+            constexpr std::uintptr_t kStep = std::uintptr_t(2) << 20;
+            for (bool more = true; more && !stop_.load(std::memory_order_relaxed);) {
+                more = false;
+                for (auto& [begin, end] : spans) {
+                    if (end <= begin) continue;
+                    // The step starts on a 2 MiB boundary: one huge page per step where there are huge pages.
+                    const std::uintptr_t from = end - begin > kStep ? std::max(begin, (end - 1) & ~(kStep - 1)) : begin;
+                    if (::madvise(reinterpret_cast<void*>(from), end - from, MADV_POPULATE_WRITE) != 0) return;  // EINVAL: not supported
+                    end = from;
+                    more = more || end > begin;
+                }
             }
-        }
-    });
+        });
+    } catch (const std::system_error&) {
+    }
 #else
     (void)ranges;
 #endif
