@@ -13,6 +13,11 @@
 // sampler, bound per draw (a draw without a texture binds a white one).
 #define LAMBERT_TEXTURE_SET 1
 #define LAMBERT_BASE_TEXTURE_BINDING 0
+// Sets 2, 3, ... (TEXTURE == 1 with EMISSION_MAP, SPECULAR_MAP, AMBIENT_MAP): the draw's other
+// maps, one set each (the same layout as set 1: one combined image sampler at binding 0), in
+// this order and only for the maps a module reads, so that the sets stay contiguous. A draw
+// without such a map binds the white texture there (the term's colour, untextured).
+#define LAMBERT_MAP_SET_FIRST 2
 
 // Per-draw push constants (std430 offsets in bytes). The normal matrix comes last so that the
 // pipelines that do not need it push, and declare, only the bytes before it.
@@ -63,6 +68,20 @@
 #define LAMBERT_VARYING_UV 3
 #define LAMBERT_VARYING_REST_FRONT 4
 #define LAMBERT_VARYING_REST_BACK 5
+// EMISSION_MAP 1 (with TEXTURE 1 and MATERIALS 1): an emission texture multiplies the emission
+// colour. SPECULAR_MAP 1: a specular texture multiplies the specular colour. AMBIENT_MAP 1: an
+// ambient texture multiplies the ambient colour of the draws whose ambient colour does not follow
+// the base colour texture (an OBJ map_Ka of its own). Per fragment each is read in the fragment
+// stage before the model is evaluated. Per vertex (Gouraud) the vertex stage shades the specular
+// part and the own-ambient part apart (each clamped, LAMBERT_VARYING_SPECULAR_*, _AMBIENT_*), the
+// fragment stage multiplies each by its texel and adds it; the emission colour, which does not
+// vary over a draw, is passed flat (LAMBERT_VARYING_EMISSION) and multiplied by its texel there,
+// unclamped, as per fragment.
+#define LAMBERT_VARYING_SPECULAR_FRONT 7
+#define LAMBERT_VARYING_SPECULAR_BACK 8
+#define LAMBERT_VARYING_AMBIENT_FRONT 9
+#define LAMBERT_VARYING_AMBIENT_BACK 10
+#define LAMBERT_VARYING_EMISSION 11
 
 // ---- specialization constants: the terms and light kinds a scene uses ----
 // Set when the pipeline is built (render/shader_features.cpp); a term switched off is folded

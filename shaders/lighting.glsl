@@ -22,6 +22,20 @@
 #ifndef TEXTURE
 #define TEXTURE 0
 #endif
+#ifndef EMISSION_MAP
+#define EMISSION_MAP 0
+#endif
+#ifndef SPECULAR_MAP
+#define SPECULAR_MAP 0
+#endif
+#ifndef AMBIENT_MAP
+#define AMBIENT_MAP 0
+#endif
+// The sets of the other maps, numbered on from LAMBERT_MAP_SET_FIRST over the maps the module
+// reads (render/shader_features.cpp's map_sets says the same for the pipeline layout).
+#define LAMBERT_EMISSION_SET LAMBERT_MAP_SET_FIRST
+#define LAMBERT_SPECULAR_SET (LAMBERT_MAP_SET_FIRST + EMISSION_MAP)
+#define LAMBERT_AMBIENT_SET (LAMBERT_MAP_SET_FIRST + EMISSION_MAP + SPECULAR_MAP)
 
 layout(set = 0, binding = LAMBERT_FRAME_BINDING, std140) uniform Frame {
     mat4 view_proj;    // projection * view rotation (camera-relative)
@@ -111,12 +125,23 @@ SurfaceMaterial texture_tinted(SurfaceMaterial m, vec3 t) {
     return m;
 }
 
-// The part of the material the texture multiplies alone, and the rest alone (Gouraud with a texture).
+// The part of the material the base colour texture multiplies alone, and the rest alone (Gouraud
+// with a texture). The rest leaves out what a map of its own multiplies (specular_part,
+// own_ambient_part, and the emission, which the fragment stage adds).
 SurfaceMaterial textured_part(SurfaceMaterial m) {
     return SurfaceMaterial(m.ambient_textured ? m.ambient : vec3(0.0), m.diffuse, vec3(0.0), m.shininess, vec3(0.0), true);
 }
 SurfaceMaterial untextured_part(SurfaceMaterial m) {
-    return SurfaceMaterial(m.ambient_textured ? vec3(0.0) : m.ambient, vec3(0.0), m.specular, m.shininess, m.emission, true);
+    vec3 ambient = m.ambient_textured || AMBIENT_MAP == 1 ? vec3(0.0) : m.ambient;
+    vec3 specular = SPECULAR_MAP == 1 ? vec3(0.0) : m.specular;
+    vec3 emission = EMISSION_MAP == 1 ? vec3(0.0) : m.emission;
+    return SurfaceMaterial(ambient, vec3(0.0), specular, m.shininess, emission, true);
+}
+SurfaceMaterial specular_part(SurfaceMaterial m) {
+    return SurfaceMaterial(vec3(0.0), vec3(0.0), m.specular, m.shininess, vec3(0.0), true);
+}
+SurfaceMaterial own_ambient_part(SurfaceMaterial m) {
+    return SurfaceMaterial(m.ambient_textured ? vec3(0.0) : m.ambient, vec3(0.0), vec3(0.0), m.shininess, vec3(0.0), true);
 }
 
 #if MATERIALS == 1

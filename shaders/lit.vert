@@ -5,7 +5,9 @@
 // evaluates the model here (Gouraud), WORLD_POS passes the camera-relative position on,
 // MATERIALS says where the Gouraud stage finds the material, VERTEX_COLOR reads the colour
 // stream (applied here when Gouraud, passed on otherwise) and TEXTURE the texture coordinates
-// (passed on; Gouraud then shades the textured and the untextured part apart).
+// (passed on; Gouraud then shades the textured and the untextured part apart, and, with
+// SPECULAR_MAP and AMBIENT_MAP, the specular and own-ambient parts too; EMISSION_MAP passes the
+// emission colour on flat).
 #include "interface.glsl"
 #include "lighting.glsl"
 
@@ -46,6 +48,17 @@ layout(location = 1) out vec3 out_back_color;
 #if TEXTURE == 1
 layout(location = LAMBERT_VARYING_REST_FRONT) out vec3 out_front_rest;
 layout(location = LAMBERT_VARYING_REST_BACK) out vec3 out_back_rest;
+#endif
+#if SPECULAR_MAP == 1
+layout(location = LAMBERT_VARYING_SPECULAR_FRONT) out vec3 out_front_specular;
+layout(location = LAMBERT_VARYING_SPECULAR_BACK) out vec3 out_back_specular;
+#endif
+#if AMBIENT_MAP == 1
+layout(location = LAMBERT_VARYING_AMBIENT_FRONT) out vec3 out_front_ambient;
+layout(location = LAMBERT_VARYING_AMBIENT_BACK) out vec3 out_back_ambient;
+#endif
+#if EMISSION_MAP == 1
+layout(location = LAMBERT_VARYING_EMISSION) flat out vec3 out_emission;
 #endif
 #if NORMAL_OUT == 1
 layout(location = LAMBERT_VARYING_SHADING_NORMAL) out vec3 out_shading_normal;  // unit, world space
@@ -90,6 +103,19 @@ void main() {
     out_back_color = vertex_color(lambert_shade(textured, p.xyz, -un));
     out_front_rest = vertex_color(lambert_shade(rest, p.xyz, un));
     out_back_rest = vertex_color(lambert_shade(rest, p.xyz, -un));
+#if SPECULAR_MAP == 1
+    SurfaceMaterial specular = specular_part(m);
+    out_front_specular = vertex_color(lambert_shade(specular, p.xyz, un));
+    out_back_specular = vertex_color(lambert_shade(specular, p.xyz, -un));
+#endif
+#if AMBIENT_MAP == 1
+    SurfaceMaterial own_ambient = own_ambient_part(m);
+    out_front_ambient = vertex_color(lambert_shade(own_ambient, p.xyz, un));
+    out_back_ambient = vertex_color(lambert_shade(own_ambient, p.xyz, -un));
+#endif
+#if EMISSION_MAP == 1
+    out_emission = m.emission;  // 0 where TERM_EMISSION is off (buffer_material)
+#endif
 #else
     out_front_color = vertex_color(lambert_shade(m, p.xyz, un));
     out_back_color = vertex_color(lambert_shade(m, p.xyz, -un));

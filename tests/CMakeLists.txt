@@ -77,6 +77,7 @@ lambert_add_gtest(test_lighting_model gpu test_lighting_model.cpp)
 lambert_add_gtest(test_float_target gpu test_float_target.cpp)
 lambert_add_gtest(test_vertex_colors gpu test_vertex_colors.cpp)
 lambert_add_gtest(test_textures gpu test_textures.cpp)
+lambert_add_gtest(test_texture_maps gpu test_texture_maps.cpp)
 lambert_add_gtest(test_texture_coordinates gpu test_texture_coordinates.cpp)
 # The textured floor of bench accuracy: its footprint reference (CPU) and the filters against it (GPU).
 lambert_add_gtest(test_texture_footprint cpu test_texture_footprint.cpp)

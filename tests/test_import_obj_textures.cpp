@@ -135,19 +135,68 @@ TEST(ObjTextureMaps, KaWithAndWithoutItsOwnMap) {
         EXPECT_TRUE(s.warnings.empty());
     }
     {
+        // Another image: the ambient colour's own texture (Ka x its texel), the base texture's
+        // coordinates.
+        TempDir dir;
+        dir.write("other.png", read_text(data("texels.png")));  // another file: another image
+        const Scene s = load(write_quad(dir, "Ka 0.2 0.3 0.4\nmap_Ka other.png\nmap_Kd texels.png\n"));
+        EXPECT_FALSE(s.draws.at(0).texture_tints_ambient);
+        ASSERT_GE(s.draws[0].ambient_texture, 0);
+        EXPECT_EQ(s.images.size(), 2u);
+        EXPECT_NE(s.textures[std::size_t(s.draws[0].ambient_texture)].image, s.textures[std::size_t(s.draws[0].base_texture)].image);
+        EXPECT_EQ(s.draws[0].material.ambient, f3(0.2f, 0.3f, 0.4f));
+        EXPECT_TRUE(s.warnings.empty());
+    }
+    {
+        // The same image with other -o/-s: one set of coordinates, so map_Ka is left out.
         TempDir dir;
         const Scene s = load(write_quad(dir, "Ka 0.2 0.3 0.4\nmap_Ka -o 0.5 texels.png\nmap_Kd texels.png\n"));
         EXPECT_FALSE(s.draws.at(0).texture_tints_ambient);
-        EXPECT_TRUE(has_warning(s, "quad.mtl: line 3: map_Ka differs from map_Kd"));
+        EXPECT_EQ(s.draws[0].ambient_texture, -1);
+        EXPECT_TRUE(has_warning(s, "quad.mtl: line 3: map_Ka has other -o/-s options than map_Kd"));
     }
 }
 
-TEST(ObjTextureMaps, MapKsAndMapKeAreNotDrawnWithAWarning) {
-    TempDir dir;
-    const Scene s = load(write_quad(dir, "Kd 1 1 1\nmap_Ks texels.png\nmap_Ke texels.png\n"));
-    EXPECT_EQ(s.draws.at(0).base_texture, -1);
-    EXPECT_TRUE(has_warning(s, "quad.mtl: line 3: map_Ks is not drawn"));
-    EXPECT_TRUE(has_warning(s, "quad.mtl: line 4: map_Ke is not drawn"));
+TEST(ObjTextureMaps, MapKeAndMapKsAreTheEmissionAndSpecularTextures) {
+    {
+        TempDir dir;
+        const Scene s = load(write_quad(dir, "Kd 1 1 1\nKs 0.5 0.5 0.5\nillum 2\nKe 0.4 0.3 0.2\nmap_Ks texels.png\nmap_Ke -clamp on texels.png\n"));
+        const Draw& d = s.draws.at(0);
+        EXPECT_EQ(d.base_texture, -1);
+        ASSERT_GE(d.emission_texture, 0);
+        ASSERT_GE(d.specular_texture, 0);
+        EXPECT_EQ(s.images.size(), 1u);  // one image, two samplers (-clamp)
+        EXPECT_EQ(s.textures[std::size_t(d.emission_texture)].sampler.wrap_u, TextureWrap::ClampToEdge);
+        EXPECT_EQ(s.textures[std::size_t(d.specular_texture)].sampler.wrap_u, TextureWrap::Repeat);
+        EXPECT_EQ(d.material.emission, f3(0.4f, 0.3f, 0.2f));
+        EXPECT_EQ(d.material.diffuse, glm::dvec3(1.0));
+        ASSERT_EQ(s.meshes[0].uvs.size(), s.meshes[0].positions.size());  // the maps' coordinates, v flipped
+        for (std::size_t i = 0; i < s.meshes[0].uvs.size(); ++i) EXPECT_EQ(s.meshes[0].uvs[i], expected_uv(s.meshes[0].positions[i]));
+        EXPECT_TRUE(s.warnings.empty());
+    }
+    {
+        // Without map_Kd the first map drawn (map_Ke) gives the coordinates' options; map_Ks with
+        // others is left out with a warning naming it.
+        TempDir dir;
+        const Scene s = load(write_quad(dir, "Ks 0.5 0.5 0.5\nillum 2\nKe 1 1 1\nmap_Ke -s 2 2 texels.png\nmap_Ks texels.png\n"));
+        EXPECT_GE(s.draws.at(0).emission_texture, 0);
+        EXPECT_EQ(s.draws[0].specular_texture, -1);
+        ASSERT_EQ(s.meshes[0].uvs.size(), s.meshes[0].positions.size());
+        for (std::size_t i = 0; i < s.meshes[0].uvs.size(); ++i) {
+            const glm::vec2 want = expected_uv(s.meshes[0].positions[i], 2, 2);
+            EXPECT_NEAR(s.meshes[0].uvs[i].x, want.x, 1e-6);
+            EXPECT_NEAR(s.meshes[0].uvs[i].y, want.y, 1e-6);
+        }
+        EXPECT_TRUE(has_warning(s, "quad.mtl: line 6: map_Ks has other -o/-s options than map_Ke"));
+    }
+    {
+        // A missing map_Ke: a warning as for map_Kd, the emission untextured, no coordinates.
+        TempDir dir;
+        const Scene s = load(write_quad(dir, "Ke 1 1 1\nmap_Ke nowhere.png\n"));
+        EXPECT_EQ(s.draws.at(0).emission_texture, -1);
+        EXPECT_TRUE(s.meshes[0].uvs.empty());
+        EXPECT_TRUE(has_warning(s, "quad.mtl: line 3: map_Ke 'nowhere.png' names no file; the emission is drawn untextured"));
+    }
 }
 
 TEST(ObjTextureMaps, MissingMapsAndFacesWithoutVtAreDrawnUntexturedWithAWarning) {
@@ -202,6 +251,16 @@ TEST(ObjTextureMaps, MapsOutsideTheFolderAndCorruptImagesAreRefused) {
     e = refusal(quad_in_model("Kd 1 1 1\nmap_Kd cut.png\n"));
     EXPECT_NE(e.find("cut.png"), std::string::npos) << e;
     EXPECT_NE(e.find("quad.mtl: line 3: map_Kd"), std::string::npos) << e;
+    // The same confinement and decoding for the other maps.
+    for (const char* key : {"map_Ke", "map_Ks", "map_Ka"}) {
+        SCOPED_TRACE(key);
+        e = refusal(quad_in_model("Ka 1 1 1\nKs 1 1 1\nillum 2\nKe 1 1 1\n" + std::string(key) + " ../outside.png\n"));
+        EXPECT_NE(e.find("line 6 " + std::string(key)), std::string::npos) << e;
+        EXPECT_NE(e.find("outside the folder"), std::string::npos) << e;
+        e = refusal(quad_in_model("Ka 1 1 1\nKs 1 1 1\nillum 2\nKe 1 1 1\n" + std::string(key) + " cut.png\n"));
+        EXPECT_NE(e.find("cut.png"), std::string::npos) << e;
+        EXPECT_NE(e.find("quad.mtl: line 6: " + std::string(key)), std::string::npos) << e;
+    }
 }
 
 TEST(ObjTextureMaps, OneImageForTwoMaterialsAndNoneForUnusedOnes) {

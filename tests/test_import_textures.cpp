@@ -414,5 +414,88 @@ TEST(TextureImport, AMissingImageOrTexcoordIsDrawnUntexturedWithAWarning) {
     EXPECT_EQ(webp.warnings.size(), 1u);
 }
 
+
+// emissiveTexture (with emissiveFactor and KHR_materials_emissive_strength): the draw's emission
+// texture; without a base colour texture its TEXCOORD_n set is the mesh's.
+TEST(TextureImport, EmissiveTextureIsTheDrawsEmissionTexture) {
+    test::TempDir dir;
+    dir.write("tex.png", png_bytes(checker(4, 4)));
+    dir.write("glow.png", png_bytes(checker(8, 4)));
+    const std::string images = R"([{"uri":"tex.png"},{"uri":"glow.png"}])", textures = R"([{"source":0},{"source":1}])";
+    const std::string alone =
+        R"([{"emissiveTexture":{"index":1,"texCoord":1},"emissiveFactor":[1,0.5,0.25],)"
+        R"("extensions":{"KHR_materials_emissive_strength":{"emissiveStrength":2}}}])";
+    const Scene a = test::load(dir.write("a.gltf", textured_triangle(images, textures, "[]", alone, {0}, "TEXCOORD_1")));
+    ASSERT_EQ(a.draws.size(), 1u);
+    EXPECT_EQ(a.draws[0].base_texture, -1);
+    ASSERT_GE(a.draws[0].emission_texture, 0);
+    EXPECT_EQ(a.textures[std::size_t(a.draws[0].emission_texture)].image, 0u);  // glow.png, the only image read
+    EXPECT_EQ(a.images.size(), 1u);
+    EXPECT_EQ(a.draws[0].material.emission, glm::dvec3(2.0, 1.0, 0.5));
+    EXPECT_EQ(a.meshes[a.draws[0].mesh].uvs.size(), 3u);
+    EXPECT_TRUE(a.warnings.empty());
+
+    const std::string both =
+        R"([{"pbrMetallicRoughness":{"baseColorTexture":{"index":0}},"emissiveTexture":{"index":1},"emissiveFactor":[1,1,1]}])";
+    const Scene b = test::load(dir.write("b.gltf", textured_triangle(images, textures, "[]", both, {0})));
+    ASSERT_GE(b.draws.at(0).base_texture, 0);
+    ASSERT_GE(b.draws[0].emission_texture, 0);
+    EXPECT_NE(b.draws[0].base_texture, b.draws[0].emission_texture);
+    EXPECT_TRUE(b.warnings.empty());
+}
+
+TEST(TextureImport, AnEmissiveTextureAtOtherCoordinatesOrMissingIsLeftOutWithAWarning) {
+    test::TempDir dir;
+    dir.write("tex.png", png_bytes(checker(4, 4)));
+    const std::string images = R"([{"uri":"tex.png"}])", textures = R"([{"source":0}])";
+    struct Case {
+        const char* material;
+        const char* says;
+        int base;  // the base colour texture the draw keeps
+    };
+    const Case cases[] = {
+        {R"({"pbrMetallicRoughness":{"baseColorTexture":{"index":0}},"emissiveTexture":{"index":0,"texCoord":1},"emissiveFactor":[1,1,1]})",
+         "material 0 emissiveTexture: its texCoord differs", 0},
+        {R"({"pbrMetallicRoughness":{"baseColorTexture":{"index":0}},"emissiveFactor":[1,1,1],"emissiveTexture":{"index":0,)"
+         R"("extensions":{"KHR_texture_transform":{"scale":[2,2]}}}})",
+         "material 0 emissiveTexture: its KHR_texture_transform differs", 0},
+        {R"({"emissiveTexture":{"index":5},"emissiveFactor":[1,1,1]})",
+         "material 0 emissiveTexture: texture 5 does not exist; the emission is drawn untextured", -1},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.says);
+        const Scene s = test::load(dir.write("c.gltf", textured_triangle(images, textures, "[]", std::string("[") + c.material + "]", {0})));
+        EXPECT_EQ(s.draws.at(0).base_texture, c.base);
+        EXPECT_EQ(s.draws[0].emission_texture, -1);
+        ASSERT_EQ(s.warnings.size(), 1u);
+        EXPECT_NE(s.warnings[0].find(c.says), std::string::npos) << s.warnings[0];
+    }
+    // A missing image file: a warning naming it, as for a base colour texture.
+    const Scene m = test::load(dir.write("m.gltf", textured_triangle(R"([{"uri":"nothere.png"}])", textures, "[]",
+                                                                     R"([{"emissiveTexture":{"index":0},"emissiveFactor":[1,1,1]}])", {0})));
+    EXPECT_EQ(m.draws.at(0).emission_texture, -1);
+    ASSERT_EQ(m.warnings.size(), 1u);
+    EXPECT_NE(m.warnings[0].find("nothere.png"), std::string::npos) << m.warnings[0];
+    EXPECT_NE(m.warnings[0].find("the emission is drawn untextured"), std::string::npos) << m.warnings[0];
+}
+
+TEST(TextureImport, BadEmissiveImagesAreInputErrorsNamingThem) {
+    test::TempDir dir;
+    const std::string png = png_bytes(checker(32, 32));
+    dir.write("cut.png", png.substr(0, png.size() / 2));
+    for (const std::string uri : {"cut.png", "../outside.png"}) {
+        const std::filesystem::path p =
+            dir.write("bad.gltf", textured_triangle(R"([{"uri":")" + uri + "\"}]", R"([{"source":0}])", "[]",
+                                                    R"([{"emissiveTexture":{"index":0},"emissiveFactor":[1,1,1]}])", {0}));
+        try {
+            test::load(p);
+            ADD_FAILURE() << "accepted: " << uri;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(uri == "cut.png" ? "truncated" : "outside the folder"), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find(uri == "cut.png" ? "cut.png" : "image 0 uri"), std::string::npos) << e.what();
+        }
+    }
+}
+
 }  // namespace
 }  // namespace lambert

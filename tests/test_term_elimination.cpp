@@ -349,5 +349,70 @@ TEST(TermElimination, AnObjReadsTextureCoordinatesOnlyWithAMapKd) {
     }
 }
 
+// Descriptors decorated with descriptor set `set`.
+int set_decorations(std::span<const uint32_t> m, uint32_t set) {
+    constexpr uint32_t kDecorationDescriptorSet = 34;
+    int n = 0;
+    for (std::size_t i = 5; i < m.size();) {
+        const uint32_t count = m[i] >> 16, op = m[i] & 0xffff;
+        if (count == 0) break;
+        if (op == kOpDecorate && count >= 4 && m[i + 2] == kDecorationDescriptorSet && m[i + 3] == set) ++n;
+        i += count;
+    }
+    return n;
+}
+
+TEST(TermElimination, EachOtherMapOnlyWhereADrawHasOne) {
+    // A textured, lit, shiny, emitting sphere whose ambient colour is its own: without another map
+    // one sampler (set 1) and no set after it; each of the emission, specular and ambient maps adds
+    // one sampler and the next set, and per vertex its varyings; all three, sets 1 to 4.
+    Material m = shiny();
+    m.ambient = {0.3, 0.2, 0.1};
+    m.emission = {0.1, 0.2, 0.3};
+    Lighting l = directional();
+    l.ambient = {0.2, 0.2, 0.2};
+    const Scene base = textured(sphere_scene(m, l));
+    const auto with = [&](int which) {
+        Scene s = base;
+        if (which & 1) s.draws[0].emission_texture = 0;
+        if (which & 2) s.draws[0].specular_texture = 0;
+        if (which & 4) s.draws[0].ambient_texture = 0;
+        return s;
+    };
+    for (const std::optional<Variant> v : {std::optional<Variant>(), std::optional<Variant>(Variant::Gouraud)}) {
+        SCOPED_TRACE(v ? "gouraud" : "per fragment");
+        for (const int which : {0, 1, 2, 4, 7}) {
+            SCOPED_TRACE("maps " + std::to_string(which));
+            const Specialized p = build(with(which), v);
+            const int maps = (which & 1) + ((which >> 1) & 1) + ((which >> 2) & 1);
+            EXPECT_TRUE(p.features.texture);
+            EXPECT_EQ(p.features.emission_map, (which & 1) != 0);
+            EXPECT_EQ(p.features.specular_map, (which & 2) != 0);
+            EXPECT_EQ(p.features.ambient_map, (which & 4) != 0);
+            EXPECT_EQ(texture_sets(p.features).size(), std::size_t(1 + maps));
+            const TextureUse u = texture_use(p.fragment);
+            EXPECT_EQ(u.sampler_variables, 1 + maps);
+            EXPECT_GE(u.samples, 1 + maps);
+            for (uint32_t set = LAMBERT_TEXTURE_SET; set <= LAMBERT_TEXTURE_SET + 3; ++set)
+                EXPECT_EQ(set_decorations(p.fragment, set), set <= uint32_t(LAMBERT_TEXTURE_SET + maps) ? 1 : 0) << "set " << set;
+            if (!v) continue;
+            const std::vector<uint32_t> frag = input_locations(p.fragment);
+            const auto has = [&](uint32_t loc) { return std::count(frag.begin(), frag.end(), loc) == 1; };
+            EXPECT_EQ(has(LAMBERT_VARYING_EMISSION), (which & 1) != 0);
+            EXPECT_EQ(has(LAMBERT_VARYING_SPECULAR_FRONT) && has(LAMBERT_VARYING_SPECULAR_BACK), (which & 2) != 0);
+            EXPECT_EQ(has(LAMBERT_VARYING_AMBIENT_FRONT) && has(LAMBERT_VARYING_AMBIENT_BACK), (which & 4) != 0);
+        }
+    }
+    // A map whose colour is black, or on a mesh without texture coordinates, is not read.
+    Scene black = with(1);
+    black.draws[0].material.emission = glm::dvec3(0.0);
+    EXPECT_FALSE(build(black).features.emission_map);
+    Scene no_uvs = with(7);
+    no_uvs.meshes[0].uvs.clear();
+    const Specialized n = build(no_uvs);
+    EXPECT_FALSE(n.features.texture || n.features.emission_map || n.features.specular_map || n.features.ambient_map);
+    EXPECT_EQ(texture_use(n.fragment).sampler_variables, 0);
+}
+
 }  // namespace
 }  // namespace lambert

@@ -1,6 +1,7 @@
 #include "render/renderer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstring>
 #include <stdexcept>
@@ -221,11 +222,17 @@ Renderer::BuiltPipeline Renderer::build_pipeline(const ShaderFeatures& f) {
     const VariantInfo& v = info(f.variant);
     const VkDevice dev = ctx_.device();
     VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, push_constant_bytes(f)};
-    const VkDescriptorSetLayout set_layouts[2] = {set_layout_.get(), texture_layout_.get()};
-    static_assert(LAMBERT_TEXTURE_SET == 1, "the texture set follows set 0");
+    // No texture set where no texture is read; one per map read (all of the same layout).
+    std::vector<VkDescriptorSetLayout> set_layouts{set_layout_.get()};
+    static_assert(LAMBERT_TEXTURE_SET == 1 && LAMBERT_MAP_SET_FIRST == 2, "the texture sets follow set 0");
+    for (std::size_t i = 0; i < texture_sets(f).size(); ++i) set_layouts.push_back(texture_layout_.get());
+    if (set_layouts.size() > ctx_.properties().limits.maxBoundDescriptorSets)
+        throw std::runtime_error("the scene's texture maps need " + std::to_string(set_layouts.size()) +
+                                 " descriptor sets; the device binds at most " +
+                                 std::to_string(ctx_.properties().limits.maxBoundDescriptorSets));
     VkPipelineLayoutCreateInfo li{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    li.setLayoutCount = f.texture ? 2 : 1;  // no texture set where no texture is read
-    li.pSetLayouts = set_layouts;
+    li.setLayoutCount = static_cast<uint32_t>(set_layouts.size());
+    li.pSetLayouts = set_layouts.data();
     li.pushConstantRangeCount = 1;
     li.pPushConstantRanges = &range;
     VkPipelineLayout raw_layout = VK_NULL_HANDLE;
@@ -395,7 +402,8 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
         vkCmdBindIndexBuffer(cmd, meshes_->indices(), 0, VK_INDEX_TYPE_UINT32);
     }
     back_culled_ = 0;
-    VkDescriptorSet bound_texture = VK_NULL_HANDLE;
+    const std::vector<TextureMap> maps = texture_sets(choice_.features);
+    std::array<VkDescriptorSet, 4> bound_texture{};
     for (std::size_t i = 0; i < draws_.draws.size(); ++i) {
         if (!drawn_[i]) continue;
         const PreparedDraw& d = draws_.draws[i];
@@ -411,11 +419,12 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Camera& camera, 
         // Meshes wind front faces counter-clockwise; the y-flipped projection and Vulkan's
         // y-down framebuffer cancel out, so CCW stays front. A mirrored transform reverses it.
         vkCmdSetFrontFace(cmd, d.normal.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
-        if (choice_.features.texture) {  // set 1: the draw's texture (white without one), bound when it changes
-            const VkDescriptorSet t = textures_->set(textures_on_ ? d.draw.base_texture : -1);
-            if (t != bound_texture)
-                vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, LAMBERT_TEXTURE_SET, 1, &t, 0, nullptr);
-            bound_texture = t;
+        for (std::size_t m = 0; m < maps.size(); ++m) {  // set 1 on: the draw's textures (white without), bound when they change
+            const VkDescriptorSet t = textures_->set(textures_on_ ? map_texture(d.draw, maps[m]) : -1);
+            if (t != bound_texture[m])
+                vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, LAMBERT_TEXTURE_SET + uint32_t(m), 1, &t,
+                                        0, nullptr);
+            bound_texture[m] = t;
         }
         to_shader(cmd, layout_, choice_.features, make_draw_constants(d, camera, choice_.features, draw_material_[i]));
         vkCmdDrawIndexed(cmd, mesh.index_count, 1, mesh.first_index, mesh.vertex_offset, 0);

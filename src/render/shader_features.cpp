@@ -104,7 +104,8 @@ MaterialSummary summarize_materials(const DrawList& list) {
         m.specular = m.specular || any(mat.specular);
         m.emission = m.emission || any(mat.emission);
         m.shared_ambient = m.shared_ambient && mat.ambient == mat.diffuse;
-        m.untextured_ambient = m.untextured_ambient || (d.draw.base_texture >= 0 && !d.draw.texture_tints_ambient);
+        m.untextured_ambient = m.untextured_ambient || (d.draw.base_texture >= 0 && !d.draw.texture_tints_ambient) ||
+                               d.draw.ambient_texture >= 0;
     }
     return m;
 }
@@ -191,7 +192,11 @@ FeatureChoice choose_features(const DrawList& list, const MaterialSummary& mater
                        vi.per_vertex ? "shaded per vertex" : f.world_position ? "positioned lights or a local viewer"
                                                                               : "no term needs the position"));
     const bool ambient = f.ambient || f.light_ambient;
-    f.texture = list.features.textures && (ambient || f.diffuse);
+    f.emission_map = list.features.emission_maps && f.emission;
+    f.specular_map = list.features.specular_maps && f.specular;
+    f.ambient_map = list.features.ambient_maps && ambient;
+    const bool maps = f.emission_map || f.specular_map || f.ambient_map;
+    f.texture = (list.features.textures && (ambient || f.diffuse)) || maps;
     const bool own_ambient = ambient && f.texture && materials.untextured_ambient;
     f.material_buffer = f.specular || f.emission || (ambient && f.diffuse && !f.shared_ambient) || own_ambient;
     set_material_layout(f);
@@ -204,14 +209,28 @@ FeatureChoice choose_features(const DrawList& list, const MaterialSummary& mater
                        f.vertex_color                ? "a mesh has them (COLOR_0): they tint ambient and diffuse"
                        : list.features.vertex_colors ? "no ambient or diffuse term reads them"
                                                      : "no mesh has them"));
+    const bool base_read = list.features.textures && (ambient || f.diffuse);
     e.push_back(on_off(f.texture, "base colour texture",
-                       f.texture && materials.untextured_ambient
+                       base_read && materials.untextured_ambient
                            ? "a draw has one (glTF baseColorTexture, OBJ map_Kd) and texture coordinates: it tints "
                              "diffuse, and ambient where that follows diffuse"
-                       : f.texture              ? "a draw has one (glTF baseColorTexture, OBJ map_Kd) and texture coordinates: "
+                       : base_read              ? "a draw has one (glTF baseColorTexture, OBJ map_Kd) and texture coordinates: "
                                                   "it tints diffuse and ambient"
+                       : maps && !list.features.textures ? "no draw has one; texture coordinates for the other maps (white)"
+                       : maps                   ? "no ambient or diffuse term reads it; texture coordinates for the other maps (white)"
                        : list.features.textures ? "no ambient or diffuse term reads it"
                                                 : "no draw has a texture with texture coordinates"));
+    const auto map_line = [&](bool on, bool has, bool term, const char* what, const char* sources, const char* colour) {
+        e.push_back(on_off(on, what,
+                           on     ? std::string("a draw has one (") + sources + "): it multiplies the " + colour + " colour"
+                           : has  ? std::string("no ") + colour + " term reads it"
+                           : term ? std::string("no draw has one (") + sources + ") with texture coordinates"
+                                  : std::string("no ") + colour + " term"));
+    };
+    map_line(f.emission_map, list.features.emission_maps, f.emission, "emission texture", "glTF emissiveTexture, OBJ map_Ke",
+             "emission");
+    map_line(f.specular_map, list.features.specular_maps, f.specular, "specular texture", "OBJ map_Ks", "specular");
+    map_line(f.ambient_map, list.features.ambient_maps, ambient, "ambient texture", "OBJ map_Ka other than map_Kd", "ambient");
     return out;
 }
 
@@ -229,6 +248,10 @@ void keep_material_layout(ShaderFeatures& f, const ShaderFeatures& up) {
     f.material_buffer = up.material_buffer;
     f.vertex_color = up.vertex_color;  // the uploaded streams
     f.texture = up.texture;
+    // A map goes with its term (its set is bound per draw, numbered by what is on).
+    f.emission_map = up.emission_map && f.emission;
+    f.specular_map = up.specular_map && f.specular;
+    f.ambient_map = up.ambient_map && (f.ambient || f.light_ambient);
     f.shared_ambient = up.shared_ambient;
     f.mat_stride = up.mat_stride;
     f.mat_ambient = up.mat_ambient;
@@ -245,6 +268,8 @@ void widen_to_all_terms(ShaderFeatures& f) {
     f.material_buffer = true;
     f.vertex_color = true;  // meshes without colours get white ones
     f.texture = true;       // draws without a texture read a white one
+    f.emission_map = f.ambient_map = true;  // and without a map, white ones
+    f.specular_map = vi.normals;
     f.shared_ambient = false;
     set_material_layout(f);
 }
@@ -301,6 +326,12 @@ ModulePair shader_modules(const ShaderFeatures& f) {
     frag["LIGHTING"] = vi.fragment_lighting;
     if (vi.per_vertex) frag["MATERIALS"] = frag["VERTEX_COLOR"] = 0;  // the Gouraud fragment stage reads neither
     frag["NORMAL_OUT"] = f.normal_output ? 1 : 0;
+    for (auto* stage : {&frag, &vert}) {  // per fragment, the vertex stage has no part in the maps
+        if (stage == &vert && !vi.per_vertex) continue;
+        (*stage)["EMISSION_MAP"] = f.emission_map ? 1 : 0;
+        (*stage)["SPECULAR_MAP"] = f.specular_map ? 1 : 0;
+        (*stage)["AMBIENT_MAP"] = f.ambient_map ? 1 : 0;
+    }
     if (vi.per_vertex) vert["NORMAL_OUT"] = f.normal_output ? 1 : 0;  // Gouraud passes its unit normal on
     return {find_module("vert", vert), find_module("frag", frag)};
 }
@@ -326,6 +357,23 @@ std::vector<PipelineShape> all_pipeline_shapes() {
                         if (tex) label += "+texture";
                         out.push_back({f, shader_modules(f), push_constant_bytes(f), label});
                     }
+    const std::size_t unmapped = out.size();
+    for (std::size_t i = 0; i < unmapped; ++i) {  // with the materials buffer and a texture, the other maps
+        const ShaderFeatures base = out[i].features;
+        if (!base.material_buffer || !base.texture) continue;
+        for (int maps = 1; maps < 8; ++maps) {
+            PipelineShape s = out[i];
+            s.features.emission_map = maps & 1;
+            s.features.specular_map = maps & 2;
+            s.features.ambient_map = maps & 4;
+            if (s.features.specular_map && !info(base.variant).normals) continue;
+            if (s.features.emission_map) s.label += "+emission";
+            if (s.features.specular_map) s.label += "+specular";
+            if (s.features.ambient_map) s.label += "+ambient";
+            s.modules = shader_modules(s.features);
+            out.push_back(std::move(s));
+        }
+    }
     const std::size_t plain = out.size();
     for (std::size_t i = 0; i < plain; ++i) {  // the same shapes with the normal output, where there is a normal
         if (!info(out[i].features.variant).normals) continue;
@@ -336,6 +384,26 @@ std::vector<PipelineShape> all_pipeline_shapes() {
         out.push_back(std::move(s));
     }
     return out;
+}
+
+std::vector<TextureMap> texture_sets(const ShaderFeatures& f) {
+    std::vector<TextureMap> sets;
+    if (!f.texture) return sets;
+    sets.push_back(TextureMap::Base);
+    if (f.emission_map) sets.push_back(TextureMap::Emission);
+    if (f.specular_map) sets.push_back(TextureMap::Specular);
+    if (f.ambient_map) sets.push_back(TextureMap::Ambient);
+    return sets;
+}
+
+int32_t map_texture(const Draw& d, TextureMap map) {
+    switch (map) {
+        case TextureMap::Base: return d.base_texture;
+        case TextureMap::Emission: return d.emission_texture;
+        case TextureMap::Specular: return d.specular_texture;
+        case TextureMap::Ambient: return d.ambient_texture;
+    }
+    return -1;
 }
 
 std::size_t max_light_vec4s(std::size_t lights) { return std::max<std::size_t>(lights, 1) * 7; }
@@ -381,7 +449,9 @@ MaterialTable material_table(const DrawList& draws) {
     std::map<std::array<double, 14>, uint32_t> seen;
     for (const PreparedDraw& d : draws.draws) {
         const Material& m = d.draw.material;
-        const bool tints = d.draw.base_texture < 0 || d.draw.texture_tints_ambient;
+        // The base texture multiplies the ambient colour (white where the draw has none), unless the
+        // draw keeps it untextured or gives it a texture of its own.
+        const bool tints = d.draw.ambient_texture < 0 && (d.draw.base_texture < 0 || d.draw.texture_tints_ambient);
         const std::array<double, 14> key{m.ambient.r,  m.ambient.g,  m.ambient.b,  m.diffuse.r,  m.diffuse.g,
                                          m.diffuse.b,  m.specular.r, m.specular.g, m.specular.b, m.emission.r,
                                          m.emission.g, m.emission.b, m.shininess,  tints ? 1.0 : 0.0};

@@ -27,6 +27,10 @@ struct ShaderFeatures {
     bool material_buffer = false;  // MATERIALS: materials come from the Materials buffer
     bool vertex_color = false;     // VERTEX_COLOR: a colour stream tints ambient and diffuse
     bool texture = false;          // TEXTURE: a base colour texture (UV stream, set 1) tints them too
+    // With texture: the other maps, each a set of its own after set 1 (texture_sets), each a module
+    // define: EMISSION_MAP multiplies the emission colour, SPECULAR_MAP the specular colour,
+    // AMBIENT_MAP the ambient colour where that does not follow the base texture.
+    bool emission_map = false, specular_map = false, ambient_map = false;
     uint32_t directional = 0, point = 0, spot = 0;
     bool ambient = false, light_ambient = false, diffuse = false, specular = false, emission = false;
     bool attenuation = false, range = false, smooth_cone = false, phong = false, local_viewer = false;
@@ -48,8 +52,9 @@ struct FeatureChoice {
 struct MaterialSummary {
     bool ambient = false, diffuse = false, specular = false, emission = false;
     bool shared_ambient = true;  // every material has ambient == diffuse
-    // A textured draw keeps its ambient colour untextured (Draw::texture_tints_ambient false): the
-    // ambient colour then comes from the Materials buffer, whose ambient slot says it per record.
+    // A textured draw keeps its ambient colour untextured (Draw::texture_tints_ambient false), or
+    // a draw has an ambient texture of its own: the ambient colour then comes from the Materials
+    // buffer, whose ambient slot says per record whether the base texture multiplies it.
     bool untextured_ambient = false;
 };
 MaterialSummary summarize_materials(const DrawList& draws);
@@ -92,8 +97,9 @@ struct ModulePair {
 ModulePair shader_modules(const ShaderFeatures& f);
 
 // Every pipeline shape lambert can build: each variant with and without the position varying,
-// the materials buffer, the vertex colours and the texture, and each of those with normals also
-// with the normal output. check-shaders and the tests go through this list.
+// the materials buffer, the vertex colours and the texture, with the materials buffer and the
+// texture also with each combination of the other maps (the specular map where there are
+// normals), and each of those with normals also with the normal output. check-shaders and the tests go through this list.
 struct PipelineShape {
     ShaderFeatures features;  // variant, world_position, material_buffer, vertex_color set; terms as for a lit scene
     ModulePair modules;
@@ -102,6 +108,14 @@ struct PipelineShape {
 };
 std::vector<PipelineShape> all_pipeline_shapes();
 
+// The texture sets a pipeline for `f` binds, in set order from LAMBERT_TEXTURE_SET on: the base
+// colour texture's (with f.texture), then those of the emission, specular and ambient maps it
+// reads (shaders/lighting.glsl numbers them the same way). Empty without a texture.
+enum class TextureMap { Base, Emission, Specular, Ambient };
+std::vector<TextureMap> texture_sets(const ShaderFeatures& f);
+// The draw's texture for `map` (an index into Scene::textures, or -1).
+int32_t map_texture(const Draw& d, TextureMap map);
+
 // Light records for the Lights buffer, in the order the shaders read them (directional, point,
 // spot), positions camera-relative to `camera` (subtracted in double).
 std::vector<glm::vec4> pack_lights(const Lighting& lighting, const ShaderFeatures& f, const Camera& camera);
@@ -109,7 +123,8 @@ std::vector<glm::vec4> pack_lights(const Lighting& lighting, const ShaderFeature
 std::size_t max_light_vec4s(std::size_t lights);
 
 // The distinct materials of `draws` (in first-use order) and each draw's index into them. A
-// material counts as another when a textured draw leaves its ambient colour untextured.
+// material counts as another when a textured draw leaves its ambient colour untextured (or to
+// its own ambient texture).
 struct MaterialTable {
     std::vector<Material> materials;
     std::vector<char> ambient_textured;   // per material: the texture multiplies its ambient colour

@@ -21,8 +21,14 @@ DrawList prepare_draws(const Scene& scene) {
     for (const Draw& d : scene.draws) {
         PreparedDraw p{d, normal_matrix(glm::dmat3(d.model))};
         const bool uvs = d.mesh < scene.meshes.size() && !scene.meshes[d.mesh].uvs.empty();
-        if (d.base_texture < 0 || std::size_t(d.base_texture) >= scene.textures.size() || !uvs) p.draw.base_texture = -1;
-        if (p.draw.base_texture >= 0) list.features.textures = true;
+        const auto usable = [&](int32_t& t, bool colour) {
+            if (t < 0 || std::size_t(t) >= scene.textures.size() || !uvs || !colour) t = -1;
+            return t >= 0;
+        };
+        if (usable(p.draw.base_texture, true)) list.features.textures = true;
+        if (usable(p.draw.emission_texture, any(d.material.emission))) list.features.emission_maps = true;
+        if (usable(p.draw.specular_texture, any(d.material.specular))) list.features.specular_maps = true;
+        if (usable(p.draw.ambient_texture, any(d.material.ambient))) list.features.ambient_maps = true;
         if (p.normal.cls == TransformClass::General || p.normal.cls == TransformClass::Singular)
             list.features.general_transform = true;
         if (p.normal.mirrored) list.features.mirrored = true;

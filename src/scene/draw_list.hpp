@@ -11,7 +11,9 @@
 namespace lambert {
 
 struct PreparedDraw {
-    Draw draw;  // base_texture is -1 unless it names a texture of the scene and the mesh has uvs
+    // base_texture (and each other map) is -1 unless it names a texture of the scene and the mesh
+    // has uvs; an other map is -1 too where the colour it multiplies is black.
+    Draw draw;
     NormalMatrix normal;  // of draw.model's upper-left 3x3
 };
 
@@ -22,6 +24,9 @@ struct Features {
     bool mirrored = false;        // some draw has det < 0 (front face flipped for it)
     bool vertex_colors = false;   // some draw's mesh has vertex colours (Mesh::colors)
     bool textures = false;        // some draw has a base colour texture and its mesh has uvs
+    bool emission_maps = false;   // some draw has an emission texture (and uvs, and an emission colour)
+    bool specular_maps = false;   // ... a specular texture (and a specular colour)
+    bool ambient_maps = false;    // ... an ambient texture (and an ambient colour)
 };
 
 struct DrawList {

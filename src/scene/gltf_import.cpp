@@ -212,7 +212,7 @@ std::optional<uint32_t> GltfReader::primitive_mesh(int mesh_index, std::size_t p
 // and diffuse, as before; emissiveFactor times KHR_materials_emissive_strength's emissiveStrength
 // is the emission; there is no specular term (metallic-roughness has no Phong equivalent). With
 // KHR_materials_unlit the surface shows its base colour whatever the lights: emission = base
-// colour, ambient = diffuse = specular = 0. The base colour texture is set by visit_node.
+// colour, ambient = diffuse = specular = 0. The textures are set by visit_node.
 Draw GltfReader::primitive_draw(const tinygltf::Primitive& prim) const {
     Draw d;
     if (prim.material >= 0) {
@@ -344,8 +344,8 @@ void GltfReader::visit_node(int index) {
         const tinygltf::Mesh& mesh = m_.meshes[static_cast<std::size_t>(node.mesh)];
         if (mesh.primitives.empty()) fail("mesh " + std::to_string(node.mesh) + " has no primitives (or they are not an array)");
         for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
-            const std::optional<GltfTextureRef> tex = material_ ? std::nullopt : textures_.base_color(mesh.primitives[p].material);
-            const std::optional<uint32_t> id = primitive_mesh(node.mesh, p, tex ? &*tex : nullptr);
+            const GltfMaterialMaps tex = material_ ? GltfMaterialMaps{} : textures_.maps(mesh.primitives[p].material);
+            const std::optional<uint32_t> id = primitive_mesh(node.mesh, p, tex.uv());
             if (!id) continue;  // no triangles to draw
             if (out_.draws.size() >= max_draws_)  // before the draws are made: 3,000 nodes x 3,000 primitives is small
                 fail("the file makes more than " + std::to_string(max_draws_) +
@@ -353,7 +353,7 @@ void GltfReader::visit_node(int index) {
             Draw d = primitive_draw(mesh.primitives[p]);
             d.mesh = *id;
             d.model = stack_.top();
-            if (tex && !out_.meshes[*id].uvs.empty()) d.base_texture = tex->texture;
+            if (!out_.meshes[*id].uvs.empty()) tex.apply(d);
             out_.draws.push_back(d);
         }
     }

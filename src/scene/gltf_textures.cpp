@@ -111,13 +111,13 @@ void GltfTextures::prefetch() {
     // The images the materials' base colour textures name, once each, with their bytes. A read
     // that fails is left to image(), which reports it when a primitive uses the image.
     std::vector<int> wanted;
-    for (const tinygltf::Material& mat : m_.materials) {
-        const int t = mat.pbrMetallicRoughness.baseColorTexture.index;
-        if (t < 0 || static_cast<std::size_t>(t) >= m_.textures.size()) continue;
-        const int i = m_.textures[static_cast<std::size_t>(t)].source;
-        if (i >= 0 && static_cast<std::size_t>(i) < m_.images.size() && std::find(wanted.begin(), wanted.end(), i) == wanted.end())
-            wanted.push_back(i);
-    }
+    for (const tinygltf::Material& mat : m_.materials)
+        for (const int t : {mat.pbrMetallicRoughness.baseColorTexture.index, mat.emissiveTexture.index}) {
+            if (t < 0 || static_cast<std::size_t>(t) >= m_.textures.size()) continue;
+            const int i = m_.textures[static_cast<std::size_t>(t)].source;
+            if (i >= 0 && static_cast<std::size_t>(i) < m_.images.size() && std::find(wanted.begin(), wanted.end(), i) == wanted.end())
+                wanted.push_back(i);
+        }
     struct Job {
         int index;
         std::span<const uint8_t> bytes;
@@ -159,24 +159,24 @@ void GltfTextures::prefetch() {
         if (results[k].done) decoded_[jobs[k].index] = std::move(results[k]);
 }
 
-std::optional<uint32_t> GltfTextures::image(int index) {
+std::optional<uint32_t> GltfTextures::image(int index, const char* untextured) {
     if (const auto hit = images_.find(index); hit != images_.end()) return hit->second;
     std::optional<uint32_t>& slot = images_[index];
     const std::string ctx = gltf_.name + ": image " + std::to_string(index);
     if (index < 0 || static_cast<std::size_t>(index) >= m_.images.size()) {
-        warn("image " + std::to_string(index) + " does not exist; drawn untextured");
+        warn("image " + std::to_string(index) + " does not exist; " + untextured);
         return slot;
     }
     const tinygltf::Image& img = m_.images[static_cast<std::size_t>(index)];
     std::string name, why;
     const std::optional<std::span<const uint8_t>> bytes = bytes_of(index, name, why);
     if (!bytes) {
-        warn("image " + std::to_string(index) + " " + why + "; drawn untextured");
+        warn("image " + std::to_string(index) + " " + why + "; " + untextured);
         return slot;
     }
     if (texture_codec(*bytes) == TextureCodec::Unknown) {
         warn("image " + std::to_string(index) + " is neither a PNG nor a JPEG image (" +
-             (img.mimeType.empty() ? std::string("no mimeType") : quote_input(img.mimeType)) + "); drawn untextured");
+             (img.mimeType.empty() ? std::string("no mimeType") : quote_input(img.mimeType)) + "); " + untextured);
         return slot;
     }
     TextureImage t;
@@ -228,38 +228,51 @@ void GltfTextures::read_transform(const tinygltf::TextureInfo& info, const std::
     ref.transform = {c * scale[0], -s * scale[1], offset[0], s * scale[0], c * scale[1], offset[1]};
 }
 
-std::optional<GltfTextureRef> GltfTextures::base_color(int material) {
-    if (material < 0 || static_cast<std::size_t>(material) >= m_.materials.size()) return std::nullopt;
-    if (const auto hit = materials_.find(material); hit != materials_.end()) return hit->second;
-    std::optional<GltfTextureRef>& slot = materials_[material];
+std::optional<GltfTextureRef> GltfTextures::reference(int material, const tinygltf::TextureInfo& info, const char* field,
+                                                       const char* untextured) {
     const tinygltf::Material& mat = m_.materials[static_cast<std::size_t>(material)];
-    const tinygltf::TextureInfo& info = mat.pbrMetallicRoughness.baseColorTexture;
-    const std::string ctx = "material " + std::to_string(material) + " baseColorTexture";
-    if (info.index < 0) return slot;  // none (or an invalid negative index, which tinygltf keeps)
+    const std::string ctx = "material " + std::to_string(material) + " " + field;
+    if (info.index < 0) return std::nullopt;  // none (or an invalid negative index, which tinygltf keeps)
     if (static_cast<std::size_t>(info.index) >= m_.textures.size()) {
-        warn(ctx + ": texture " + std::to_string(info.index) + " does not exist; drawn untextured");
-        return slot;
+        warn(ctx + ": texture " + std::to_string(info.index) + " does not exist; " + untextured);
+        return std::nullopt;
     }
     if (mat.extensions.count("KHR_materials_unlit")) {
         warn(ctx + ": an unlit material's texture is not drawn (lambert's unlit surface is its emission)");
-        return slot;
+        return std::nullopt;
     }
     GltfTextureRef ref{-1, info.texCoord, {1.0, 0.0, 0.0, 0.0, 1.0, 0.0}};
     read_transform(info, ctx, ref);
     if (ref.texcoord < 0 || ref.texcoord > 7) {
-        warn(ctx + ": texCoord " + std::to_string(ref.texcoord) + " is not a TEXCOORD set lambert reads; drawn untextured");
-        return slot;
+        warn(ctx + ": texCoord " + std::to_string(ref.texcoord) + " is not a TEXCOORD set lambert reads; " + untextured);
+        return std::nullopt;
     }
     const tinygltf::Texture& tex = m_.textures[static_cast<std::size_t>(info.index)];
     const TextureSampler s = sampler(tex.sampler);
-    const std::optional<uint32_t> img = image(tex.source);
-    if (!img) return slot;
+    const std::optional<uint32_t> img = image(tex.source, untextured);
+    if (!img) return std::nullopt;
     Texture t;
     t.image = *img;
     t.sampler = s;
-    const int32_t id = texture_index(out_.textures, t);
-    ref.texture = id;
-    slot = ref;
+    ref.texture = texture_index(out_.textures, t);
+    return ref;
+}
+
+GltfMaterialMaps GltfTextures::maps(int material) {
+    if (material < 0 || static_cast<std::size_t>(material) >= m_.materials.size()) return {};
+    if (const auto hit = materials_.find(material); hit != materials_.end()) return hit->second;
+    GltfMaterialMaps& slot = materials_[material];
+    const tinygltf::Material& mat = m_.materials[static_cast<std::size_t>(material)];
+    slot.base = reference(material, mat.pbrMetallicRoughness.baseColorTexture, "baseColorTexture", "drawn untextured");
+    slot.emission = reference(material, mat.emissiveTexture, "emissiveTexture", "the emission is drawn untextured");
+    // One set of texture coordinates per mesh (the base colour texture's): an emission texture
+    // read at others is left out.
+    if (slot.base && slot.emission && (slot.base->texcoord != slot.emission->texcoord || slot.base->transform != slot.emission->transform)) {
+        warn("material " + std::to_string(material) + " emissiveTexture: its " +
+             (slot.base->texcoord != slot.emission->texcoord ? "texCoord differs" : "KHR_texture_transform differs") +
+             " from baseColorTexture's (lambert reads one set of texture coordinates); the emission is drawn untextured");
+        slot.emission.reset();
+    }
     return slot;
 }
 

@@ -78,7 +78,8 @@ void import_model(InputFiles& files, const InputFile& file, const std::filesyste
     for (Texture& t : part.textures) t.image += image_base;
     for (Draw& d : part.draws) {
         d.mesh += static_cast<uint32_t>(base);
-        if (d.base_texture >= 0) d.base_texture += texture_base;
+        for (int32_t* t : {&d.base_texture, &d.emission_texture, &d.specular_texture, &d.ambient_texture})
+            if (*t >= 0) *t += texture_base;
     }
     // Only nothrow moves from here on (after the reserves), so the strong guarantee holds.
     std::move(part.meshes.begin(), part.meshes.end(), std::back_inserter(scene.meshes));

@@ -47,7 +47,7 @@ struct UvKeyHash {
 struct Bucket {
     Mesh mesh;
     int material = -1;
-    const ObjMaterialTexture* texture = nullptr;  // set when the material's map_Kd is drawn: the mesh gets uvs
+    const ObjMaterialTexture* texture = nullptr;  // set when a map of the material is drawn: the mesh gets uvs
     std::size_t missing_uv_face = 0;              // 1-based: the first face of a textured bucket without vt
     std::unordered_map<uint64_t, uint32_t> vertex_of;  // dedup key -> vertex in mesh, unless in ObjBuilder::first_
     std::unordered_map<UvKey, uint32_t, UvKeyHash> uv_vertex_of;  // textured buckets: (key, texcoord) -> vertex
@@ -230,7 +230,7 @@ void ObjBuilder::add_shape(const tinyobj::shape_t& shape, std::vector<Bucket>& o
             b.material = material;
             b.mesh.name = shape.name;
             if (material >= 0 && static_cast<std::size_t>(material) < textures_.size() &&
-                textures_[static_cast<std::size_t>(material)].texture >= 0)
+                textures_[static_cast<std::size_t>(material)].uvs())
                 b.texture = &textures_[static_cast<std::size_t>(material)];
             if (one_material) {
                 reserve_huge(b.mesh.positions, corners);
@@ -457,7 +457,7 @@ void import_obj(InputFiles& files, const InputFile& obj, Scene& out, const glm::
         d.model = model;
         if (b.texture && b.missing_uv_face > 0) {
             out.warnings.push_back(file + ": object '" + quote_input(b.mesh.name) + "' face " + std::to_string(b.missing_uv_face) +
-                                   " has no texture coordinates (vt) for its material's map_Kd; drawn untextured");
+                                   " has no texture coordinates (vt) for its material's maps; drawn untextured");
             b.texture = nullptr;
             b.mesh.uvs.clear();
             b.mesh.uvs.shrink_to_fit();
@@ -467,12 +467,16 @@ void import_obj(InputFiles& files, const InputFile& obj, Scene& out, const glm::
             const auto mi = static_cast<std::size_t>(b.material);
             b.mesh.name += (b.mesh.name.empty() ? "" : "/") + mat.name;
             const bool has_kd = mi < parsed.material_maps.size() && parsed.material_maps[mi].has_kd;
-            d.material = mtl_material(mat, file, has_kd, b.texture != nullptr);
+            d.material = mtl_material(mat, file, has_kd, b.texture && b.texture->texture >= 0);
             if (b.texture) {
                 d.base_texture = b.texture->texture;
-                // The ambient colour follows the diffuse one (Ka absent or 0 0 0), or map_Ka is map_Kd.
+                // The ambient colour follows the diffuse one (Ka absent or 0 0 0), or map_Ka is map_Kd;
+                // not where map_Ka is its own texture.
                 const bool follows = mat.ambient[0] == 0 && mat.ambient[1] == 0 && mat.ambient[2] == 0;
-                d.texture_tints_ambient = follows || b.texture->ambient_map;
+                d.texture_tints_ambient = (follows || b.texture->ambient_map) && b.texture->ambient < 0;
+                d.emission_texture = b.texture->emission;
+                d.specular_texture = b.texture->specular;
+                d.ambient_texture = b.texture->ambient;
             }
         }
         if (material) d.material = *material;

@@ -1,13 +1,17 @@
 // The texture maps of an OBJ file's materials for the importer (scene/obj_import.cpp): map_Kd,
 // drawn as the draw's base colour texture, which multiplies Kd and, where the ambient colour
 // follows the diffuse one, Ka (Ka absent or 0 0 0, or a map_Ka naming the same image with the
-// same options). Images are decoded once per file however many materials name them, as sRGB
-// (a colour map). Policy, as for glTF's images (scene/gltf_textures.hpp):
+// same options); map_Ke times Ke as the emission, map_Ks times Ks as the specular colour, and any
+// other map_Ka times Ka as the ambient colour. A mesh has one set of texture coordinates: map_Kd's
+// -o/-s, or without map_Kd those of the first other map drawn (map_Ke, map_Ks, map_Ka); a map
+// with other -o/-s is left out with a warning. Images are decoded once per file however many
+// materials name them, as sRGB (colour maps, as exporters write them). Policy, as for glTF's
+// images (scene/gltf_textures.hpp):
 //  - a map whose file resolves outside the folder of the .mtl that names it, an image over a
 //    budget, corrupt or truncated: InputError (exit 3) naming the .mtl, line and reason;
 //  - a map whose file is not there, an image neither PNG nor JPEG, a statement without a file
-//    name: a warning (Scene::warnings) naming the .mtl and line; the material is drawn untextured;
-//  - map_Ks and map_Ke, and a map_Ka that differs from map_Kd, are not drawn: a warning each.
+//    name: a warning (Scene::warnings) naming the .mtl, line and statement; that colour is drawn
+//    untextured.
 #pragma once
 
 #include <cstdint>
@@ -28,6 +32,8 @@ namespace lambert {
 struct ObjMaterialTexture {
     int32_t texture = -1;  // into Scene::textures; -1: the material is drawn untextured
     bool ambient_map = false;  // map_Ka names the same image with the same options as map_Kd
+    int32_t emission = -1, specular = -1, ambient = -1;  // map_Ke, map_Ks, another map_Ka (Scene::textures)
+    bool uvs() const { return texture >= 0 || emission >= 0 || specular >= 0 || ambient >= 0; }  // the mesh gets uvs
     double offset[2] = {0.0, 0.0};
     double scale[2] = {1.0, 1.0};
 };
@@ -39,7 +45,8 @@ public:
     ObjMaterialTexture resolve(const MtlMaps& maps);
 
 private:
-    std::optional<uint32_t> image(const MtlMaps& maps, const MtlMap& map);  // into Scene::images
+    // Into Scene::images; nullopt: not drawn (warned, ending with `untextured`).
+    std::optional<uint32_t> image(const MtlMaps& maps, const MtlMap& map, const char* key, const char* untextured);
     void warn(const std::string& what) { out_.warnings.push_back(what); }
 
     InputFiles& files_;

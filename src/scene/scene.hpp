@@ -40,8 +40,17 @@ struct Draw {
     bool double_sided = false;         // false: back faces are culled
     int32_t base_texture = -1;         // index into Scene::textures, or -1; read at the mesh's uvs
     // The base colour texture multiplies the diffuse colour, and the ambient colour too unless this
-    // is false (an OBJ material whose Ka is its own colour, without map_Ka: Ka is drawn untextured).
+    // is false (an OBJ material whose Ka is its own colour: Ka is drawn untextured, or by its own
+    // map_Ka, ambient_texture).
     bool texture_tints_ambient = true;
+    // The other maps, each an index into Scene::textures or -1, read at the same uvs (sRGB-encoded
+    // like the base colour): the emission texture multiplies material.emission (glTF
+    // emissiveTexture, OBJ map_Ke), the specular texture material.specular (OBJ map_Ks), the
+    // ambient texture material.ambient where that does not follow the base texture (OBJ map_Ka
+    // other than map_Kd; texture_tints_ambient is false then).
+    int32_t emission_texture = -1;
+    int32_t specular_texture = -1;
+    int32_t ambient_texture = -1;
 };
 
 // A camera that a model file defines (a glTF camera, placed by the node that uses it), in world
