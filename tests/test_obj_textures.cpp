@@ -78,6 +78,7 @@ Scene load_quad(const fs::path& obj, bool lit) {
 struct MapOptions {
     Material material;
     bool tints_ambient = true;
+    bool tints_emission = false;  // a map_Ke of the same image: Ke x texel
     double offset[2] = {0.0, 0.0};
     double scale[2] = {1.0, 1.0};
     bool flip = true;  // false: the expectation of a lookup that forgets OBJ's v runs up
@@ -97,6 +98,7 @@ std::optional<glm::dvec3> expected_at(const Scene& s, double px, double py, cons
     Material m = o.material;
     if (o.tints_ambient) m.ambient *= *t;
     m.diffuse *= *t;
+    if (o.tints_emission) m.emission *= *t;
     return shade(m, s.lighting, p);
 }
 
@@ -189,6 +191,36 @@ TEST_F(ObjTextures, AmbientOnlyWithAnUntexturedKaUsesTheMaterialsBuffer) {
     const RgbaImage img = render(s, kSize);
     const uint8_t* centre = img.pixel(32, 32);
     for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(int(centre[ch]), int(to_unorm8(std::array{0.5, 0.9, 0.6}[std::size_t(ch)])), 1);
+}
+
+TEST_F(ObjTextures, MapKeTimesKeIsTheEmissionAtItsOwnOptions) {
+    // No map_Kd, black Kd and Ka, no light: each pixel is Ke x the map_Ke texel, read at map_Ke's
+    // -o/-s (the mesh's coordinates), per fragment and per vertex.
+    const ObjQuad q("Ka 0 0 0\nKd 0 0 0\nKe 0.9 0.8 0.7\nmap_Ke -o 0.25 -0.5 -s 0.75 1.5 texels.png\n");
+    for (const std::optional<Variant> v : {std::optional<Variant>(), std::optional<Variant>(Variant::Gouraud)}) {
+        SCOPED_TRACE(v ? "gouraud" : "per fragment");
+        Scene s = load_quad(q.obj, false);
+        s.lighting.ambient = glm::dvec3(0.0);
+        ASSERT_EQ(s.draws.at(0).base_texture, -1);
+        ASSERT_EQ(s.draws[0].emission_texture, 0);
+        EXPECT_TRUE(s.warnings.empty());
+        MapOptions o;
+        o.material.ambient = o.material.diffuse = glm::dvec3(0.0);
+        o.material.emission = f3(0.9f, 0.8f, 0.7f);
+        o.tints_emission = true;
+        o.offset[0] = 0.25;
+        o.offset[1] = -0.5;
+        o.scale[0] = 0.75;
+        o.scale[1] = 1.5;
+        int compared = 0;
+        const RgbaImage img = render(s, kSize, v);
+        const int e = max_error(img, s, compared, o);
+        std::printf("[obj-textures] map_Ke %s: %d pixels, max error %d\n", v ? "gouraud" : "fragment", compared, e);
+        EXPECT_LE(e, 1);
+        EXPECT_GE(compared, 1200);
+        o.tints_emission = false;  // negative control: the emission untextured
+        EXPECT_GT(max_error(img, s, compared, o), 40);
+    }
 }
 
 TEST_F(ObjTextures, AMissingMapDrawsThePixelsOfNoMap) {
