@@ -38,6 +38,10 @@ inline const std::map<std::string, std::size_t>& usable_bad_files() {
         {"obj/trimesh_obj_with_no_face_in_chunk.obj", 1},
         // A map_Kd whose image is not there: drawn untextured with a warning (models.md#obj-texture-maps).
         {"obj/obj-map-missing.obj", 2},
+        // The same for a map_Ks, and an emissiveTexture index that names no texture: that colour
+        // drawn untextured with a warning.
+        {"obj/obj-map-ks-missing.obj", 2},
+        {"gltf/emissive-index-out-of-range.gltf", 1},
     };
     return usable;
 }
