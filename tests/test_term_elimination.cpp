@@ -403,10 +403,18 @@ TEST(TermElimination, EachOtherMapOnlyWhereADrawHasOne) {
             EXPECT_EQ(has(LAMBERT_VARYING_AMBIENT_FRONT) && has(LAMBERT_VARYING_AMBIENT_BACK), (which & 4) != 0);
         }
     }
-    // A map whose colour is black, or on a mesh without texture coordinates, is not read.
+    // A map whose colour is black, or on a mesh without texture coordinates, is not read: here
+    // beside a second draw that emits untextured (so the emission term is live).
     Scene black = with(1);
+    black.draws.push_back(black.draws[0]);
     black.draws[0].material.emission = glm::dvec3(0.0);
-    EXPECT_FALSE(build(black).features.emission_map);
+    black.draws[1].emission_texture = -1;
+    const Specialized b = build(black);
+    EXPECT_TRUE(b.features.emission);
+    EXPECT_FALSE(b.features.emission_map);
+    Scene control = black;  // its control: the same with the first draw emitting
+    control.draws[0].material.emission = glm::dvec3(0.1);
+    EXPECT_TRUE(build(control).features.emission_map);
     Scene no_uvs = with(7);
     no_uvs.meshes[0].uvs.clear();
     const Specialized n = build(no_uvs);

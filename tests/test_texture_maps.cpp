@@ -231,6 +231,14 @@ TEST_F(TextureMaps, AnAmbientTextureOfItsOwnAndEveryMapAtOnce) {
     follows.ambient = -1;  // the expectation of an ambient colour that follows the base texture
     int compared = 0;
     EXPECT_GT(max_error(s, std::nullopt, follows, compared), 20);
+    // An ambient texture on a draw without a base colour texture: the renderer, not the draw's
+    // flag, keeps the white base texel off the ambient colour.
+    Maps alone;
+    alone.ambient = 1;
+    Scene lone = quad(m, alone, true);
+    lone.lighting.ambient = {0.6, 0.6, 0.6};
+    lone.draws[0].texture_tints_ambient = true;  // what a draw that names no base texture carries
+    expect_matches(lone, alone, "ambient alone");
     Maps all = own;
     all.emission = 1;
     all.specular = 1;

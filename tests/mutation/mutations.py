@@ -810,7 +810,7 @@ MUTATIONS = [
          find="        const bool tints = d.draw.ambient_texture < 0 && (d.draw.base_texture < 0 || d.draw.texture_tints_ambient);",
          replace="        const bool tints = d.draw.base_texture < 0 || d.draw.texture_tints_ambient;",
          what="a draw with its own ambient texture flagged as following the base texture",
-         tests=["test_texture_maps:*AmbientTexture*"]),
+         tests=["test_texture_maps:*AmbientTextureOfItsOwn*"]),
     dict(id="emission-map-choice", file="src/render/shader_features.cpp",
          find="    f.emission_map = list.features.emission_maps && f.emission;",
          replace="    f.emission_map = false;",
