@@ -197,6 +197,22 @@ TEST(ObjTextureMaps, MapKeAndMapKsAreTheEmissionAndSpecularTextures) {
         EXPECT_TRUE(s.meshes[0].uvs.empty());
         EXPECT_TRUE(has_warning(s, "quad.mtl: line 3: map_Ke 'nowhere.png' names no file; the emission is drawn untextured"));
     }
+    {
+        // map_Ke without Ke and map_Ks without illum 2: each map multiplies a black colour, draws
+        // nothing, and says so (once per material).
+        TempDir dir;
+        const Scene s = load(write_quad(dir, "Kd 1 1 1\nKs 1 1 1\nmap_Ke texels.png\nmap_Ks texels.png\n"));
+        EXPECT_EQ(s.draws.at(0).material.emission, glm::dvec3(0.0));
+        EXPECT_TRUE(has_warning(s, "quad.mtl: line 4: map_Ke multiplies Ke, which is 0 0 0 (an absent Ke reads as 0 0 0): the map draws nothing"));
+        EXPECT_TRUE(has_warning(s, "quad.mtl: line 5: map_Ks multiplies Ks, which is 0 0 0 or not drawn (illum below 2)"));
+        EXPECT_EQ(s.warnings.size(), 2u);
+    }
+    {
+        // The same maps under live colours: no warning.
+        TempDir dir;
+        const Scene s = load(write_quad(dir, "Kd 1 1 1\nKs 1 1 1\nillum 2\nKe 0.5 0.5 0.5\nmap_Ke texels.png\nmap_Ks texels.png\n"));
+        EXPECT_TRUE(s.warnings.empty());
+    }
 }
 
 TEST(ObjTextureMaps, MissingMapsAndFacesWithoutVtAreDrawnUntexturedWithAWarning) {

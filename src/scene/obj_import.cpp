@@ -391,6 +391,21 @@ Material mtl_material(const tinyobj::material_t& mat, const std::string& file, b
     return m;
 }
 
+// A drawn map_Ke or map_Ks multiplies Ke or Ks; where that colour is black (tinyobjloader reads
+// an absent Ke or Ks as 0 0 0, and Ks counts only with illum >= 2) the map changes nothing and the
+// renderer leaves it out. Say so, naming the map's line, rather than drop it silently.
+void warn_black_maps(const MtlMaps& maps, const Draw& d, std::vector<std::string>& warnings) {
+    const auto line = [&](const std::optional<MtlMap>& m, const char* key) {
+        return maps.mtl_name + ": line " + std::to_string(m->line) + ": " + key;
+    };
+    if (d.emission_texture >= 0 && maps.ke && d.material.emission == glm::dvec3(0.0))
+        warnings.push_back(line(maps.ke, "map_Ke") + " multiplies Ke, which is 0 0 0 (an absent Ke reads as 0 0 0): the map "
+                                                     "draws nothing (write Ke 1 1 1 for its texels to be the emission)");
+    if (d.specular_texture >= 0 && maps.ks && d.material.specular == glm::dvec3(0.0))
+        warnings.push_back(line(maps.ks, "map_Ks") + " multiplies Ks, which is 0 0 0 or not drawn (illum below 2): the map "
+                                                     "draws nothing (write Ks 1 1 1 and illum 2 for its texels to be the specular colour)");
+}
+
 }  // namespace
 
 void import_obj(InputFiles& files, const InputFile& obj, Scene& out, const glm::dmat4& model,
@@ -437,6 +452,7 @@ void import_obj(InputFiles& files, const InputFile& obj, Scene& out, const glm::
     }
 
     std::vector<Bucket> buckets;
+    std::vector<char> black_map_warned(materials.size(), 0);  // once per material, however many draws use it
     ObjBuilder builder(file, attrib, facts, options, textures);
     for (const tinyobj::shape_t& shape : shapes) builder.add_shape(shape, buckets);
     if (buckets.size() > options.max_draws)
@@ -477,6 +493,10 @@ void import_obj(InputFiles& files, const InputFile& obj, Scene& out, const glm::
                 d.emission_texture = b.texture->emission;
                 d.specular_texture = b.texture->specular;
                 d.ambient_texture = b.texture->ambient;
+                if (mi < parsed.material_maps.size() && !black_map_warned[mi]) {
+                    black_map_warned[mi] = 1;
+                    warn_black_maps(parsed.material_maps[mi], d, out.warnings);
+                }
             }
         }
         if (material) d.material = *material;
