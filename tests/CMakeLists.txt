@@ -39,6 +39,7 @@ lambert_add_gtest(test_import_gltf cpu test_import_gltf.cpp)
 lambert_add_gtest(test_gltf_accessors cpu test_gltf_accessors.cpp)
 lambert_add_gtest(test_import_obj cpu test_import_obj.cpp)
 lambert_add_gtest(test_obj_parse cpu test_obj_parse.cpp)
+lambert_add_gtest(test_optional_thread cpu test_optional_thread.cpp)
 lambert_add_gtest(test_import_bad cpu test_import_bad.cpp)
 lambert_add_gtest(test_scene_file cpu test_scene_file.cpp)
 # The fuzzers' findings (tests/data/fuzz-regressions/), replayed through their entry point.

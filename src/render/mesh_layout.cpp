@@ -6,6 +6,7 @@
 #include <functional>
 #include <thread>
 
+#include "io/optional_thread.hpp"
 #include "render/vertex_order.hpp"
 
 namespace lambert {
@@ -13,23 +14,26 @@ namespace {
 
 constexpr std::size_t kTwoThreadIndices = std::size_t(3) << 17;  // 393,216 indices: 131,072 triangles
 
-// Runs a(), and b() on a second thread; rethrows the first exception of either.
+// Runs a(), and b() on a second thread (or first, on this one, where no thread can be started);
+// rethrows the first exception of either.
 void both(const std::function<void()>& a, const std::function<void()>& b) {
     std::exception_ptr failed;
-    std::thread helper([&] {
+    auto second = [&] {
         try {
             b();
         } catch (...) {
             failed = std::current_exception();
         }
-    });
+    };
+    std::jthread helper = thread_if_possible(second);
+    if (!helper.joinable()) second();
     try {
         a();
     } catch (...) {
-        helper.join();
+        if (helper.joinable()) helper.join();
         throw;
     }
-    helper.join();
+    if (helper.joinable()) helper.join();
     if (failed) std::rethrow_exception(failed);
 }
 

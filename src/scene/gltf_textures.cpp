@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "image/texture_decode.hpp"
+#include "io/optional_thread.hpp"
 #include "scene/gltf_prescan.hpp"
 #include "scene/input_error.hpp"
 
@@ -152,9 +153,9 @@ void GltfTextures::prefetch() {
             results[k].done = true;
         }
     };
-    std::thread helper(work);
+    std::jthread helper = thread_if_possible(work);  // none to be had: work() alone decodes every job
     work();
-    helper.join();
+    if (helper.joinable()) helper.join();
     for (std::size_t k = 0; k < jobs.size(); ++k)
         if (results[k].done) decoded_[jobs[k].index] = std::move(results[k]);
 }

@@ -22,6 +22,7 @@
 #include <glm/geometric.hpp>
 
 #include "io/huge_pages.hpp"
+#include "io/optional_thread.hpp"
 #include "io/pages_ahead.hpp"
 #include "scene/input_error.hpp"
 #include "scene/mesh_tools.hpp"
@@ -325,7 +326,7 @@ void ObjBuilder::add_flat_triangles(const tinyobj::shape_t& shape, const std::st
                                 {b.mesh.normals.data(), corners * sizeof(glm::vec3)}});
         std::vector<glm::vec3>& normals = b.mesh.normals;
         std::exception_ptr error;
-        std::jthread second([&] {
+        auto fill_normals = [&] {
             try {
                 for (std::size_t c = 0; c < corners; c += 3) {
                     const tinyobj::index_t* face = m.indices.data() + c;
@@ -336,12 +337,14 @@ void ObjBuilder::add_flat_triangles(const tinyobj::shape_t& shape, const std::st
             } catch (...) {
                 error = std::current_exception();
             }
-        });
+        };
+        std::jthread second = thread_if_possible(fill_normals);
+        if (!second.joinable()) fill_normals();  // no thread to be had: the same work here
         for (std::size_t c = 0; c < corners; ++c) {
             b.mesh.positions.push_back(position(m.indices[c].vertex_index));
             b.mesh.indices.push_back(static_cast<uint32_t>(c));
         }
-        second.join();
+        if (second.joinable()) second.join();
         if (error) std::rethrow_exception(error);
     }
     out.push_back(std::move(b));

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "io/huge_pages.hpp"
+#include "io/optional_thread.hpp"
 #include "io/pages_ahead.hpp"
 #include "scene/input_error.hpp"
 #include "scene/obj_parse.hpp"
@@ -149,6 +150,7 @@ private:
     bool texcoord(const char* p, const char* e);
     void reserve(const Counts& n);
     bool run_split(std::string_view text, std::size_t split);
+    bool run_whole(std::string_view text);  // the whole text on this thread
     void append(const FastParser& tail);
     // tinyobjloader's exportGroupsToShape for faces appended to shape_ as they came.
     void export_faces() {
@@ -433,7 +435,7 @@ bool FastParser::run_split(std::string_view text, std::size_t split) {
     std::exception_ptr tail_error;
     const char* const end = text.data() + text.size();
     const char* tail_at = text.data() + split;
-    std::jthread worker([&] {
+    auto read_tail = [&] {
         // Neither thread can throw before it has given the other its counts: no wait is endless.
         const Counts own = count_lines(text.substr(split));
         tail_counts.set_value(own);
@@ -446,7 +448,9 @@ bool FastParser::run_split(std::string_view text, std::size_t split) {
         } catch (...) {
             tail_error = std::current_exception();
         }
-    });
+    };
+    std::jthread worker = thread_if_possible(read_tail);
+    if (!worker.joinable()) return run_whole(text);  // no second thread: the one-thread parse
     const Counts head = count_lines(text.substr(0, split));
     head_counts.set_value(head);
     const Counts all = head + tail_future.get();
@@ -476,18 +480,22 @@ bool FastParser::run_split(std::string_view text, std::size_t split) {
     return lines(at, end);
 }
 
+bool FastParser::run_whole(std::string_view text) {
+    // Lines that end in a lone \r are counted as one here: the bounds are then too small, which
+    // only costs a reallocation.
+    reserve(count_lines(text));
+    const char* at = text.data();
+    return lines(at, text.data() + text.size());
+}
+
 bool FastParser::run(std::string_view text, std::size_t split_from) {
     const char* nl = split_from < text.size()
                          ? static_cast<const char*>(std::memchr(text.data() + split_from, '\n', text.size() - split_from))
                          : nullptr;
     if (nl && nl + 1 < text.data() + text.size()) {
         if (!run_split(text, std::size_t(nl + 1 - text.data()))) return false;
-    } else {
-        // Lines that end in a lone \r are counted as one here: the bounds are then too small, which
-        // only costs a reallocation.
-        reserve(count_lines(text));
-        const char* at = text.data();
-        if (!lines(at, text.data() + text.size())) return false;
+    } else if (!run_whole(text)) {
+        return false;
     }
     if (faces_since_group_ && ++out_.facts.objects > max_draws_) return false;
     export_faces();
