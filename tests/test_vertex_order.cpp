@@ -116,6 +116,7 @@ void expect_same_layout(std::span<const Mesh> meshes, bool normals_on, bool colo
         EXPECT_EQ(ra[i].first_index, rb[i].first_index) << i;
         EXPECT_EQ(ra[i].index_count, rb[i].index_count) << i;
         EXPECT_EQ(ra[i].vertex_offset, rb[i].vertex_offset) << i;
+        EXPECT_EQ(ra[i].vertex_count, rb[i].vertex_count) << i;
     }
     EXPECT_TRUE(a.indices == b.indices);
     EXPECT_TRUE(a.positions == b.positions);

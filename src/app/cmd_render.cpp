@@ -116,9 +116,18 @@ int open_device(const RenderArgs& args, const OutputPlan& plan, Extent extent, D
     return kExitOk;
 }
 
+// The draws of `scene` with the meshes `renderer` holds (Renderer::uploaded_meshes), for the
+// empty-frame warning once take_scene emptied the scene's.
+Scene uploaded(const Scene& scene, const Renderer& renderer) {
+    Scene s;
+    s.draws = scene.draws;
+    s.meshes = renderer.uploaded_meshes();
+    return s;
+}
+
 // The frames of one input (`model` its {model} name): pipelines, frames, files, --ref.
 int render_input(const RenderArgs& args, Device& dev, const OutputName& output_name, const OutputPlan& plan,
-                 const std::vector<uint32_t>& frames, const Scene& scene, const std::string& model, Extent extent,
+                 const std::vector<uint32_t>& frames, Scene& scene, const std::string& model, Extent extent,
                  std::optional<Variant> forced, const std::vector<LodMesh>& lod) {
     vk::Context& ctx = *dev.ctx;
     Renderer& renderer = *dev.renderer;
@@ -137,7 +146,9 @@ int render_input(const RenderArgs& args, Device& dev, const OutputName& output_n
                      plan.spec);
         g_stages.mark("images");
     }
-    renderer.set_scene(scene, forced);
+    // Nothing below reads the meshes but the empty-frame warning, which reads them back from the
+    // device: the scene gives them up as they are uploaded (one copy in memory, not two).
+    renderer.take_scene(scene, forced);
     g_stages.mark("upload + pipeline");
     g_stages.detail("of which mesh upload", renderer.upload_ms());
     if (args.explain) {
@@ -187,7 +198,7 @@ int render_input(const RenderArgs& args, Device& dev, const OutputName& output_n
                      output_name.path(frames.back(), args.frames, model).c_str(), stats.seconds, stats.written / stats.seconds,
                      stats.empty ? (", " + std::to_string(stats.empty) + " of them empty").c_str() : "");
         if (stats.empty != 0) {
-            warn_empty(scene, turntable(scene.camera, args.turn_degrees * std::numbers::pi / 180.0 * stats.first_empty / args.frames),
+            warn_empty(uploaded(scene, renderer), turntable(scene.camera, args.turn_degrees * std::numbers::pi / 180.0 * stats.first_empty / args.frames),
                        extent, (args.scenes.size() > 1 ? model + ": " : "") +
                                    (stats.empty == stats.written ? std::string("every frame")
                                                                  : "frame " + std::to_string(stats.first_empty) + " (the first of " +
@@ -206,7 +217,7 @@ int render_input(const RenderArgs& args, Device& dev, const OutputName& output_n
         }
         g_stages.mark("PNG");
         if (renderer.covered_samples(0) == uint64_t{0}) {
-            warn_empty(scene, scene.camera, extent, (args.scenes.size() > 1 ? model + ": " : "") + "the frame");
+            warn_empty(uploaded(scene, renderer), scene.camera, extent, (args.scenes.size() > 1 ? model + ": " : "") + "the frame");
             if (args.fail_on_empty) return kExitEmpty;
         }
         if (!args.ref.ref.empty()) return compare_frame(sink->pixels(0), plan.spec, args.ref, model);

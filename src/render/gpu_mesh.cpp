@@ -32,7 +32,16 @@ void check_mesh(const Mesh& mesh, bool with_normals) {
 }  // namespace
 
 GpuMeshes::GpuMeshes(const vk::Context& ctx, std::span<const Mesh> meshes, bool with_normals, bool with_colors,
-                     bool with_uvs) {
+                     bool with_uvs)
+    : GpuMeshes(ctx, meshes, nullptr, with_normals, with_colors, with_uvs) {}
+
+GpuMeshes GpuMeshes::taking(const vk::Context& ctx, std::span<Mesh> meshes, bool with_normals, bool with_colors,
+                            bool with_uvs) {
+    return GpuMeshes(ctx, meshes, meshes.data(), with_normals, with_colors, with_uvs);
+}
+
+GpuMeshes::GpuMeshes(const vk::Context& ctx, std::span<const Mesh> meshes, Mesh* owned, bool with_normals,
+                     bool with_colors, bool with_uvs) {
     uint64_t vertices = 0, indices = 0;
     for (const Mesh& m : meshes) {
         check_mesh(m, with_normals);
@@ -65,12 +74,24 @@ GpuMeshes::GpuMeshes(const vk::Context& ctx, std::span<const Mesh> meshes, bool 
     out.indices_readable = indices_.host_cached();
     // Triangles in vertex-cache order, vertices in first-use order (render/mesh_layout.hpp): the
     // same triangles with the same winding, fewer vertex shader runs.
-    ranges_ = write_mesh_streams(meshes, out);
+    ranges_ = owned ? move_mesh_streams(std::span<Mesh>(owned, meshes.size()), out) : write_mesh_streams(meshes, out);
     positions_.flush();
     if (with_normals) normals_.flush();
     if (with_colors) colors_.flush();
     if (with_uvs) uvs_.flush();
     indices_.flush();
+}
+
+Mesh GpuMeshes::read_back(std::size_t mesh) const {
+    const MeshRange& r = ranges_.at(mesh);
+    positions_.invalidate();
+    indices_.invalidate();
+    Mesh m;
+    const auto* p = static_cast<const glm::vec3*>(positions_.mapped()) + r.vertex_offset;
+    m.positions.assign(p, p + r.vertex_count);
+    const auto* i = static_cast<const uint32_t*>(indices_.mapped()) + r.first_index;
+    m.indices.assign(i, i + r.index_count);
+    return m;
 }
 
 }  // namespace lambert

@@ -25,6 +25,17 @@ public:
     // without texture coordinates gets (0, 0) (its draws read the white texture).
     GpuMeshes(const vk::Context& ctx, std::span<const Mesh> meshes, bool with_normals, bool with_colors = false,
               bool with_uvs = false);
+    // The same upload, emptying each mesh's streams as the buffers take them (move_mesh_streams,
+    // render/mesh_layout.hpp): the meshes keep their names and nothing else. A mesh the checks
+    // refuse throws before anything is moved.
+    static GpuMeshes taking(const vk::Context& ctx, std::span<Mesh> meshes, bool with_normals, bool with_colors,
+                            bool with_uvs);
+
+    // Mesh `mesh` as uploaded, read back from the buffers: its positions and indices in
+    // vertex-cache order (the same triangles, each with its corners in the same order, as
+    // render/vertex_order.hpp keeps them; unused vertices dropped), no other stream. For the CPU
+    // checks that run after a mesh was taken (app/feedback.hpp's empty-frame causes).
+    Mesh read_back(std::size_t mesh) const;
 
     VkBuffer positions() const { return positions_.handle(); }
     VkBuffer normals() const { return normals_.handle(); }  // VK_NULL_HANDLE when not uploaded
@@ -34,6 +45,9 @@ public:
     const MeshRange& range(std::size_t mesh) const { return ranges_[mesh]; }
 
 private:
+    GpuMeshes(const vk::Context& ctx, std::span<const Mesh> meshes, Mesh* owned, bool with_normals, bool with_colors,
+              bool with_uvs);
+
     vk::Buffer positions_;
     vk::Buffer normals_;
     vk::Buffer colors_;

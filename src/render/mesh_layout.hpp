@@ -25,6 +25,7 @@ struct MeshRange {
     uint32_t first_index = 0;
     uint32_t index_count = 0;
     int32_t vertex_offset = 0;
+    uint32_t vertex_count = 0;  // the vertices its indices use, from vertex_offset on (not a draw parameter)
 };
 
 // Destinations with room for every mesh's vertices and indices (the sums of positions.size() and
@@ -45,5 +46,9 @@ struct MeshStreams {
 // colours and texture coordinates empty or one per vertex (GpuMeshes checks).
 std::vector<MeshRange> write_mesh_streams(std::span<const Mesh> meshes, const MeshStreams& out);
 std::vector<MeshRange> write_mesh_streams_serial(std::span<const Mesh> meshes, const MeshStreams& out);
+// write_mesh_streams, emptying each mesh's streams (their storage freed) as soon as `out` holds
+// them: its indices once ordered, each vertex stream once written. The same bytes are written; the
+// meshes keep their names. A one-shot render thus holds one copy of a stream where it held two.
+std::vector<MeshRange> move_mesh_streams(std::span<Mesh> meshes, const MeshStreams& out);
 
 }  // namespace lambert

@@ -153,7 +153,18 @@ std::span<const uint32_t> Renderer::spirv(const char* name) const {
     return it != overrides_.end() ? std::span<const uint32_t>(it->second) : embedded_spirv(name);
 }
 
-void Renderer::set_scene(const Scene& scene, std::optional<Variant> force) {
+void Renderer::set_scene(const Scene& scene, std::optional<Variant> force) { prepare_scene(scene, force, nullptr); }
+
+void Renderer::take_scene(Scene& scene, std::optional<Variant> force) { prepare_scene(scene, force, scene.meshes.data()); }
+
+std::vector<Mesh> Renderer::uploaded_meshes() const {
+    std::vector<Mesh> out;
+    if (!meshes_) return out;
+    for (std::size_t i = 0; i < boxes_.size(); ++i) out.push_back(meshes_->read_back(i));
+    return out;
+}
+
+void Renderer::prepare_scene(const Scene& scene, std::optional<Variant> force, Mesh* owned) {
     check_light_count(scene.lighting, scene.name);
     for (const Draw& d : scene.draws)
         if (d.mesh >= scene.meshes.size())
@@ -168,21 +179,24 @@ void Renderer::set_scene(const Scene& scene, std::optional<Variant> force) {
     }
     const VariantInfo& vi = info(choice.features.variant);
 
+    // The bounds and the closed-mesh analysis first: they read the meshes, which the upload may
+    // take (take_scene).
     const auto upload_start = std::chrono::steady_clock::now();
-    auto meshes = std::make_unique<GpuMeshes>(ctx_, scene.meshes, vi.normals, choice.features.vertex_color,
-                                              choice.features.texture);
-    const double mesh_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - upload_start).count();
-    // Textures only when the pipeline reads them: an untextured scene uploads no image.
-    auto textures = choice.features.texture ? std::make_unique<GpuTextures>(ctx_, scene, texture_layout_.get()) : nullptr;
-    if (textures) choice.explain.insert(choice.explain.end(), textures->explain().begin(), textures->explain().end());
-    const auto analysis_start = std::chrono::steady_clock::now();
     std::vector<MeshBox> boxes;
     for (const Mesh& m : scene.meshes) boxes.push_back(mesh_box(m.positions));
     std::vector<bool> two_sided(scene.meshes.size(), false), closed(scene.meshes.size(), false);
     for (const Draw& d : scene.draws) two_sided[d.mesh] = two_sided[d.mesh] || d.double_sided;
     for (std::size_t m = 0; m < scene.meshes.size(); ++m)
         if (two_sided[m]) closed[m] = analyse_shape(scene.meshes[m]).outward;
-    upload_ms_ = mesh_ms + std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - analysis_start).count();
+    auto meshes = owned ? std::make_unique<GpuMeshes>(GpuMeshes::taking(ctx_, std::span<Mesh>(owned, scene.meshes.size()),
+                                                                        vi.normals, choice.features.vertex_color,
+                                                                        choice.features.texture))
+                        : std::make_unique<GpuMeshes>(ctx_, scene.meshes, vi.normals, choice.features.vertex_color,
+                                                      choice.features.texture);
+    upload_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - upload_start).count();
+    // Textures only when the pipeline reads them: an untextured scene uploads no image.
+    auto textures = choice.features.texture ? std::make_unique<GpuTextures>(ctx_, scene, texture_layout_.get()) : nullptr;
+    if (textures) choice.explain.insert(choice.explain.end(), textures->explain().begin(), textures->explain().end());
     MaterialTable table = material_table(draws);
     const std::vector<glm::vec4> packed = pack_materials(table, choice.features);
     vk::Buffer materials = storage_buffer(ctx_, packed.size());

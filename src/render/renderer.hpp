@@ -76,6 +76,16 @@ public:
     // The scene must have passed validate() (scene/limits.hpp); more lights than the pipelines
     // hold is a std::logic_error.
     void set_scene(const Scene& scene, std::optional<Variant> force = std::nullopt);
+    // set_scene, emptying the scene's meshes as the device takes them (GpuMeshes::taking): each
+    // mesh keeps its name, every other part of the scene stays. For a caller that reads no mesh
+    // afterwards (a one-shot render), so that the peak memory holds one copy of the mesh data,
+    // not the scene's and the device's (docs/performance.md#preparation). The bounds and the
+    // closed-mesh analysis are made before the upload; uploaded_meshes() reads the meshes back.
+    void take_scene(Scene& scene, std::optional<Variant> force = std::nullopt);
+    // The current scene's meshes as uploaded (GpuMeshes::read_back: positions and indices, in
+    // vertex-cache order, the same triangles with the same corners), for CPU checks after
+    // take_scene. Empty before set_scene.
+    std::vector<Mesh> uploaded_meshes() const;
     // Wall time of the last set_scene's mesh work: the upload into GpuMeshes, the bounds and the
     // closed-mesh analysis (the rest of set_scene is mostly the pipeline): `render --timings`.
     double upload_ms() const { return upload_ms_; }
@@ -179,6 +189,8 @@ private:
     BuiltPipeline build_pipeline(const ShaderFeatures& f);
     void use(const BuiltPipeline& b);
     std::span<const uint32_t> spirv(const char* name) const;
+    // set_scene and take_scene (`owned`: the scene's meshes, emptied as they are uploaded).
+    void prepare_scene(const Scene& scene, std::optional<Variant> force, Mesh* owned);
 
     const vk::Context& ctx_;
     TargetFormat format_;
