@@ -97,6 +97,7 @@ lambert_add_gtest(test_bench_accuracy gpu test_bench_accuracy.cpp)
 lambert_add_gtest(test_bench_perf gpu test_bench_perf.cpp)
 lambert_add_gtest(test_frustum gpu test_frustum.cpp)
 lambert_add_gtest(test_render_area gpu test_render_area.cpp)
+lambert_add_gtest(test_take_scene gpu test_take_scene.cpp)
 # Reverse-Z on the GPU: the nearer of two parallel surfaces wins where the float depths say so.
 lambert_add_gtest(test_depth_precision gpu test_depth_precision.cpp)
 target_link_libraries(test_depth_precision PRIVATE lambert_analysis)
