@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <regex>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -32,6 +33,29 @@ TEST_F(Cli, HelpExitsZeroAndNamesTheCommands) {
     const auto rr = run_lambert("render --help");
     EXPECT_EQ(rr.exit_code, 0);
     EXPECT_NE(rr.output.find("--size"), std::string::npos);
+}
+
+// --timings: each stage's line ends with the process's peak memory so far (VmHWM), which can
+// only grow from one stage to the next; the detail row and the total have none.
+TEST_F(Cli, TimingsPrintThePeakMemoryOfEachStage) {
+    const auto out = dir_ / "timed.png";
+    const auto r = run_lambert("render --timings --size 32x32 -o " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::regex line(R"(timings: +(\S.*\S)\s+[0-9.]+ ms(  peak +([0-9.]+) MB)?\n)");
+    double last = 0.0;
+    int stages = 0;
+    for (auto it = std::sregex_iterator(r.output.begin(), r.output.end(), line); it != std::sregex_iterator(); ++it) {
+        const std::string name = (*it)[1];
+        const bool detail = name.rfind("of which", 0) == 0 || name == "total (after main)";
+        EXPECT_EQ((*it)[2].matched, !detail) << (*it)[0];
+        if (!(*it)[2].matched) continue;
+        const double peak = std::stod((*it)[3]);
+        EXPECT_GT(peak, 1.0) << (*it)[0];
+        EXPECT_GE(peak, last) << (*it)[0];
+        last = peak;
+        ++stages;
+    }
+    EXPECT_GE(stages, 5) << r.output;
 }
 
 TEST_F(Cli, ViewHelpListsTheKeys) {

@@ -28,6 +28,7 @@ struct PrepCase {
     double file_mb = 0.0;
     std::map<std::string, std::vector<double>> ms;  // --timings stage -> one value per run
     std::vector<double> wall, rss;
+    std::vector<double> prep_rss;  // VmHWM at the end of upload + pipeline: before the first frame is drawn
 };
 
 std::string count_label(uint64_t n) {
@@ -222,6 +223,8 @@ void run_prep_rows(const PerfOptions& o, PerfResult& result, std::FILE* log) {
                 stage.erase(stage.find_last_not_of(' ') + 1);
                 stage.erase(0, stage.find_first_not_of(' '));
                 c.ms[stage].push_back(std::stod(line.substr(num + 1, ms - num - 1)));
+                const std::size_t peak = line.find(" peak ", ms);
+                if (stage == "upload + pipeline" && peak != std::string::npos) c.prep_rss.push_back(std::stod(line.substr(peak + 6)));
             }
             c.wall.push_back(r.wall_ms);
             c.rss.push_back(r.max_rss_mb);
@@ -229,11 +232,12 @@ void run_prep_rows(const PerfOptions& o, PerfResult& result, std::FILE* log) {
     }
     // The floor of the peak-memory rows: the smallest sphere, which builds the same pipeline (the
     // clear scene builds none, and lavapipe's compiled shaders take some 13 MB).
-    double rss0 = median(floor_rss);
+    double rss0 = median(floor_rss), prep0 = NAN;
     std::string floor_name = "the clear scene";
     if (!cases.empty() && !cases.front().rss.empty()) {
         rss0 = median(cases.front().rss);
         floor_name = cases.front().label;
+        if (!cases.front().prep_rss.empty()) prep0 = median(cases.front().prep_rss);
     }
     result.rows.push_back({"prep", "clear scene (no mesh): one-shot total", median(floor_wall), "", NAN, NAN, "ms",
                            "range " + range_text(floor_wall, "%.0f") + " ms; VmHWM " + fmt("%.1f", median(floor_rss)) +
@@ -271,11 +275,20 @@ void run_prep_rows(const PerfOptions& o, PerfResult& result, std::FILE* log) {
         result.rows.push_back({"prep", c.label + ": peak memory over the floor", over,
                                "vertex + index data", c.mesh_mb, ratio_of(over, c.mesh_mb), "MB",
                                "VmHWM " + fmt("%.1f", median(c.rss)) + " MB (range " + range_text(c.rss, "%.1f") + ")"});
+        // The same before the first frame: the preparation's own peak, without the memory
+        // lavapipe bins the frame's triangles into (which grows with the triangles drawn).
+        const double prep_over = c.prep_rss.empty() ? NAN : std::max(0.0, median(c.prep_rss) - prep0);
+        if (std::isfinite(prep_over))
+            result.rows.push_back({"prep", c.label + ": peak memory before the first frame, over the floor", prep_over,
+                                   "vertex + index data", c.mesh_mb, ratio_of(prep_over, c.mesh_mb), "MB",
+                                   "VmHWM at the end of upload + pipeline " + fmt("%.1f", median(c.prep_rss)) + " MB (range " +
+                                       range_text(c.prep_rss, "%.1f") + ")"});
         const double ns = ns_per_tri(median(prep), c.triangles);
         std::fprintf(log, "prep %-10s %9llu | %7.1f | %7.1f | %7.1f | %7.1f | %6.0f ms | %6.1f / %6.1f MB (%.2fx) | "
-                          "%.0f ns/tri\n",
+                          "%.0f ns/tri; before the first frame %.1f MB (%.2fx)\n",
                      c.label.c_str(), static_cast<unsigned long long>(c.triangles), median(load), median(mesh),
-                     median(upload), median(first), median(c.wall), over, c.mesh_mb, over / c.mesh_mb, ns);
+                     median(upload), median(first), median(c.wall), over, c.mesh_mb, over / c.mesh_mb, ns, prep_over,
+                     prep_over / c.mesh_mb);
         if (c.triangles >= 1000 && ns > worst_ns) {
             worst_ns = ns;
             worst_ns_case = c.label;

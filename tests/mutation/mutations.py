@@ -670,6 +670,11 @@ MUTATIONS = [
          replace="warn_empty(scene, turntable(",
          what="the --frames empty-frame warning counts the taken (emptied) meshes",
          tests=["test_feedback"]),
+    dict(id="timings-peak-memory", file="src/app/stage_timer.hpp",
+         find="stages_.push_back({std::move(name), std::chrono::duration<double, std::milli>(now - last_).count(), peak_mb()});",
+         replace="stages_.push_back({std::move(name), std::chrono::duration<double, std::milli>(now - last_).count(), -1.0});",
+         what="--timings prints no peak memory per stage",
+         tests=["test_cli:*Timings*"]),
     # ---- the depth channel ----
     dict(id="depth-distance-formula", file="src/math/camera.cpp",
          find="return q > 0.0 ? cam.z_near / q : std::numeric_limits<double>::infinity();",
