@@ -444,6 +444,29 @@ TEST(TextureImport, EmissiveTextureIsTheDrawsEmissionTexture) {
     EXPECT_TRUE(b.warnings.empty());
 }
 
+// KHR_materials_unlit: base colour x texel whatever the lights, drawn as the emission, so the
+// base colour texture is the emission texture; the material's emissiveTexture does not count
+// (and is not decoded).
+TEST(TextureImport, AnUnlitMaterialsBaseColourTextureIsItsEmissionTexture) {
+    test::TempDir dir;
+    dir.write("tex.png", png_bytes(checker(4, 4)));
+    dir.write("glow.png", png_bytes(checker(8, 4)));
+    const std::string images = R"([{"uri":"tex.png"},{"uri":"glow.png"}])", textures = R"([{"source":0},{"source":1}])";
+    const std::string unlit =
+        R"([{"pbrMetallicRoughness":{"baseColorFactor":[0.5,0.25,1,1],"baseColorTexture":{"index":0}},)"
+        R"("emissiveTexture":{"index":1},"emissiveFactor":[1,1,1],"extensions":{"KHR_materials_unlit":{}}}])";
+    const Scene s = test::load(dir.write("unlit.gltf", textured_triangle(images, textures, "[]", unlit, {0})));
+    ASSERT_EQ(s.draws.size(), 1u);
+    EXPECT_EQ(s.draws[0].base_texture, -1);
+    ASSERT_GE(s.draws[0].emission_texture, 0);
+    EXPECT_EQ(s.images.size(), 1u) << "glow.png is not read";
+    EXPECT_EQ(s.images.at(s.textures[std::size_t(s.draws[0].emission_texture)].image).pixels->width, 4u);  // tex.png
+    EXPECT_EQ(s.draws[0].material.emission, glm::dvec3(0.5, 0.25, 1.0));
+    EXPECT_EQ(s.draws[0].material.diffuse, glm::dvec3(0.0));
+    EXPECT_EQ(s.meshes[s.draws[0].mesh].uvs.size(), 3u);
+    EXPECT_TRUE(s.warnings.empty());
+}
+
 TEST(TextureImport, AnEmissiveTextureAtOtherCoordinatesOrMissingIsLeftOutWithAWarning) {
     test::TempDir dir;
     dir.write("tex.png", png_bytes(checker(4, 4)));

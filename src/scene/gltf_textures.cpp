@@ -113,7 +113,8 @@ void GltfTextures::prefetch() {
     // that fails is left to image(), which reports it when a primitive uses the image.
     std::vector<int> wanted;
     for (const tinygltf::Material& mat : m_.materials)
-        for (const int t : {mat.pbrMetallicRoughness.baseColorTexture.index, mat.emissiveTexture.index}) {
+        for (const int t : {mat.pbrMetallicRoughness.baseColorTexture.index,
+                            mat.extensions.count("KHR_materials_unlit") ? -1 : mat.emissiveTexture.index}) {
             if (t < 0 || static_cast<std::size_t>(t) >= m_.textures.size()) continue;
             const int i = m_.textures[static_cast<std::size_t>(t)].source;
             if (i >= 0 && static_cast<std::size_t>(i) < m_.images.size() && std::find(wanted.begin(), wanted.end(), i) == wanted.end())
@@ -231,15 +232,10 @@ void GltfTextures::read_transform(const tinygltf::TextureInfo& info, const std::
 
 std::optional<GltfTextureRef> GltfTextures::reference(int material, const tinygltf::TextureInfo& info, const char* field,
                                                        const char* untextured) {
-    const tinygltf::Material& mat = m_.materials[static_cast<std::size_t>(material)];
     const std::string ctx = "material " + std::to_string(material) + " " + field;
     if (info.index < 0) return std::nullopt;  // none (or an invalid negative index, which tinygltf keeps)
     if (static_cast<std::size_t>(info.index) >= m_.textures.size()) {
         warn(ctx + ": texture " + std::to_string(info.index) + " does not exist; " + untextured);
-        return std::nullopt;
-    }
-    if (mat.extensions.count("KHR_materials_unlit")) {
-        warn(ctx + ": an unlit material's texture is not drawn (lambert's unlit surface is its emission)");
         return std::nullopt;
     }
     GltfTextureRef ref{-1, info.texCoord, {1.0, 0.0, 0.0, 0.0, 1.0, 0.0}};
@@ -264,6 +260,13 @@ GltfMaterialMaps GltfTextures::maps(int material) {
     if (const auto hit = materials_.find(material); hit != materials_.end()) return hit->second;
     GltfMaterialMaps& slot = materials_[material];
     const tinygltf::Material& mat = m_.materials[static_cast<std::size_t>(material)];
+    if (mat.extensions.count("KHR_materials_unlit")) {
+        // An unlit surface shows base colour x texel whatever the lights, which lambert draws as
+        // its emission (gltf_classic.cpp): the base colour texture is the emission texture, and
+        // the material's other textures do not count (KHR_materials_unlit).
+        slot.emission = reference(material, mat.pbrMetallicRoughness.baseColorTexture, "baseColorTexture", "drawn untextured");
+        return slot;
+    }
     slot.base = reference(material, mat.pbrMetallicRoughness.baseColorTexture, "baseColorTexture", "drawn untextured");
     slot.emission = reference(material, mat.emissiveTexture, "emissiveTexture", "the emission is drawn untextured");
     // One set of texture coordinates per mesh (the base colour texture's): an emission texture
