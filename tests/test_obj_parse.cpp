@@ -314,11 +314,7 @@ TEST(ObjParse, FlatTrianglesOnTwoThreadsAreTheOneThreadMesh) {
             ASSERT_EQ(b.meshes.size(), 1u);
             const Mesh &x = a.meshes[0], &y = b.meshes[0];
             ASSERT_GT(x.indices.size(), 3u * 19000);
-            EXPECT_EQ(x.indices, y.indices);
-            ASSERT_EQ(x.positions.size(), y.positions.size());
-            ASSERT_EQ(x.normals.size(), y.normals.size());
-            EXPECT_EQ(std::memcmp(x.positions.data(), y.positions.data(), x.positions.size() * sizeof(glm::vec3)), 0);
-            EXPECT_EQ(std::memcmp(x.normals.data(), y.normals.data(), x.normals.size() * sizeof(glm::vec3)), 0);
+            expect_same_mesh(x, y);
         }
     }
 }

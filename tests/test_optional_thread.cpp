@@ -91,11 +91,7 @@ TEST(OptionalThread, ObjImportWithoutThreadsIsTheSameMesh) {
     ASSERT_EQ(alone.meshes.size(), 1u);
     const Mesh &a = threaded.meshes[0], &b = alone.meshes[0];
     ASSERT_GT(a.indices.size(), 3u * 23000);
-    EXPECT_EQ(a.indices, b.indices);
-    ASSERT_EQ(a.positions.size(), b.positions.size());
-    ASSERT_EQ(a.normals.size(), b.normals.size());
-    EXPECT_EQ(std::memcmp(a.positions.data(), b.positions.data(), a.positions.size() * sizeof(glm::vec3)), 0);
-    EXPECT_EQ(std::memcmp(a.normals.data(), b.normals.data(), a.normals.size() * sizeof(glm::vec3)), 0);
+    expect_same_mesh(a, b);
 }
 
 // A mesh large enough for the two-thread upload layout (render/mesh_layout.hpp) is laid out as

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -34,6 +35,16 @@ inline Scene load(const fs::path& p, std::optional<glm::dvec3> color = {}, Impor
     import_model(p, stack, s, color ? std::optional<Material>(Material::colored(*color)) : std::nullopt, options);
     EXPECT_EQ(stack.depth(), 0u);
     return s;
+}
+
+// Two meshes with the same indices and the same positions and normals, bit for bit (a float
+// compare would let -0 equal 0 and fail on NaN).
+inline void expect_same_mesh(const Mesh& a, const Mesh& b) {
+    EXPECT_EQ(a.indices, b.indices);
+    ASSERT_EQ(a.positions.size(), b.positions.size());
+    ASSERT_EQ(a.normals.size(), b.normals.size());
+    EXPECT_EQ(std::memcmp(a.positions.data(), b.positions.data(), a.positions.size() * sizeof(glm::vec3)), 0);
+    EXPECT_EQ(std::memcmp(a.normals.data(), b.normals.data(), a.normals.size() * sizeof(glm::vec3)), 0);
 }
 
 inline std::size_t triangles(const Scene& s) {
