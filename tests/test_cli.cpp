@@ -35,8 +35,9 @@ TEST_F(Cli, HelpExitsZeroAndNamesTheCommands) {
     EXPECT_NE(rr.output.find("--size"), std::string::npos);
 }
 
-// --timings: each stage's line ends with the process's peak memory so far (VmHWM), which can
-// only grow from one stage to the next; the detail row and the total have none.
+// --timings: each stage's line ends with the process's peak memory so far (the largest VmHWM
+// read), which can only grow from one stage to the next (VmHWM itself can dip: stage_timer.hpp);
+// the detail row and the total have none.
 TEST_F(Cli, TimingsPrintThePeakMemoryOfEachStage) {
     const auto out = dir_ / "timed.png";
     const auto r = run_lambert("render --timings --size 32x32 -o " + out.string());

@@ -4,6 +4,7 @@
 // nothing and print nothing.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -19,7 +20,12 @@ public:
     void mark(std::string name) {
         if (!enabled_) return;
         const auto now = std::chrono::steady_clock::now();
-        stages_.push_back({std::move(name), std::chrono::duration<double, std::milli>(now - last_).count(), peak_mb()});
+        // VmHWM is the larger of the kernel's high-water mark, which it raises lazily (when
+        // memory is unmapped, not on every fault), and the current RSS, whose counters threads
+        // update in batches (Linux before 6.2): a reading can dip a little below an earlier one
+        // (0.1 MB seen under ASan). The peak so far is the largest reading seen.
+        high_ = std::max(high_, peak_mb());
+        stages_.push_back({std::move(name), std::chrono::duration<double, std::milli>(now - last_).count(), high_});
         last_ = now;
     }
     // A part of the stage marked last, measured by its owner: printed indented below it, not
@@ -59,6 +65,7 @@ private:
     };
     bool enabled_ = false;
     std::chrono::steady_clock::time_point start_, last_;
+    double high_ = 0.0;  // the largest peak_mb() read so far
     std::vector<Stage> stages_;
 };
 

@@ -671,7 +671,7 @@ MUTATIONS = [
          what="the --frames empty-frame warning counts the taken (emptied) meshes",
          tests=["test_feedback"]),
     dict(id="timings-peak-memory", file="src/app/stage_timer.hpp",
-         find="stages_.push_back({std::move(name), std::chrono::duration<double, std::milli>(now - last_).count(), peak_mb()});",
+         find="stages_.push_back({std::move(name), std::chrono::duration<double, std::milli>(now - last_).count(), high_});",
          replace="stages_.push_back({std::move(name), std::chrono::duration<double, std::milli>(now - last_).count(), -1.0});",
          what="--timings prints no peak memory per stage",
          tests=["test_cli:*Timings*"]),
