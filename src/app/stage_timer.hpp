@@ -21,9 +21,10 @@ public:
         if (!enabled_) return;
         const auto now = std::chrono::steady_clock::now();
         // VmHWM is the larger of the kernel's high-water mark, which it raises lazily (when
-        // memory is unmapped, not on every fault), and the current RSS, whose counters threads
-        // update in batches (Linux before 6.2): a reading can dip a little below an earlier one
-        // (0.1 MB seen under ASan). The peak so far is the largest reading seen.
+        // memory is unmapped, not on every fault), and the current RSS, whose counters are kept
+        // per thread (before Linux 6.2) or per CPU and read approximately: a reading can dip a
+        // little below an earlier one (0.1 MB seen under ASan). The peak so far is the largest
+        // reading seen.
         high_ = std::max(high_, peak_mb());
         stages_.push_back({std::move(name), std::chrono::duration<double, std::milli>(now - last_).count(), high_});
         last_ = now;
