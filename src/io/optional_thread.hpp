@@ -5,6 +5,8 @@
 // use this.
 #pragma once
 
+#include <exception>
+#include <functional>
 #include <system_error>
 #include <thread>
 
@@ -20,6 +22,24 @@ std::jthread thread_if_possible(F& work) {
     } catch (const std::system_error&) {
         return {};
     }
+}
+
+// Runs a() on this thread and b() on a second one (or b() first, on this thread, where no thread
+// can be started), and returns when both are done; rethrows a()'s exception, else b()'s.
+inline void run_both(const std::function<void()>& a, const std::function<void()>& b) {
+    std::exception_ptr failed;
+    auto second = [&] {
+        try {
+            b();
+        } catch (...) {
+            failed = std::current_exception();
+        }
+    };
+    std::jthread helper = thread_if_possible(second);
+    if (!helper.joinable()) second();
+    a();  // on a throw, helper's destructor joins before the exception leaves
+    if (helper.joinable()) helper.join();
+    if (failed) std::rethrow_exception(failed);
 }
 
 }  // namespace lambert

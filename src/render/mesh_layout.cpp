@@ -2,9 +2,6 @@
 
 #include <algorithm>
 #include <cstring>
-#include <exception>
-#include <functional>
-#include <thread>
 
 #include "io/optional_thread.hpp"
 #include "render/vertex_order.hpp"
@@ -13,29 +10,6 @@ namespace lambert {
 namespace {
 
 constexpr std::size_t kTwoThreadIndices = std::size_t(3) << 17;  // 393,216 indices: 131,072 triangles
-
-// Runs a(), and b() on a second thread (or first, on this one, where no thread can be started);
-// rethrows the first exception of either.
-void both(const std::function<void()>& a, const std::function<void()>& b) {
-    std::exception_ptr failed;
-    auto second = [&] {
-        try {
-            b();
-        } catch (...) {
-            failed = std::current_exception();
-        }
-    };
-    std::jthread helper = thread_if_possible(second);
-    if (!helper.joinable()) second();
-    try {
-        a();
-    } catch (...) {
-        if (helper.joinable()) helper.join();
-        throw;
-    }
-    if (helper.joinable()) helper.join();
-    if (failed) std::rethrow_exception(failed);
-}
 
 // Frees a stream's storage (clear() would keep it).
 template <typename T>
@@ -130,7 +104,7 @@ std::vector<MeshRange> streams(std::span<const Mesh> meshes, const MeshStreams& 
     // would add them to the peak memory of meshoptimizer's temporaries (and the faults are
     // taken on both threads below anyway).
     if (n == 1) order_range(0, 1);
-    else both([&] { order_range(0, split); }, [&] { order_range(split, n); });
+    else run_both([&] { order_range(0, split); }, [&] { order_range(split, n); });
     std::vector<MeshRange> ranges(n);
     std::vector<std::size_t> vertex_at(n, 0);
     for (std::size_t i = 0, at = 0; i < n; at += ordered[i].vertex_count, ++i) {
@@ -140,24 +114,24 @@ std::vector<MeshRange> streams(std::span<const Mesh> meshes, const MeshStreams& 
     }
     // Vertex streams: positions on this thread, normals, colours and texture coordinates on the
     // other (each thread frees only the streams it reads).
-    both([&] {
-             for (std::size_t i = 0; i < n; ++i) {
-                 write_vertices(meshes[i], ordered[i], vertex_at[i], out, 0);
-                 if (owned) release(owned[i].positions);
-             }
-         },
-         [&] {
-             for (std::size_t i = 0; i < n; ++i) {
-                 write_vertices(meshes[i], ordered[i], vertex_at[i], out, 1);
-                 write_vertices(meshes[i], ordered[i], vertex_at[i], out, 2);
-                 write_vertices(meshes[i], ordered[i], vertex_at[i], out, 3);
-                 if (owned) {
-                     release(owned[i].normals);
-                     release(owned[i].colors);
-                     release(owned[i].uvs);
+    run_both([&] {
+                 for (std::size_t i = 0; i < n; ++i) {
+                     write_vertices(meshes[i], ordered[i], vertex_at[i], out, 0);
+                     if (owned) release(owned[i].positions);
                  }
-             }
-         });
+             },
+             [&] {
+                 for (std::size_t i = 0; i < n; ++i) {
+                     write_vertices(meshes[i], ordered[i], vertex_at[i], out, 1);
+                     write_vertices(meshes[i], ordered[i], vertex_at[i], out, 2);
+                     write_vertices(meshes[i], ordered[i], vertex_at[i], out, 3);
+                     if (owned) {
+                         release(owned[i].normals);
+                         release(owned[i].colors);
+                         release(owned[i].uvs);
+                     }
+                 }
+             });
     return ranges;
 }
 

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <new>
 #include <span>
-#include <thread>
 
 #include "image/texture_decode.hpp"
 #include "io/optional_thread.hpp"
@@ -154,9 +153,7 @@ void GltfTextures::prefetch() {
             results[k].done = true;
         }
     };
-    std::jthread helper = thread_if_possible(work);  // none to be had: work() alone decodes every job
-    work();
-    if (helper.joinable()) helper.join();
+    run_both(work, work);  // without a second thread, the first work() decodes every job
     for (std::size_t k = 0; k < jobs.size(); ++k)
         if (results[k].done) decoded_[jobs[k].index] = std::move(results[k]);
 }

@@ -6,7 +6,6 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
-#include <exception>
 #include <functional>
 #include <limits>
 #include <map>
@@ -15,7 +14,6 @@
 #include <sstream>
 #include <string>
 #include <string_view>
-#include <thread>
 #include <unordered_map>
 #include <vector>
 
@@ -325,27 +323,21 @@ void ObjBuilder::add_flat_triangles(const tinyobj::shape_t& shape, const std::st
                                 {b.mesh.positions.data(), corners * sizeof(glm::vec3)},
                                 {b.mesh.normals.data(), corners * sizeof(glm::vec3)}});
         std::vector<glm::vec3>& normals = b.mesh.normals;
-        std::exception_ptr error;
-        auto fill_normals = [&] {
-            try {
+        run_both(
+            [&] {
+                for (std::size_t c = 0; c < corners; ++c) {
+                    b.mesh.positions.push_back(position(m.indices[c].vertex_index));
+                    b.mesh.indices.push_back(static_cast<uint32_t>(c));
+                }
+            },
+            [&] {
                 for (std::size_t c = 0; c < corners; c += 3) {
                     const tinyobj::index_t* face = m.indices.data() + c;
                     const glm::vec3 n = flat_normal(position(face[0].vertex_index), position(face[1].vertex_index),
                                                     position(face[2].vertex_index));
                     normals.insert(normals.end(), 3, n);
                 }
-            } catch (...) {
-                error = std::current_exception();
-            }
-        };
-        std::jthread second = thread_if_possible(fill_normals);
-        if (!second.joinable()) fill_normals();  // no thread to be had: the same work here
-        for (std::size_t c = 0; c < corners; ++c) {
-            b.mesh.positions.push_back(position(m.indices[c].vertex_index));
-            b.mesh.indices.push_back(static_cast<uint32_t>(c));
-        }
-        if (second.joinable()) second.join();
-        if (error) std::rethrow_exception(error);
+            });
     }
     out.push_back(std::move(b));
 }
